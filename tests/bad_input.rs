@@ -38,11 +38,7 @@ fn corpus_dir() -> PathBuf {
 }
 
 fn case_dirs() -> Vec<PathBuf> {
-    let mut dirs: Vec<PathBuf> = std::fs::read_dir(corpus_dir())
-        .expect("tests/bad_input exists")
-        .map(|e| e.expect("readable entry").path())
-        .filter(|p| p.join("cmd").is_file())
-        .collect();
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(corpus_dir()).expect("tests/bad_input exists").map(|e| e.expect("readable entry").path()).filter(|p| p.join("cmd").is_file()).collect();
     dirs.sort();
     dirs
 }

@@ -39,7 +39,22 @@ fn init_then_run_writes_a_complete_package() {
     let cases = case_dirs(&tmp.path().join("study/output"));
     assert_eq!(cases.len(), 1, "{cases:?}");
     let c = &cases[0];
-    for f in ["summary.json", "timeseries.csv", "vehicle.yaml", "testcase.yaml", "vehicle_resolved.yaml", "testcase_resolved.yaml", "README.md", "manifest.json", "plots/motion.png", "plots/motion.svg", "plots/soc.png", "plots/power.png", "plots/temperatures.png", "plots/energy_budget.svg"] {
+    for f in [
+        "summary.json",
+        "timeseries.csv",
+        "vehicle.yaml",
+        "testcase.yaml",
+        "vehicle_resolved.yaml",
+        "testcase_resolved.yaml",
+        "README.md",
+        "manifest.json",
+        "plots/motion.png",
+        "plots/motion.svg",
+        "plots/soc.png",
+        "plots/power.png",
+        "plots/temperatures.png",
+        "plots/energy_budget.svg",
+    ] {
         assert!(c.join(f).is_file(), "missing {f}");
     }
     assert_eq!(std::fs::read(c.join("vehicle.yaml")).unwrap(), std::fs::read(tmp.path().join("study/vehicle.yaml")).unwrap());
@@ -167,13 +182,7 @@ fn a_run_killed_midway_leaves_no_finished_looking_package() {
 #[test]
 fn two_runs_started_together_never_collide() {
     let tmp = tempfile::tempdir().unwrap();
-    let spawn = || {
-        Command::new(env!("CARGO_BIN_EXE_vehron"))
-            .args(["run-example", "case_d_city_hatchback_52kwh", "midc", "--quiet", "--output", "out"])
-            .current_dir(tmp.path())
-            .spawn()
-            .unwrap()
-    };
+    let spawn = || Command::new(env!("CARGO_BIN_EXE_vehron")).args(["run-example", "case_d_city_hatchback_52kwh", "midc", "--quiet", "--output", "out"]).current_dir(tmp.path()).spawn().unwrap();
     let (mut a, mut b) = (spawn(), spawn());
     assert!(a.wait().unwrap().success() && b.wait().unwrap().success());
     let cases = case_dirs(&tmp.path().join("out"));

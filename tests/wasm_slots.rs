@@ -103,7 +103,8 @@ fn heat_pump_uses_less_energy_than_a_fixed_cop_heater_in_the_cold() {
 #[test]
 fn a_wasm_run_is_deterministic() {
     let t = wltc();
-    let v = vehicle(&format!("  model: wasm\n  wasm_file: {}\n", model("ecm_2rc_battery.wasm").display()), &format!("hvac:\n  model: wasm\n  wasm_file: {}\n", model("thermostat_go_hvac.wasm").display()));
+    let v =
+        vehicle(&format!("  model: wasm\n  wasm_file: {}\n", model("ecm_2rc_battery.wasm").display()), &format!("hvac:\n  model: wasm\n  wasm_file: {}\n", model("thermostat_go_hvac.wasm").display()));
     let (a, b) = (run(&v, &t), run(&v, &t));
     assert_eq!(a.rows, b.rows);
     assert_eq!(a.extra.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), b.extra.iter().map(|x| x.to_bits()).collect::<Vec<_>>());

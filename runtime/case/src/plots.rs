@@ -159,22 +159,9 @@ impl PlotData {
 }
 
 /// The plots of a case: file stem and pixel size.
-pub const PLOTS: [(&str, (u32, u32)); 5] = [
-    ("motion", (1100, 900)),
-    ("soc", (1100, 500)),
-    ("power", (1100, 600)),
-    ("temperatures", (1100, 550)),
-    ("energy_budget", (1100, 650)),
-];
+pub const PLOTS: [(&str, (u32, u32)); 5] = [("motion", (1100, 900)), ("soc", (1100, 500)), ("power", (1100, 600)), ("temperatures", (1100, 550)), ("energy_budget", (1100, 650))];
 
-const PALETTE: [RGBColor; 6] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(255, 127, 14),
-    RGBColor(148, 103, 189),
-    RGBColor(23, 190, 207),
-];
+const PALETTE: [RGBColor; 6] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(255, 127, 14), RGBColor(148, 103, 189), RGBColor(23, 190, 207)];
 
 type Res = Result<(), String>;
 
@@ -223,22 +210,11 @@ where
             "Power [kW]",
             true,
             &d.tp,
-            &[
-                ("drive", &d.p_drive),
-                ("regen (recovered)", &d.p_regen),
-                ("HVAC", &d.p_hvac),
-                ("auxiliaries", &d.p_aux),
-                ("battery terminals", &d.p_batt),
-            ],
+            &[("drive", &d.p_drive), ("regen (recovered)", &d.p_regen), ("HVAC", &d.p_hvac), ("auxiliaries", &d.p_aux), ("battery terminals", &d.p_batt)],
         ),
-        "temperatures" => line_panel(
-            &body,
-            "Temperatures",
-            "Temperature [°C]",
-            true,
-            &d.tq,
-            &[("ambient", &d.t_amb), ("battery", &d.t_batt), ("motor", &d.t_motor), ("coolant", &d.t_cool), ("cabin", &d.t_cabin)],
-        ),
+        "temperatures" => {
+            line_panel(&body, "Temperatures", "Temperature [°C]", true, &d.tq, &[("ambient", &d.t_amb), ("battery", &d.t_batt), ("motor", &d.t_motor), ("coolant", &d.t_cool), ("cabin", &d.t_cabin)])
+        }
         "energy_budget" => energy_bars(&body, &d.energy),
         other => Err(format!("unknown plot `{other}`")),
     }
@@ -256,10 +232,9 @@ fn split_title<DB: DrawingBackend>(root: &Area<DB>, name: &str, d: &PlotData) ->
     };
     let (top, body) = root.split_vertically(44);
     let text = format!("{heading} — {}", d.title);
-    let style = TextStyle::from((FAMILY, 22).into_font().style(FontStyle::Bold)).color(&BLACK).pos(plotters::style::text_anchor::Pos::new(
-        plotters::style::text_anchor::HPos::Center,
-        plotters::style::text_anchor::VPos::Center,
-    ));
+    let style = TextStyle::from((FAMILY, 22).into_font().style(FontStyle::Bold))
+        .color(&BLACK)
+        .pos(plotters::style::text_anchor::Pos::new(plotters::style::text_anchor::HPos::Center, plotters::style::text_anchor::VPos::Center));
     let (w, h) = top.dim_in_pixel();
     let r = top.draw_text(&text, &style, (w as i32 / 2, h as i32 / 2 + 4)).map_err(err);
     (r, body)
@@ -294,14 +269,8 @@ where
     let include_zero = series.len() > 1 && legend_or_zero;
     let (y0, y1) = range(&ys, include_zero);
     let t_end = t.last().copied().unwrap_or(1.0).max(1e-9);
-    let mut chart = ChartBuilder::on(area)
-        .caption(caption, (FAMILY, 17))
-        .margin(10)
-        .margin_right(24)
-        .x_label_area_size(42)
-        .y_label_area_size(72)
-        .build_cartesian_2d(0.0..t_end, y0..y1)
-        .map_err(err)?;
+    let mut chart =
+        ChartBuilder::on(area).caption(caption, (FAMILY, 17)).margin(10).margin_right(24).x_label_area_size(42).y_label_area_size(72).build_cartesian_2d(0.0..t_end, y0..y1).map_err(err)?;
     chart
         .configure_mesh()
         .x_desc("Time [s]")
@@ -406,9 +375,7 @@ where
         let i = n - 1 - k as i32;
         let text = format!("{:.1}", *v + 0.0);
         let anchor = if *v >= 0.0 { plotters::style::text_anchor::HPos::Left } else { plotters::style::text_anchor::HPos::Right };
-        let style = TextStyle::from((FAMILY, 12).into_font())
-            .color(&BLACK)
-            .pos(plotters::style::text_anchor::Pos::new(anchor, plotters::style::text_anchor::VPos::Center));
+        let style = TextStyle::from((FAMILY, 12).into_font()).color(&BLACK).pos(plotters::style::text_anchor::Pos::new(anchor, plotters::style::text_anchor::VPos::Center));
         let gap = span * 0.01 * if *v >= 0.0 { 1.0 } else { -1.0 };
         Text::new(text, (*v + gap, SegmentValue::CenterOf(i)), style)
     });

@@ -47,17 +47,7 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     for m in &run.modules {
         let every = (m.rate_divisor as f64 * run.dt_s * 1e9).round() / 1e9;
         let src = m.info.source.as_ref().map_or(String::new(), |src| format!("`{}` (sha256 {}…)", cell(&src.path), &src.sha256[..src.sha256.len().min(12)]));
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} | {} | {} step(s) = {} s | {} |",
-            m.slot,
-            cell(&m.info.name),
-            cell(&m.info.version),
-            cell(&m.info.kind),
-            m.rate_divisor,
-            every,
-            src
-        );
+        let _ = writeln!(s, "| {} | {} | {} | {} | {} step(s) = {} s | {} |", m.slot, cell(&m.info.name), cell(&m.info.version), cell(&m.info.kind), m.rate_divisor, every, src);
     }
 
     let _ = writeln!(s, "\n## Results\n");

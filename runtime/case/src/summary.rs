@@ -65,14 +65,7 @@ pub fn energy_terms_wh(l: &EnergyLedger) -> Vec<(&'static str, f64)> {
 
 /// Every warning of the run as text: configuration first, then the run's.
 pub fn warnings(inputs: &CaseInputs, run: &RunResult) -> Vec<String> {
-    inputs
-        .vehicle
-        .warnings
-        .iter()
-        .chain(inputs.testcase.warnings.iter())
-        .map(|d| d.to_string())
-        .chain(run.warnings.iter().cloned())
-        .collect()
+    inputs.vehicle.warnings.iter().chain(inputs.testcase.warnings.iter()).map(|d| d.to_string()).chain(run.warnings.iter().cloned()).collect()
 }
 
 pub fn summary_json(inputs: &CaseInputs, run: &RunResult) -> Value {
@@ -127,10 +120,7 @@ pub fn summary_json(inputs: &CaseInputs, run: &RunResult) -> Value {
     m.insert("energy_breakdown_wh".into(), Value::Object(e));
     let [road, dc] = l.balance_residuals();
     m.insert("balance".into(), json!({ "road_load_rel_residual": num(road), "dc_bus_rel_residual": num(dc) }));
-    m.insert(
-        "trace_shortfall".into(),
-        json!({ "seconds": num(l.traction_short_s), "wheel_energy_wh": num(l.traction_short_j / vehron_core::J_PER_WH) }),
-    );
+    m.insert("trace_shortfall".into(), json!({ "seconds": num(l.traction_short_s), "wheel_energy_wh": num(l.traction_short_j / vehron_core::J_PER_WH) }));
     m.insert("models".into(), Value::Array(run.modules.iter().map(module_json).collect()));
     m.insert("inputs".into(), Value::Array(all_inputs(inputs).map(input_json).collect()));
     m.insert("program_version".into(), json!(inputs.program_version));

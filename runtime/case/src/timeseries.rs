@@ -83,12 +83,7 @@ pub const EXTRA_COLUMNS: [&str; 15] = [
 
 /// Every column name of the file, in order.
 pub fn header(run: &RunResult) -> Vec<String> {
-    VEHRON_COLUMNS
-        .iter()
-        .chain(EXTRA_COLUMNS.iter())
-        .map(|s| s.to_string())
-        .chain(run.extra_columns.iter().cloned())
-        .collect()
+    VEHRON_COLUMNS.iter().chain(EXTRA_COLUMNS.iter()).map(|s| s.to_string()).chain(run.extra_columns.iter().cloned()).collect()
 }
 
 /// Rows per chunk when formatting on several threads.

@@ -52,9 +52,25 @@ fn summary_keys_in_order() {
     let s = summary_json(&inputs, &run);
     let keys: Vec<&str> = s.as_object().unwrap().keys().map(|k| k.as_str()).collect();
     let vehron = [
-        "vehicle_name", "testcase_name", "route_mode", "route_distance_km_target", "steps", "sim_time_s", "distance_km", "soc_initial",
-        "soc_final", "soc_drop", "energy_wh", "regen_wh", "charge_steps", "idle_time_s", "ambient_temp_c", "battery_temp_c",
-        "motor_temp_c", "coolant_temp_c", "cabin_temp_c",
+        "vehicle_name",
+        "testcase_name",
+        "route_mode",
+        "route_distance_km_target",
+        "steps",
+        "sim_time_s",
+        "distance_km",
+        "soc_initial",
+        "soc_final",
+        "soc_drop",
+        "energy_wh",
+        "regen_wh",
+        "charge_steps",
+        "idle_time_s",
+        "ambient_temp_c",
+        "battery_temp_c",
+        "motor_temp_c",
+        "coolant_temp_c",
+        "cabin_temp_c",
     ];
     assert_eq!(&keys[..19], &vehron[..]);
     for k in ["kwh_per_100km", "stop_reason", "energy_breakdown_wh", "balance", "trace_shortfall", "models", "inputs", "program_version", "dt_s", "warnings"] {
@@ -89,8 +105,19 @@ fn package_is_deterministic_and_never_overwrites() {
     assert!(a.file_name().unwrap().to_str().unwrap().ends_with("_001"));
     assert!(b.file_name().unwrap().to_str().unwrap().ends_with("_002"));
     for f in [
-        "summary.json", "timeseries.csv", "README.md", "vehicle.yaml", "testcase.yaml", "vehicle_resolved.yaml", "testcase_resolved.yaml",
-        "plots/motion.svg", "plots/soc.svg", "plots/power.svg", "plots/temperatures.svg", "plots/energy_budget.svg", "manifest.json",
+        "summary.json",
+        "timeseries.csv",
+        "README.md",
+        "vehicle.yaml",
+        "testcase.yaml",
+        "vehicle_resolved.yaml",
+        "testcase_resolved.yaml",
+        "plots/motion.svg",
+        "plots/soc.svg",
+        "plots/power.svg",
+        "plots/temperatures.svg",
+        "plots/energy_budget.svg",
+        "manifest.json",
     ] {
         assert_eq!(read(&a.join(f)), read(&b.join(f)), "{f} differs between two writes");
     }

@@ -31,7 +31,8 @@ fn testcase() -> TestcaseConfig {
 
 fn vehicle(battery: &str, extra: &str) -> VehicleConfig {
     let base = std::fs::read_to_string(root().join("tests/fixtures/bench_sedan.yaml")).unwrap();
-    let text = base.replace("  model: rint\n", battery).replace("motor:\n", &format!("motor:\n{}", if extra.starts_with("  model: efficiency_map") { extra } else { "" })) + if extra.starts_with("hvac:") { extra } else { "" };
+    let text = base.replace("  model: rint\n", battery).replace("motor:\n", &format!("motor:\n{}", if extra.starts_with("  model: efficiency_map") { extra } else { "" }))
+        + if extra.starts_with("hvac:") { extra } else { "" };
     parse_vehicle(text.as_bytes(), "bench_sedan.yaml", &root().join("tests/fixtures"), &fs()).expect("bench vehicle")
 }
 
@@ -51,11 +52,15 @@ fn median(mut xs: Vec<f64>) -> f64 {
 fn time(n: usize, mut f: impl FnMut()) -> f64 {
     f();
     f();
-    median((0..n).map(|_| {
-        let t = Instant::now();
-        f();
-        t.elapsed().as_secs_f64()
-    }).collect())
+    median(
+        (0..n)
+            .map(|_| {
+                let t = Instant::now();
+                f();
+                t.elapsed().as_secs_f64()
+            })
+            .collect(),
+    )
 }
 
 fn main() {
@@ -90,15 +95,19 @@ fn main() {
     for (name, v) in &cases {
         let mut steps = 0;
         // Model loading is timed separately below; here only the run.
-        let secs = median((0..31).map(|_| {
-            let sim = Simulation::new(v, &t, &slots).unwrap();
-            let start = Instant::now();
-            let r = sim.run(&mut |_, _| {}).unwrap();
-            let s = start.elapsed().as_secs_f64();
-            steps = r.steps;
-            std::hint::black_box(&r);
-            s
-        }).collect());
+        let secs = median(
+            (0..31)
+                .map(|_| {
+                    let sim = Simulation::new(v, &t, &slots).unwrap();
+                    let start = Instant::now();
+                    let r = sim.run(&mut |_, _| {}).unwrap();
+                    let s = start.elapsed().as_secs_f64();
+                    steps = r.steps;
+                    std::hint::black_box(&r);
+                    s
+                })
+                .collect(),
+        );
         if base == 0.0 {
             base = secs;
         }
@@ -109,7 +118,18 @@ fn main() {
     out(String::new());
     out("| slot call | ns per call (median of 200 000) |".into());
     out("|---|---|".into());
-    let setup = BatterySetup { capacity_ah: 175.0, nominal_voltage_v: 400.0, internal_resistance_ohm: 0.07, soc_init: 0.9, soc_min: 0.05, soc_max: 0.98, max_charge_current_a: 350.0, max_discharge_current_a: 700.0, ambient_temp_k: 296.15, dt_s: 0.5 };
+    let setup = BatterySetup {
+        capacity_ah: 175.0,
+        nominal_voltage_v: 400.0,
+        internal_resistance_ohm: 0.07,
+        soc_init: 0.9,
+        soc_min: 0.05,
+        soc_max: 0.98,
+        max_charge_current_a: 350.0,
+        max_discharge_current_a: 700.0,
+        ambient_temp_k: 296.15,
+        dt_s: 0.5,
+    };
     for (name, file) in [("Rust ECM battery step (wasm)", &ecm), ("C Rint battery step (wasm)", &rint_c)] {
         let bytes = std::fs::read(file).unwrap();
         let mut b = host.load_battery(&bytes, file, &setup, &[]).unwrap();
@@ -157,10 +177,14 @@ fn main() {
     std::fs::create_dir_all(&work).unwrap();
     let secs = time(11, || {
         let o = Command::new(bin)
-            .args(["run", "--vehicle"]).arg(root().join("tests/fixtures/bench_sedan.yaml"))
-            .arg("--testcase").arg(root().join("tests/fixtures/bench_wltc.yaml"))
-            .args(["--quiet", "--output"]).arg(&work)
-            .output().unwrap();
+            .args(["run", "--vehicle"])
+            .arg(root().join("tests/fixtures/bench_sedan.yaml"))
+            .arg("--testcase")
+            .arg(root().join("tests/fixtures/bench_wltc.yaml"))
+            .args(["--quiet", "--output"])
+            .arg(&work)
+            .output()
+            .unwrap();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     });
     out("| whole `vehron run` (process start, load, 18 000 steps, full case package with 5 plots as PNG+SVG) | median ms |".into());

@@ -62,7 +62,15 @@ pub fn headline(run: &RunResult, dir: &Path) {
     if run.stop == vehron_engine::StopReason::SocMin {
         eprintln!("range     {:.1} km from SoC {:.3} to soc_min", run.distance_km(), run.soc_initial);
     }
-    eprintln!("energy    net {:.1} Wh = drive {:.1} + aux {:.1} + HVAC {:.1} − regen {:.1} − charge {:.1}", l.net_j() / J_PER_WH, l.drive_j / J_PER_WH, l.aux_j / J_PER_WH, l.hvac_j / J_PER_WH, l.regen_j / J_PER_WH, l.charge_j / J_PER_WH);
+    eprintln!(
+        "energy    net {:.1} Wh = drive {:.1} + aux {:.1} + HVAC {:.1} − regen {:.1} − charge {:.1}",
+        l.net_j() / J_PER_WH,
+        l.drive_j / J_PER_WH,
+        l.aux_j / J_PER_WH,
+        l.hvac_j / J_PER_WH,
+        l.regen_j / J_PER_WH,
+        l.charge_j / J_PER_WH
+    );
     eprintln!("          {:.2} kWh/100 km", run.kwh_per_100km());
     eprintln!("case      {}", dir.display());
 }

@@ -28,10 +28,7 @@ impl Slots {
     /// The wasmtime host, created on first use (a native-only run never
     /// starts an engine).
     fn host(&self) -> Result<&Host, String> {
-        self.host
-            .get_or_init(|| Host::new().map(|h| h.with_cache_dir(vehron_wasm_host::default_cache_dir())))
-            .as_ref()
-            .map_err(|e| format!("cannot start the WebAssembly host: {e}"))
+        self.host.get_or_init(|| Host::new().map(|h| h.with_cache_dir(vehron_wasm_host::default_cache_dir()))).as_ref().map_err(|e| format!("cannot start the WebAssembly host: {e}"))
     }
 }
 

@@ -35,11 +35,7 @@ impl DriveCycle {
 
     /// Trapezoidal distance of one pass, m.
     pub fn distance_m(&self) -> f64 {
-        self.time_s
-            .windows(2)
-            .zip(self.speed_ms.windows(2))
-            .map(|(t, v)| 0.5 * (v[0] + v[1]) * (t[1] - t[0]))
-            .sum()
+        self.time_s.windows(2).zip(self.speed_ms.windows(2)).map(|(t, v)| 0.5 * (v[0] + v[1]) * (t[1] - t[0])).sum()
     }
 
     pub fn max_speed_ms(&self) -> f64 {

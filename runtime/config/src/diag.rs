@@ -64,14 +64,7 @@ impl Diags {
     }
 
     fn push(&mut self, severity: Severity, pos: Option<Pos>, path: &str, message: String, hint: Option<String>) {
-        self.items.push(Diagnostic {
-            severity,
-            file: self.file.clone(),
-            pos,
-            yaml_path: path.to_owned(),
-            message,
-            hint,
-        });
+        self.items.push(Diagnostic { severity, file: self.file.clone(), pos, yaml_path: path.to_owned(), message, hint });
     }
 
     pub fn has_errors(&self) -> bool {
@@ -132,12 +125,7 @@ impl std::error::Error for ConfigError {}
 /// a plausible typo.
 pub fn did_you_mean<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
     let lower = name.to_ascii_lowercase();
-    candidates
-        .into_iter()
-        .map(|c| (edit_distance(&lower, c), c))
-        .filter(|(d, c)| *d <= (c.len() / 3).max(2))
-        .min_by_key(|(d, _)| *d)
-        .map(|(_, c)| c)
+    candidates.into_iter().map(|c| (edit_distance(&lower, c), c)).filter(|(d, c)| *d <= (c.len() / 3).max(2)).min_by_key(|(d, _)| *d).map(|(_, c)| c)
 }
 
 fn edit_distance(a: &str, b: &str) -> usize {
@@ -171,9 +159,6 @@ mod tests {
         let mut d = Diags::new("car.yaml");
         d.error(Some(Pos { line: 5, col: 12 }), "vehicle.mass_kg", "expected a number > 0, found -1600", Some("mass is the kerb mass in kg".into()));
         let e = d.finish().unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "error: car.yaml:5:12: vehicle.mass_kg: expected a number > 0, found -1600\n  hint: mass is the kerb mass in kg"
-        );
+        assert_eq!(e.to_string(), "error: car.yaml:5:12: vehicle.mass_kg: expected a number > 0, found -1600\n  hint: mass is the kerb mass in kg");
     }
 }

@@ -95,9 +95,6 @@ mod tests {
     #[test]
     fn nested_maps_lists_and_quoting() {
         let v = json!({"vehicle": {"name": "Car: \"A\"", "mass_kg": 1600.0, "ratio": 3.45, "n": 2, "tags": ["a", "b"], "none": null, "empty": {}}});
-        assert_eq!(
-            to_yaml(&v),
-            "vehicle:\n  name: \"Car: \\\"A\\\"\"\n  mass_kg: 1600.0\n  ratio: 3.45\n  n: 2\n  tags:\n    - \"a\"\n    - \"b\"\n  none: null\n  empty: {}\n"
-        );
+        assert_eq!(to_yaml(&v), "vehicle:\n  name: \"Car: \\\"A\\\"\"\n  mass_kg: 1600.0\n  ratio: 3.45\n  n: 2\n  tags:\n    - \"a\"\n    - \"b\"\n  none: null\n  empty: {}\n");
     }
 }

@@ -51,9 +51,7 @@ impl FileSource for Filesystem<'_> {
         };
         for c in candidates {
             if c.is_file() {
-                return std::fs::read(&c)
-                    .map(|b| (c.display().to_string(), b))
-                    .map_err(|e| format!("cannot read {}: {e}", c.display()));
+                return std::fs::read(&c).map(|b| (c.display().to_string(), b)).map_err(|e| format!("cannot read {}: {e}", c.display()));
             }
             tried.push(c);
         }

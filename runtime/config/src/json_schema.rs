@@ -8,10 +8,7 @@ use crate::vehicle::*;
 use serde_json::{json, Value as Json};
 
 fn inert_props(items: &[(&str, &str)]) -> Vec<(&'static str, Json)> {
-    items
-        .iter()
-        .map(|(k, why)| (leak(k), json!({"description": format!("Accepted for VEHRON files; has no effect: {why}")})))
-        .collect()
+    items.iter().map(|(k, why)| (leak(k), json!({"description": format!("Accepted for VEHRON files; has no effect: {why}")}))).collect()
 }
 
 // Schema generation runs once per process; leaking the few key names

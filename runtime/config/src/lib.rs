@@ -38,7 +38,13 @@ pub(crate) fn read_config_file(path: &std::path::Path, display: &str) -> Result<
     }
     let limit = Limits::default().max_bytes as u64;
     if meta.len() > limit {
-        return Err(ConfigError::single(display, None, "", format!("file is {} bytes; configuration files are limited to {limit} bytes", meta.len()), Some("a vehicle or testcase file is a few kilobytes; is this the right file?".into())));
+        return Err(ConfigError::single(
+            display,
+            None,
+            "",
+            format!("file is {} bytes; configuration files are limited to {limit} bytes", meta.len()),
+            Some("a vehicle or testcase file is a few kilobytes; is this the right file?".into()),
+        ));
     }
     std::fs::read(path).map_err(|e| ConfigError::single(display, None, "", format!("cannot read: {}", io_reason(&e)), None))
 }
@@ -52,9 +58,8 @@ pub fn io_reason(e: &std::io::Error) -> String {
 }
 
 pub(crate) fn parse_root(bytes: &[u8], display: &str, limits: Limits) -> Result<Node, ConfigError> {
-    let text = std::str::from_utf8(bytes).map_err(|e| {
-        ConfigError::single(display, None, "", format!("is not UTF-8 text (invalid byte at offset {})", e.valid_up_to()), Some("save the file as UTF-8".into()))
-    })?;
+    let text = std::str::from_utf8(bytes)
+        .map_err(|e| ConfigError::single(display, None, "", format!("is not UTF-8 text (invalid byte at offset {})", e.valid_up_to()), Some("save the file as UTF-8".into())))?;
     let root = yaml::parse(text, limits).map_err(|e| ConfigError::single(display, Some(e.pos), "", e.message, e.hint))?;
     match root.value {
         Value::Map(_) => Ok(root),
@@ -69,7 +74,12 @@ pub(crate) fn check_file_kind(root: &Node, d: &mut Diags, kind: &str, own: &[&st
     let has = |names: &[&str]| entries.iter().any(|(k, _)| names.contains(&k.name.as_str()));
     if has(other) && !has(&own[..1]) {
         let found: Vec<&str> = entries.iter().map(|(k, _)| k.name.as_str()).filter(|k| other.contains(k)).collect();
-        d.error(Some(Pos { line: 1, col: 1 }), "", format!("this is not a {kind} file: it has the section(s) {}", found.join(", ")), Some(format!("this looks like the other kind of file; pass it with {flag}")));
+        d.error(
+            Some(Pos { line: 1, col: 1 }),
+            "",
+            format!("this is not a {kind} file: it has the section(s) {}", found.join(", ")),
+            Some(format!("this looks like the other kind of file; pass it with {flag}")),
+        );
         return Err(ConfigError { diagnostics: std::mem::take(&mut d.items) });
     }
     Ok(())

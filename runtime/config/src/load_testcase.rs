@@ -101,14 +101,7 @@ pub fn parse_testcase(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn 
     Ok(TestcaseConfig { identity, environment, route, payload, simulation, rates, charging, cycle, inputs, warnings })
 }
 
-fn check_route(
-    route: &Route,
-    d: &mut Diags,
-    rpos: &dyn Fn(&str) -> Option<crate::yaml::Pos>,
-    files: &dyn FileSource,
-    base_dir: &Path,
-    inputs: &mut Vec<InputFile>,
-) -> Option<DriveCycle> {
+fn check_route(route: &Route, d: &mut Diags, rpos: &dyn Fn(&str) -> Option<crate::yaml::Pos>, files: &dyn FileSource, base_dir: &Path, inputs: &mut Vec<InputFile>) -> Option<DriveCycle> {
     if route.mode == "parametric" {
         if route.distance_km.is_none() {
             d.error(rpos("mode"), "route.distance_km", "required for a parametric route", Some("add `distance_km: 25` (the run stops there)".into()));
@@ -148,7 +141,12 @@ fn check_route(
             }
         }
         Err(e) => {
-            d.error(rpos("drive_cycle_file"), "route.drive_cycle_file", e, Some("relative paths are resolved against the testcase file's folder; `vehron list-examples` shows the packaged cycles".into()));
+            d.error(
+                rpos("drive_cycle_file"),
+                "route.drive_cycle_file",
+                e,
+                Some("relative paths are resolved against the testcase file's folder; `vehron list-examples` shows the packaged cycles".into()),
+            );
             None
         }
     }
@@ -157,7 +155,12 @@ fn check_route(
 fn check_windows(sim: &Simulation, ch: &ChargingUse, d: &mut Diags, root: &crate::yaml::Node) {
     let sim_node = crate::section_node(root, "simulation");
     if sim.external_charging_power_kw > 0.0 && sim.external_charging_end_s <= sim.external_charging_start_s {
-        d.error(crate::key_pos(sim_node, "external_charging_end_s"), "simulation.external_charging_end_s", format!("must be after external_charging_start_s ({} s)", sim.external_charging_start_s), None);
+        d.error(
+            crate::key_pos(sim_node, "external_charging_end_s"),
+            "simulation.external_charging_end_s",
+            format!("must be after external_charging_start_s ({} s)", sim.external_charging_start_s),
+            None,
+        );
     }
     let ch_node = crate::section_node(root, "charging");
     if ch.enabled && ch.mode == "ac" && ch.end_s <= ch.start_s {

@@ -112,8 +112,8 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     let mut inputs = vec![InputFile { role: "vehicle".into(), display: display.into(), bytes: bytes.to_vec() }];
     let mut battery = battery;
     check_battery(&mut battery, &mut d, sect("battery"));
-    let battery_choice = slot_choice(&mut d, files, base_dir, sect("battery"), "battery", &battery.model, &battery.wasm_file, &battery.external_module_path, &battery.params, &mut inputs)
-        .map(|w| match w {
+    let battery_choice =
+        slot_choice(&mut d, files, base_dir, sect("battery"), "battery", &battery.model, &battery.wasm_file, &battery.external_module_path, &battery.params, &mut inputs).map(|w| match w {
             Some(w) => BatteryChoice::Wasm(w),
             None if battery.model == "ecm_2rc" => BatteryChoice::Ecm2Rc,
             None => BatteryChoice::Rint,
@@ -147,15 +147,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
 }
 
 /// Reads one section through its generated reader and reports leftovers.
-pub(crate) fn read_section<T>(
-    top: &mut MapView<'_>,
-    d: &mut Diags,
-    name: &str,
-    required: bool,
-    read: fn(&mut MapView<'_>, &mut Diags) -> T,
-    keys: &[&'static str],
-    inert: &[(&str, &str)],
-) -> T {
+pub(crate) fn read_section<T>(top: &mut MapView<'_>, d: &mut Diags, name: &str, required: bool, read: fn(&mut MapView<'_>, &mut Diags) -> T, keys: &[&'static str], inert: &[(&str, &str)]) -> T {
     let node = top.take(name);
     if node.is_none() && required {
         let hint = match crate::diag::did_you_mean(name, top.unused_keys()) {
@@ -186,7 +178,12 @@ fn warn_present(d: &mut Diags, node: Option<&Node>, section: &str, fields: &[(&s
 fn check_battery(b: &mut Battery, d: &mut Diags, node: Option<&Node>) {
     let pos = |k| crate::key_pos(node, k);
     if b.soc_min >= b.soc_max {
-        d.error(pos("soc_max").or(pos("soc_min")), "battery.soc_max", format!("must be greater than soc_min ({}), found {}", b.soc_min, b.soc_max), Some("the usable window is soc_min < soc_max".into()));
+        d.error(
+            pos("soc_max").or(pos("soc_min")),
+            "battery.soc_max",
+            format!("must be greater than soc_min ({}), found {}", b.soc_min, b.soc_max),
+            Some("the usable window is soc_min < soc_max".into()),
+        );
     } else if b.soc_init > b.soc_max || b.soc_init < b.soc_min {
         let clamped = b.soc_init.clamp(b.soc_min, b.soc_max);
         d.warn(pos("soc_init"), "battery.soc_init", format!("{} lies outside [soc_min, soc_max] = [{}, {}]; the run starts at {clamped}", b.soc_init, b.soc_min, b.soc_max), None);
@@ -232,7 +229,12 @@ fn slot_choice(
         "external" => match external {
             Some(p) if p.ends_with(".wasm") => p.clone(),
             Some(p) => {
-                d.error(pos("external_module_path"), &format!("{slot}.external_module_path"), format!("`{p}` is not a WebAssembly component"), Some(format!("external models run as sandboxed .wasm components, not Python files: build the model for the `{slot}-model` world and set `model: wasm` and `wasm_file:`; {guide}")));
+                d.error(
+                    pos("external_module_path"),
+                    &format!("{slot}.external_module_path"),
+                    format!("`{p}` is not a WebAssembly component"),
+                    Some(format!("external models run as sandboxed .wasm components, not Python files: build the model for the `{slot}-model` world and set `model: wasm` and `wasm_file:`; {guide}")),
+                );
                 return None;
             }
             None => {

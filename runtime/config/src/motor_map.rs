@@ -63,7 +63,12 @@ pub fn parse_motor_map(text: &str, file: &str) -> Result<MotorMap, ConfigError> 
         axis.dedup();
     }
     if speeds.len() < 2 || torques.len() < 2 {
-        d.error(None, "", format!("the map has {} speed(s) and {} torque(s); at least 2 of each are needed", speeds.len(), torques.len()), Some("give a grid of rows covering every speed with every torque".into()));
+        d.error(
+            None,
+            "",
+            format!("the map has {} speed(s) and {} torque(s); at least 2 of each are needed", speeds.len(), torques.len()),
+            Some("give a grid of rows covering every speed with every torque".into()),
+        );
         return Err(ConfigError { diagnostics: d.items });
     }
     let nt = torques.len();
@@ -78,7 +83,12 @@ pub fn parse_motor_map(text: &str, file: &str) -> Result<MotorMap, ConfigError> 
     }
     if let Some(k) = eff.iter().position(|e| e.is_nan()) {
         let missing = eff.iter().filter(|e| e.is_nan()).count();
-        d.error(None, "", format!("the grid is not rectangular: {missing} point(s) missing, first at ({} rpm, {} N*m)", speeds[k / nt], torques[k % nt]), Some(format!("{} speeds × {} torques need {} rows", speeds.len(), nt, speeds.len() * nt)));
+        d.error(
+            None,
+            "",
+            format!("the grid is not rectangular: {missing} point(s) missing, first at ({} rpm, {} N*m)", speeds[k / nt], torques[k % nt]),
+            Some(format!("{} speeds × {} torques need {} rows", speeds.len(), nt, speeds.len() * nt)),
+        );
     }
     if d.has_errors() {
         return Err(ConfigError { diagnostics: d.items });

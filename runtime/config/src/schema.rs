@@ -187,9 +187,7 @@ impl FieldType for bool {
     fn from_node(node: &Node) -> Result<Self, String> {
         match &node.value {
             Value::Bool(b) => Ok(*b),
-            Value::Str { text, quoted: false }
-                if matches!(text.to_ascii_lowercase().as_str(), "yes" | "no" | "on" | "off" | "y" | "n") =>
-            {
+            Value::Str { text, quoted: false } if matches!(text.to_ascii_lowercase().as_str(), "yes" | "no" | "on" | "off" | "y" | "n") => {
                 Err(format!("expected `true` or `false`, found `{text}` (YAML 1.2 booleans are only true/false)"))
             }
             _ => Err(format!("expected `true` or `false`, found {}", found(node))),

@@ -79,5 +79,4 @@ section! {
     }
 }
 
-pub const OUTPUTS_INERT: &[(&str, &str)] =
-    &[("outputs", "the case package always holds the summary, time series, plots and report")];
+pub const OUTPUTS_INERT: &[(&str, &str)] = &[("outputs", "the case package always holds the summary, time series, plots and report")];

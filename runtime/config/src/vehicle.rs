@@ -164,10 +164,7 @@ pub const HVAC_INERT: &[(&str, &str)] = &[
     ("hvac_cop", "VEHRON ignores it too; use cop_cooling and cop_heating"),
     ("setpoint_c", "VEHRON ignores it too; the set-point is cabin_setpoint_c"),
 ];
-pub const THERMAL_INERT: &[(&str, &str)] = &[
-    ("battery_cooling_kw", "active battery cooling is not modelled"),
-    ("battery_heating_kw", "active battery heating is not modelled"),
-];
+pub const THERMAL_INERT: &[(&str, &str)] = &[("battery_cooling_kw", "active battery cooling is not modelled"), ("battery_heating_kw", "active battery heating is not modelled")];
 pub const REGEN_INERT: &[(&str, &str)] = &[
     ("model", "regen is always the blended model; its parameters live under motor:"),
     ("max_regen_torque_nm", "VEHRON ignores it too; the generating torque limit is motor.max_regen_torque_nm"),
@@ -182,8 +179,7 @@ pub const SECTION_INERT: &[(&str, &str)] = &[
     ("driver", "the speed trace is prescribed; there is no driver model"),
 ];
 /// Declared fields that carry no effect when present.
-pub const BATTERY_INERT_FIELDS: &[(&str, &str)] =
-    &[("thermal_mass_kjk", "the battery thermal trend uses thermal.battery_heat_gain_k_per_j")];
+pub const BATTERY_INERT_FIELDS: &[(&str, &str)] = &[("thermal_mass_kjk", "the battery thermal trend uses thermal.battery_heat_gain_k_per_j")];
 pub const CHARGING_INERT_FIELDS: &[(&str, &str)] = &[
     ("dc_power_limit_kw", "DC fast charging is not modelled"),
     ("charge_efficiency_dc", "DC fast charging is not modelled"),

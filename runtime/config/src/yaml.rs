@@ -46,7 +46,10 @@ pub enum Value {
     Bool(bool),
     Number(f64),
     /// `quoted` remembers whether the text was quoted, for hints.
-    Str { text: String, quoted: bool },
+    Str {
+        text: String,
+        quoted: bool,
+    },
     Seq(Vec<Node>),
     Map(Vec<(Key, Node)>),
 }
@@ -102,17 +105,12 @@ pub fn parse(text: &str, limits: Limits) -> Result<Node, SyntaxError> {
     if text.len() > limits.max_bytes {
         return Err(SyntaxError {
             pos: Pos { line: 1, col: 1 },
-            message: format!(
-                "file is {} bytes; configuration files are limited to {} bytes",
-                text.len(),
-                limits.max_bytes
-            ),
+            message: format!("file is {} bytes; configuration files are limited to {} bytes", text.len(), limits.max_bytes),
             hint: Some("a vehicle or testcase file is a few kilobytes; is this the right file?".into()),
         });
     }
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    Builder { limits, stack: Vec::new(), anchors: HashMap::new(), nodes: 0, root: None, docs: 0 }
-        .run(text)
+    Builder { limits, stack: Vec::new(), anchors: HashMap::new(), nodes: 0, root: None, docs: 0 }.run(text)
 }
 
 struct Builder {
@@ -167,11 +165,7 @@ impl Builder {
                     self.emit(node, anchor)?;
                 }
                 Event::Alias(id) => {
-                    let node = self.anchors.get(&id).cloned().ok_or_else(|| SyntaxError {
-                        pos,
-                        message: "alias refers to an unknown anchor".into(),
-                        hint: None,
-                    })?;
+                    let node = self.anchors.get(&id).cloned().ok_or_else(|| SyntaxError { pos, message: "alias refers to an unknown anchor".into(), hint: None })?;
                     let size = node.size();
                     if self.nodes + size > self.limits.max_nodes {
                         return Err(budget_error(pos, self.limits));
@@ -220,21 +214,12 @@ impl Builder {
                     let name = match node.value {
                         Value::Str { text, .. } => text,
                         Value::Number(_) | Value::Bool(_) | Value::Null => scalar_key_text(&node),
-                        _ => {
-                            return Err(SyntaxError {
-                                pos: node.pos,
-                                message: "a mapping key must be a plain name".into(),
-                                hint: None,
-                            })
-                        }
+                        _ => return Err(SyntaxError { pos: node.pos, message: "a mapping key must be a plain name".into(), hint: None }),
                     };
                     if let Some((first, _)) = entries.iter().find(|(k, _)| k.name == name) {
                         return Err(SyntaxError {
                             pos: node.pos,
-                            message: format!(
-                                "duplicate key `{name}` (first given at line {})",
-                                first.pos.line
-                            ),
+                            message: format!("duplicate key `{name}` (first given at line {})", first.pos.line),
                             hint: Some("keep one of the two entries; YAML does not allow repeated keys".into()),
                         });
                     }
@@ -323,11 +308,7 @@ fn scan_error(text: &str, e: &saphyr_parser::ScanError) -> SyntaxError {
     } else {
         None
     };
-    SyntaxError {
-        pos: Pos { line: line_no as u32, col: m.col() as u32 + 1 },
-        message: format!("YAML syntax error: {}", e.info()),
-        hint,
-    }
+    SyntaxError { pos: Pos { line: line_no as u32, col: m.col() as u32 + 1 }, message: format!("YAML syntax error: {}", e.info()), hint }
 }
 
 #[cfg(test)]

@@ -70,9 +70,6 @@ impl EnergyLedger {
         let wheel = self.wheel_traction_j - self.wheel_braking_j;
         let scale1 = self.wheel_traction_j.abs().max(self.wheel_braking_j.abs()).max(1.0);
         let scale2 = self.drive_j.abs().max(self.battery_terminal_j.abs()).max(1.0);
-        [
-            (road - wheel).abs() / scale1,
-            (self.net_j() - self.battery_terminal_j).abs() / scale2,
-        ]
+        [(road - wheel).abs() / scale1, (self.net_j() - self.battery_terminal_j).abs() / scale2]
     }
 }

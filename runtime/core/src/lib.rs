@@ -17,10 +17,7 @@ pub mod time;
 pub use bus::{Bus, ChargeState, ChargerMode, HvacMode};
 pub use ledger::EnergyLedger;
 pub use rate::{Mean, RateDivisor, Window};
-pub use slots::{
-    BatteryInput, BatteryModel, BatteryOutput, BatterySetup, ChannelSpec, HvacInput, HvacModel,
-    HvacOutput, HvacSetup, ModelInfo, ParamSpec, SlotError,
-};
+pub use slots::{BatteryInput, BatteryModel, BatteryOutput, BatterySetup, ChannelSpec, HvacInput, HvacModel, HvacOutput, HvacSetup, ModelInfo, ParamSpec, SlotError};
 pub use time::Clock;
 
 /// Standard gravity, m/s².

@@ -196,36 +196,23 @@ pub fn check_battery_output(o: &BatteryOutput) -> Result<(), SlotError> {
         return Err(SlotError::BadOutput(format!("soc is {}, expected 0..=1", o.soc)));
     }
     if o.terminal_voltage_v < 0.0 || o.ocv_v <= 0.0 {
-        return Err(SlotError::BadOutput(format!(
-            "terminal-voltage-v {} / ocv-v {}: voltages must be positive",
-            o.terminal_voltage_v, o.ocv_v
-        )));
+        return Err(SlotError::BadOutput(format!("terminal-voltage-v {} / ocv-v {}: voltages must be positive", o.terminal_voltage_v, o.ocv_v)));
     }
     Ok(())
 }
 
 /// Same for HVAC outputs.
 pub fn check_hvac_output(o: &HvacOutput) -> Result<(), SlotError> {
-    for (name, v) in [
-        ("electrical-power-w", o.electrical_power_w),
-        ("thermal-power-w", o.thermal_power_w),
-        ("cabin-temp-k", o.cabin_temp_k),
-    ] {
+    for (name, v) in [("electrical-power-w", o.electrical_power_w), ("thermal-power-w", o.thermal_power_w), ("cabin-temp-k", o.cabin_temp_k)] {
         if !v.is_finite() {
             return Err(SlotError::BadOutput(format!("{name} is {v}, expected a finite number")));
         }
     }
     if o.electrical_power_w < 0.0 {
-        return Err(SlotError::BadOutput(format!(
-            "electrical-power-w is {}, expected >= 0",
-            o.electrical_power_w
-        )));
+        return Err(SlotError::BadOutput(format!("electrical-power-w is {}, expected >= 0", o.electrical_power_w)));
     }
     if !(150.0..=450.0).contains(&o.cabin_temp_k) {
-        return Err(SlotError::BadOutput(format!(
-            "cabin-temp-k is {}, expected 150..=450 K",
-            o.cabin_temp_k
-        )));
+        return Err(SlotError::BadOutput(format!("cabin-temp-k is {}, expected 150..=450 K", o.cabin_temp_k)));
     }
     Ok(())
 }

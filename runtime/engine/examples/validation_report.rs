@@ -26,12 +26,66 @@ struct Case {
 }
 
 const CASES: &[Case] = &[
-    Case { id: "A", file: "case_a_compact_fastback_84kwh", testcase: "wltc_class3b", target: 13.5, target_kind: "WLTP", paper_kwh: 13.21, paper_beta: 0.83, paper_budget: Some([933.0, 1010.0, 2037.0, 3964.0, 1045.0, 100.0, 53.0, 3073.0]) },
-    Case { id: "B", file: "case_b_large_fastback_82kwh", testcase: "wltc_class3b", target: 14.3, target_kind: "WLTP", paper_kwh: 14.02, paper_beta: 0.61, paper_budget: Some([978.0, 983.0, 1842.0, 3779.0, 670.0, 100.0, 53.0, 3262.0]) },
-    Case { id: "C", file: "case_c_compact_suv_65kwh_awd", testcase: "wltc_class3b", target: 18.0, target_kind: "WLTP", paper_kwh: 17.81, paper_beta: 0.72, paper_budget: Some([1343.0, 1322.0, 2167.0, 4847.0, 868.0, 110.0, 54.0, 4143.0]) },
-    Case { id: "D", file: "case_d_city_hatchback_52kwh", testcase: "wltc_class3b", target: 13.9, target_kind: "WLTP", paper_kwh: 13.78, paper_beta: 0.72, paper_budget: Some([1211.0, 874.0, 1529.0, 3660.0, 598.0, 90.0, 53.0, 3205.0]) },
-    Case { id: "E", file: "case_e_suv_coupe_59kwh", testcase: "midc", target: 59.0 / 535.0 * 100.0, target_kind: "ARAI-implied (59 kWh / 535 km)", paper_kwh: 12.05, paper_beta: 0.80, paper_budget: None },
-    Case { id: "F", file: "case_f_compact_suv_40kwh", testcase: "midc", target: 40.5 / 465.0 * 100.0, target_kind: "ARAI-implied (40.5 kWh / 465 km)", paper_kwh: 13.37, paper_beta: 0.72, paper_budget: None },
+    Case {
+        id: "A",
+        file: "case_a_compact_fastback_84kwh",
+        testcase: "wltc_class3b",
+        target: 13.5,
+        target_kind: "WLTP",
+        paper_kwh: 13.21,
+        paper_beta: 0.83,
+        paper_budget: Some([933.0, 1010.0, 2037.0, 3964.0, 1045.0, 100.0, 53.0, 3073.0]),
+    },
+    Case {
+        id: "B",
+        file: "case_b_large_fastback_82kwh",
+        testcase: "wltc_class3b",
+        target: 14.3,
+        target_kind: "WLTP",
+        paper_kwh: 14.02,
+        paper_beta: 0.61,
+        paper_budget: Some([978.0, 983.0, 1842.0, 3779.0, 670.0, 100.0, 53.0, 3262.0]),
+    },
+    Case {
+        id: "C",
+        file: "case_c_compact_suv_65kwh_awd",
+        testcase: "wltc_class3b",
+        target: 18.0,
+        target_kind: "WLTP",
+        paper_kwh: 17.81,
+        paper_beta: 0.72,
+        paper_budget: Some([1343.0, 1322.0, 2167.0, 4847.0, 868.0, 110.0, 54.0, 4143.0]),
+    },
+    Case {
+        id: "D",
+        file: "case_d_city_hatchback_52kwh",
+        testcase: "wltc_class3b",
+        target: 13.9,
+        target_kind: "WLTP",
+        paper_kwh: 13.78,
+        paper_beta: 0.72,
+        paper_budget: Some([1211.0, 874.0, 1529.0, 3660.0, 598.0, 90.0, 53.0, 3205.0]),
+    },
+    Case {
+        id: "E",
+        file: "case_e_suv_coupe_59kwh",
+        testcase: "midc",
+        target: 59.0 / 535.0 * 100.0,
+        target_kind: "ARAI-implied (59 kWh / 535 km)",
+        paper_kwh: 12.05,
+        paper_beta: 0.80,
+        paper_budget: None,
+    },
+    Case {
+        id: "F",
+        file: "case_f_compact_suv_40kwh",
+        testcase: "midc",
+        target: 40.5 / 465.0 * 100.0,
+        target_kind: "ARAI-implied (40.5 kWh / 465 km)",
+        paper_kwh: 13.37,
+        paper_beta: 0.72,
+        paper_budget: None,
+    },
 ];
 
 fn resources() -> PathBuf {
@@ -137,7 +191,20 @@ fn main() {
         writeln!(
             summary,
             "| {} | {} | {:.2} ({}) | {:.2} | {:+.1} % | {:.4} | {:.2} | {:+.1} % | {} | {} | {} | {:.2} ({:.2}) |",
-            c.id, c.testcase, c.target, c.target_kind, b1.kwh100, gap(b1.kwh100), beta_file, bf.kwh100, gap(bf.kwh100), cal_beta, cal_kwh, runs, c.paper_kwh, c.paper_beta
+            c.id,
+            c.testcase,
+            c.target,
+            c.target_kind,
+            b1.kwh100,
+            gap(b1.kwh100),
+            beta_file,
+            bf.kwh100,
+            gap(bf.kwh100),
+            cal_beta,
+            cal_kwh,
+            runs,
+            c.paper_kwh,
+            c.paper_beta
         )
         .unwrap();
 
@@ -150,7 +217,12 @@ fn main() {
             row(&mut detail, "calibrated", b, *beta);
         }
         if let Some(p) = c.paper_budget {
-            writeln!(detail, "| paper (VEHRON 0.2.2) | {:.2} | {:.0} | {:.0} | {:.0} | — | — | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {:.2} |", c.paper_beta, p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], c.paper_kwh).unwrap();
+            writeln!(
+                detail,
+                "| paper (VEHRON 0.2.2) | {:.2} | {:.0} | {:.0} | {:.0} | — | — | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {:.2} |",
+                c.paper_beta, p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], c.paper_kwh
+            )
+            .unwrap();
         } else {
             writeln!(detail, "| paper (VEHRON 0.2.2) | {:.2} | — | — | — | — | — | — | — | — | — | — | {:.2} |", c.paper_beta, c.paper_kwh).unwrap();
         }

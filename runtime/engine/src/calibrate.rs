@@ -32,15 +32,28 @@ pub enum CalibrateError {
     /// `yaml_path` is not `section.key`, or the key is not in the file.
     PathNotFound(String),
     /// The key exists but its value is not a plain number.
-    NotNumeric { path: String, found: String },
+    NotNumeric {
+        path: String,
+        found: String,
+    },
     BadBounds(f64, f64),
     /// The target lies outside the consumption range spanned by the bounds.
-    Unreachable { target: f64, lo: f64, hi: f64, kwh_at_lo: f64, kwh_at_hi: f64 },
+    Unreachable {
+        target: f64,
+        lo: f64,
+        hi: f64,
+        kwh_at_lo: f64,
+        kwh_at_hi: f64,
+    },
     /// The patched file did not load.
     Config(String),
     /// The run could not be built or failed.
     Run(String),
-    NoConvergence { best_value: f64, best_kwh: f64, iterations: u32 },
+    NoConvergence {
+        best_value: f64,
+        best_kwh: f64,
+        iterations: u32,
+    },
 }
 
 impl std::fmt::Display for CalibrateError {
@@ -49,10 +62,9 @@ impl std::fmt::Display for CalibrateError {
             Self::PathNotFound(p) => write!(f, "`{p}` not found in the vehicle file (expected `section.key` with the key present)"),
             Self::NotNumeric { path, found } => write!(f, "`{path}` is `{found}`, not a number"),
             Self::BadBounds(a, b) => write!(f, "bounds [{a}, {b}] are not an interval"),
-            Self::Unreachable { target, lo, hi, kwh_at_lo, kwh_at_hi } => write!(
-                f,
-                "target {target:.3} kWh/100 km is unreachable: {kwh_at_lo:.3} kWh/100 km at {lo} and {kwh_at_hi:.3} kWh/100 km at {hi}"
-            ),
+            Self::Unreachable { target, lo, hi, kwh_at_lo, kwh_at_hi } => {
+                write!(f, "target {target:.3} kWh/100 km is unreachable: {kwh_at_lo:.3} kWh/100 km at {lo} and {kwh_at_hi:.3} kWh/100 km at {hi}")
+            }
             Self::Config(e) => write!(f, "patched vehicle file does not load: {e}"),
             Self::Run(e) => write!(f, "run failed: {e}"),
             Self::NoConvergence { best_value, best_kwh, iterations } => {
@@ -136,7 +148,11 @@ pub fn read_value(yaml: &str, yaml_path: &str) -> Result<f64, CalibrateError> {
 fn format_value(v: f64) -> String {
     // Shortest round-trip form, always with a decimal point so YAML reads a float.
     let s = format!("{v:?}");
-    if s.contains(['.', 'e', 'E']) { s } else { format!("{s}.0") }
+    if s.contains(['.', 'e', 'E']) {
+        s
+    } else {
+        format!("{s}.0")
+    }
 }
 
 /// One run of the vehicle text against the testcase: kWh/100 km.
@@ -199,11 +215,8 @@ pub fn calibrate(
     let mut bisected = true;
     let x_tol = 1e-9 * (hi - lo);
     for _ in 0..60 {
-        let s_interp = if fa != fc && fb != fc {
-            a * fb * fc / ((fa - fb) * (fa - fc)) + b * fa * fc / ((fb - fa) * (fb - fc)) + c * fa * fb / ((fc - fa) * (fc - fb))
-        } else {
-            b - fb * (b - a) / (fb - fa)
-        };
+        let s_interp =
+            if fa != fc && fb != fc { a * fb * fc / ((fa - fb) * (fa - fc)) + b * fa * fc / ((fb - fa) * (fb - fc)) + c * fa * fb / ((fc - fa) * (fc - fb)) } else { b - fb * (b - a) / (fb - fa) };
         let q = (3.0 * a + b) / 4.0;
         let between = (s_interp > q.min(b) && s_interp < q.max(b)) || (s_interp > b.min(q) && s_interp < b.max(q));
         let use_bisect = !between

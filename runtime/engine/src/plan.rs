@@ -152,7 +152,11 @@ impl Plan {
         let ambient_k = env.ambient_temp_c + ZERO_C_K;
         let charger = charger_params(v, t)?;
         let sim = &t.simulation;
-        let constant_charge = (sim.external_charging_power_kw > 0.0).then_some(ConstantCharge { power_w: sim.external_charging_power_kw * 1000.0, start_s: sim.external_charging_start_s, end_s: sim.external_charging_end_s });
+        let constant_charge = (sim.external_charging_power_kw > 0.0).then_some(ConstantCharge {
+            power_w: sim.external_charging_power_kw * 1000.0,
+            start_s: sim.external_charging_start_s,
+            end_s: sim.external_charging_end_s,
+        });
         let cycle_ticks = match (&t.cycle, t.route.distance_km, t.route.range_test) {
             (Some(c), None, false) => Some(clock.ticks_in(c.duration_s() * f64::from(t.route.repeat.unwrap_or(1)))),
             _ => None,
@@ -177,10 +181,22 @@ impl Plan {
             },
             reducer: Reducer { ratio, efficiency: body.transmission_efficiency, wheel_radius_m: body.wheel_radius_m },
             motor,
-            regen: RegenParams { blend_factor: m.regen_blend_factor, efficiency: m.regen_efficiency.unwrap_or(DEFAULT_REGEN_EFFICIENCY), max_power_w: regen_power_w, min_speed_ms: m.regen_min_speed_ms },
+            regen: RegenParams {
+                blend_factor: m.regen_blend_factor,
+                efficiency: m.regen_efficiency.unwrap_or(DEFAULT_REGEN_EFFICIENCY),
+                max_power_w: regen_power_w,
+                min_speed_ms: m.regen_min_speed_ms,
+            },
             thermal: {
                 let th = &v.thermal;
-                ThermalParams { battery_tau_s: th.battery_tau_s, motor_tau_s: th.motor_tau_s, coolant_tau_s: th.coolant_tau_s, battery_loss_w_per_a: th.battery_loss_w_per_a, battery_heat_gain_k_per_j: th.battery_heat_gain_k_per_j, motor_heat_gain_k_per_j: th.motor_heat_gain_k_per_j }
+                ThermalParams {
+                    battery_tau_s: th.battery_tau_s,
+                    motor_tau_s: th.motor_tau_s,
+                    coolant_tau_s: th.coolant_tau_s,
+                    battery_loss_w_per_a: th.battery_loss_w_per_a,
+                    battery_heat_gain_k_per_j: th.battery_heat_gain_k_per_j,
+                    motor_heat_gain_k_per_j: th.motor_heat_gain_k_per_j,
+                }
             },
             charger,
             constant_charge,

@@ -56,7 +56,11 @@ impl CycleRoute {
             return t_s;
         }
         let r = t_s % d;
-        if r == 0.0 { d } else { r }
+        if r == 0.0 {
+            d
+        } else {
+            r
+        }
     }
 
     /// Index i with time[i] <= t < time[i+1], moving the cursor from where

@@ -253,7 +253,15 @@ impl Simulation {
         // 6. HVAC (leading)
         if p.rates.hvac.opens_at(k) {
             let speed = self.hvac_win.take().map_or(v_prev, |(s, _)| s.speed_ms);
-            let input = HvacInput { dt_s: dt * f64::from(p.rates.hvac.get()), ambient_temp_k: p.ambient_k, cabin_temp_k: b.t_cabin_k, vehicle_speed_ms: speed, solar_irradiance_wm2: p.solar_wm2, occupants: p.occupants, setpoint_k: p.setpoint_k };
+            let input = HvacInput {
+                dt_s: dt * f64::from(p.rates.hvac.get()),
+                ambient_temp_k: p.ambient_k,
+                cabin_temp_k: b.t_cabin_k,
+                vehicle_speed_ms: speed,
+                solar_irradiance_wm2: p.solar_wm2,
+                occupants: p.occupants,
+                setpoint_k: p.setpoint_k,
+            };
             let out = self.hvac.step(&input).and_then(|o| slots::check_hvac_output(&o).map(|_| o));
             let out = match out {
                 Ok(o) => o,

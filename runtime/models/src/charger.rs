@@ -75,7 +75,21 @@ mod tests {
     use super::*;
 
     fn ch() -> ChargerParams {
-        ChargerParams { start_s: 10.0, end_s: 100.0, ac_power_limit_w: 7200.0, efficiency: 0.95, target_soc: 0.8, target_voltage_v: 378.0, termination_current_a: 5.0, max_charge_current_a: None, temp_min_k: Some(273.15), temp_max_k: Some(318.15), cv_enabled: true, resistance_ohm: 0.08, nominal_voltage_v: 360.0 }
+        ChargerParams {
+            start_s: 10.0,
+            end_s: 100.0,
+            ac_power_limit_w: 7200.0,
+            efficiency: 0.95,
+            target_soc: 0.8,
+            target_voltage_v: 378.0,
+            termination_current_a: 5.0,
+            max_charge_current_a: None,
+            temp_min_k: Some(273.15),
+            temp_max_k: Some(318.15),
+            cv_enabled: true,
+            resistance_ohm: 0.08,
+            nominal_voltage_v: 360.0,
+        }
     }
 
     #[test]

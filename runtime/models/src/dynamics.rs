@@ -106,10 +106,13 @@ mod tests {
     fn inertia_work_over_a_stop_start_is_zero() {
         let p = car();
         let trace: Vec<f64> = (0..=200).map(|k| if k <= 100 { 0.2 * k as f64 } else { 0.2 * (200 - k) as f64 }).collect();
-        let w: f64 = trace.windows(2).map(|s| {
-            let r = p.step(s[0], s[1], 0.0, 0.1);
-            r.f_inertia_n * r.v_avg_ms * 0.1
-        }).sum();
+        let w: f64 = trace
+            .windows(2)
+            .map(|s| {
+                let r = p.step(s[0], s[1], 0.0, 0.1);
+                r.f_inertia_n * r.v_avg_ms * 0.1
+            })
+            .sum();
         assert!(w.abs() < 1e-9, "{w}");
         // and half of it is ½ m v² on the way up
         let up: f64 = trace[..=100].windows(2).map(|s| p.step(s[0], s[1], 0.0, 0.1).f_inertia_n * 0.5 * (s[0] + s[1]) * 0.1).sum();

@@ -94,9 +94,29 @@ impl MotorParams {
         if p_mech > 0.0 {
             let p_elec = p_mech / eta;
             let p_dc = p_elec / self.inverter_efficiency;
-            MotorOut { torque_nm: t, speed_rads: w, torque_limit_nm: limit, efficiency: eta, mech_power_w: p_mech, dc_power_w: p_dc, motor_loss_w: p_elec - p_mech, inverter_loss_w: p_dc - p_elec, short_mech_power_w: short }
+            MotorOut {
+                torque_nm: t,
+                speed_rads: w,
+                torque_limit_nm: limit,
+                efficiency: eta,
+                mech_power_w: p_mech,
+                dc_power_w: p_dc,
+                motor_loss_w: p_elec - p_mech,
+                inverter_loss_w: p_dc - p_elec,
+                short_mech_power_w: short,
+            }
         } else {
-            MotorOut { torque_nm: t, speed_rads: w, torque_limit_nm: limit, efficiency: eta, mech_power_w: p_mech, dc_power_w: 0.0, motor_loss_w: -p_mech * (1.0 - eta), inverter_loss_w: 0.0, short_mech_power_w: short }
+            MotorOut {
+                torque_nm: t,
+                speed_rads: w,
+                torque_limit_nm: limit,
+                efficiency: eta,
+                mech_power_w: p_mech,
+                dc_power_w: 0.0,
+                motor_loss_w: -p_mech * (1.0 - eta),
+                inverter_loss_w: 0.0,
+                short_mech_power_w: short,
+            }
         }
     }
 }

@@ -26,15 +26,7 @@ fn hvac_ns_per_call(h: &mut impl HvacModel, n: u32) -> (f64, f64) {
     let mut cabin = 283.15;
     let t = Instant::now();
     for _ in 0..n {
-        let inp = HvacInput {
-            dt_s: 0.1,
-            ambient_temp_k: 273.15,
-            cabin_temp_k: cabin,
-            vehicle_speed_ms: 15.0,
-            solar_irradiance_wm2: 100.0,
-            occupants: 1,
-            setpoint_k: 295.15,
-        };
+        let inp = HvacInput { dt_s: 0.1, ambient_temp_k: 273.15, cabin_temp_k: cabin, vehicle_speed_ms: 15.0, solar_irradiance_wm2: 100.0, occupants: 1, setpoint_k: 295.15 };
         cabin = h.step(&inp).unwrap().cabin_temp_k;
     }
     (t.elapsed().as_nanos() as f64 / f64::from(n), cabin)
@@ -66,13 +58,7 @@ fn main() {
         let t = Instant::now();
         let mut acc = 0.0;
         for i in 0..n {
-            let inp = BatteryInput {
-                dt_s: 0.1,
-                power_demand_w: if i % 2 == 0 { 20_000.0 } else { -20_000.0 },
-                ambient_temp_k: 298.15,
-                pack_temp_k: 298.15,
-                plugged_in: false,
-            };
+            let inp = BatteryInput { dt_s: 0.1, power_demand_w: if i % 2 == 0 { 20_000.0 } else { -20_000.0 }, ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
             acc += m.step(&inp).unwrap().soc;
         }
         let ns = t.elapsed().as_nanos() as f64 / n as f64;
@@ -90,13 +76,7 @@ fn main() {
         let mut r = host.load_battery(&rint, "rint", &setup, &[]).unwrap();
         let t = Instant::now();
         for i in 0..n {
-            let inp = BatteryInput {
-                dt_s: 0.1,
-                power_demand_w: if i % 2 == 0 { 20_000.0 } else { -20_000.0 },
-                ambient_temp_k: 298.15,
-                pack_temp_k: 298.15,
-                plugged_in: false,
-            };
+            let inp = BatteryInput { dt_s: 0.1, power_demand_w: if i % 2 == 0 { 20_000.0 } else { -20_000.0 }, ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
             r.step(&inp).unwrap();
         }
         println!("Rint fixture step: {:.0} ns/call", t.elapsed().as_nanos() as f64 / n as f64);

@@ -31,8 +31,7 @@ use std::time::{Duration, Instant};
 
 use sha2::{Digest, Sha256};
 use vehron_core::slots::{
-    check_battery_output, check_hvac_output, BatteryInput, BatteryModel, BatteryOutput,
-    BatterySetup, HvacInput, HvacModel, HvacOutput, HvacSetup, ModelInfo, ModelSource, SlotError,
+    check_battery_output, check_hvac_output, BatteryInput, BatteryModel, BatteryOutput, BatterySetup, HvacInput, HvacModel, HvacOutput, HvacSetup, ModelInfo, ModelSource, SlotError,
 };
 use wasmtime::component::{Component, Linker, ResourceTable};
 use wasmtime::{Config, Engine, Store, Trap};
@@ -136,12 +135,7 @@ struct Ctx<'a> {
 
 impl Ctx<'_> {
     fn err(&self, kind: LoadErrorKind, message: impl Into<String>) -> LoadError {
-        LoadError {
-            kind,
-            path: self.path.to_string(),
-            sha256: Some(self.sha.to_string()),
-            message: message.into(),
-        }
+        LoadError { kind, path: self.path.to_string(), sha256: Some(self.sha.to_string()), message: message.into() }
     }
 }
 
@@ -153,12 +147,7 @@ struct MemoryLimitExceeded {
 
 impl fmt::Display for MemoryLimitExceeded {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "exceeded the {} MiB memory limit (asked for {} bytes)",
-            MEMORY_LIMIT >> 20,
-            self.desired
-        )
+        write!(f, "exceeded the {} MiB memory limit (asked for {} bytes)", MEMORY_LIMIT >> 20, self.desired)
     }
 }
 
@@ -218,12 +207,7 @@ struct Limits {
 }
 
 impl wasmtime::ResourceLimiter for Limits {
-    fn memory_growing(
-        &mut self,
-        current: usize,
-        desired: usize,
-        _maximum: Option<usize>,
-    ) -> wasmtime::Result<bool> {
+    fn memory_growing(&mut self, current: usize, desired: usize, _maximum: Option<usize>) -> wasmtime::Result<bool> {
         let new_total = self.memory_total - current.min(self.memory_total) + desired;
         if new_total > MEMORY_LIMIT {
             return Err(wasmtime::Error::new(MemoryLimitExceeded { desired }));
@@ -231,12 +215,7 @@ impl wasmtime::ResourceLimiter for Limits {
         self.memory_total = new_total;
         Ok(true)
     }
-    fn table_growing(
-        &mut self,
-        _current: usize,
-        desired: usize,
-        _maximum: Option<usize>,
-    ) -> wasmtime::Result<bool> {
+    fn table_growing(&mut self, _current: usize, desired: usize, _maximum: Option<usize>) -> wasmtime::Result<bool> {
         Ok(desired <= TABLE_ELEMENTS_LIMIT)
     }
     fn instances(&self) -> usize {
@@ -258,10 +237,7 @@ struct State {
 
 impl WasiView for State {
     fn ctx(&mut self) -> WasiCtxView<'_> {
-        WasiCtxView {
-            ctx: self.wasi.as_mut().expect("WASI used by a guest linked without WASI"),
-            table: &mut self.table,
-        }
+        WasiCtxView { ctx: self.wasi.as_mut().expect("WASI used by a guest linked without WASI"), table: &mut self.table }
     }
 }
 
@@ -354,9 +330,7 @@ pub fn default_cache_dir() -> Option<PathBuf> {
     if let Some(x) = std::env::var_os("XDG_CACHE_HOME").filter(|x| !x.is_empty()) {
         return Some(PathBuf::from(x).join("vehron").join("wasm"));
     }
-    std::env::var_os("HOME")
-        .filter(|h| !h.is_empty())
-        .map(|h| PathBuf::from(h).join(".cache").join("vehron").join("wasm"))
+    std::env::var_os("HOME").filter(|h| !h.is_empty()).map(|h| PathBuf::from(h).join(".cache").join("vehron").join("wasm"))
 }
 
 impl Host {
@@ -381,8 +355,7 @@ impl Host {
         for l in [&mut plain_linker, &mut wasi_linker] {
             l.instance(v010::TYPES_INTERFACE).map_err(|e| format!("wasm linker: {e}"))?;
         }
-        wasmtime_wasi::p2::add_to_linker_sync(&mut wasi_linker)
-            .map_err(|e| format!("wasm linker (WASI): {e}"))?;
+        wasmtime_wasi::p2::add_to_linker_sync(&mut wasi_linker).map_err(|e| format!("wasm linker (WASI): {e}"))?;
 
         let mut h = ShaHasher(Sha256::new());
         std::hash::Hash::hash(&engine.precompile_compatibility_hash(), &mut h);
@@ -404,15 +377,7 @@ impl Host {
                 .map_err(|e| format!("epoch ticker thread: {e}"))?
         };
 
-        Ok(Host {
-            engine,
-            plain_linker,
-            wasi_linker,
-            cache_dir: default_cache_dir(),
-            settings_hash,
-            stop,
-            ticker: Some(ticker),
-        })
+        Ok(Host { engine, plain_linker, wasi_linker, cache_dir: default_cache_dir(), settings_hash, stop, ticker: Some(ticker) })
     }
 
     /// Override the compiled-code cache directory; `None` disables it.
@@ -470,27 +435,17 @@ impl Host {
 
     /// Loads a battery component from bytes; `display_path` is used in
     /// messages and in `ModelInfo::source`.
-    pub fn load_battery(
-        &self,
-        bytes: &[u8],
-        display_path: &str,
-        setup: &BatterySetup,
-        params: &[(String, f64)],
-    ) -> Result<WasmBattery, LoadError> {
+    pub fn load_battery(&self, bytes: &[u8], display_path: &str, setup: &BatterySetup, params: &[(String, f64)]) -> Result<WasmBattery, LoadError> {
         let t0 = Instant::now();
         let sha = sha256_hex(bytes);
         let ctx = Ctx { path: display_path, sha: &sha };
         let pre = self.prepare(bytes, &ctx, Slot::Battery)?;
-        let bpre = v010::battery_world::BatteryModelPre::new(pre.pre)
-            .map_err(|e| ctx.err(LoadErrorKind::WrongWorld, format!("its battery interface does not match vehron:models/battery@0.1.0: {e}")))?;
+        let bpre =
+            v010::battery_world::BatteryModelPre::new(pre.pre).map_err(|e| ctx.err(LoadErrorKind::WrongWorld, format!("its battery interface does not match vehron:models/battery@0.1.0: {e}")))?;
         let mut inst = self.new_instance(pre.needs_wasi);
-        let bindings = inst
-            .call_load(|s| bpre.instantiate(s))
-            .map_err(|e| ctx.err(LoadErrorKind::Instantiate, format!("instantiation failed: {e}")))?;
+        let bindings = inst.call_load(|s| bpre.instantiate(s)).map_err(|e| ctx.err(LoadErrorKind::Instantiate, format!("instantiation failed: {e}")))?;
         let g = bindings.vehron_models_battery();
-        let described = inst
-            .call_load(|s| g.call_describe(s))
-            .map_err(|e| ctx.err(LoadErrorKind::Trap, format!("describe trapped: {e}")))?;
+        let described = inst.call_load(|s| g.call_describe(s)).map_err(|e| ctx.err(LoadErrorKind::Trap, format!("describe trapped: {e}")))?;
         let mut info = v010::battery_info(described);
         let wit_setup = v010::battery_setup(setup);
         let wparams = v010::battery_params(params);
@@ -510,38 +465,20 @@ impl Host {
             max_discharge_power_w: 0.0,
             max_charge_power_w: 0.0,
         };
-        Ok(WasmBattery {
-            inst,
-            bindings,
-            info,
-            initial,
-            n_channels,
-            stats: LoadStats { code: pre.code, code_time: pre.code_time, total_time: t0.elapsed() },
-        })
+        Ok(WasmBattery { inst, bindings, info, initial, n_channels, stats: LoadStats { code: pre.code, code_time: pre.code_time, total_time: t0.elapsed() } })
     }
 
     /// Loads an HVAC component from bytes.
-    pub fn load_hvac(
-        &self,
-        bytes: &[u8],
-        display_path: &str,
-        setup: &HvacSetup,
-        params: &[(String, f64)],
-    ) -> Result<WasmHvac, LoadError> {
+    pub fn load_hvac(&self, bytes: &[u8], display_path: &str, setup: &HvacSetup, params: &[(String, f64)]) -> Result<WasmHvac, LoadError> {
         let t0 = Instant::now();
         let sha = sha256_hex(bytes);
         let ctx = Ctx { path: display_path, sha: &sha };
         let pre = self.prepare(bytes, &ctx, Slot::Hvac)?;
-        let hpre = v010::hvac_world::HvacModelPre::new(pre.pre)
-            .map_err(|e| ctx.err(LoadErrorKind::WrongWorld, format!("its hvac interface does not match vehron:models/hvac@0.1.0: {e}")))?;
+        let hpre = v010::hvac_world::HvacModelPre::new(pre.pre).map_err(|e| ctx.err(LoadErrorKind::WrongWorld, format!("its hvac interface does not match vehron:models/hvac@0.1.0: {e}")))?;
         let mut inst = self.new_instance(pre.needs_wasi);
-        let bindings = inst
-            .call_load(|s| hpre.instantiate(s))
-            .map_err(|e| ctx.err(LoadErrorKind::Instantiate, format!("instantiation failed: {e}")))?;
+        let bindings = inst.call_load(|s| hpre.instantiate(s)).map_err(|e| ctx.err(LoadErrorKind::Instantiate, format!("instantiation failed: {e}")))?;
         let g = bindings.vehron_models_hvac();
-        let described = inst
-            .call_load(|s| g.call_describe(s))
-            .map_err(|e| ctx.err(LoadErrorKind::Trap, format!("describe trapped: {e}")))?;
+        let described = inst.call_load(|s| g.call_describe(s)).map_err(|e| ctx.err(LoadErrorKind::Trap, format!("describe trapped: {e}")))?;
         let mut info = v010::hvac_info(described);
         let wit_setup = v010::hvac_setup(setup);
         let wparams = v010::hvac_params(params);
@@ -552,33 +489,17 @@ impl Host {
         }
         finish_info(&mut info, bytes, display_path, &sha, &pre.export, "hvac-model", params);
         let n_channels = info.channels.len();
-        Ok(WasmHvac {
-            inst,
-            bindings,
-            info,
-            n_channels,
-            stats: LoadStats { code: pre.code, code_time: pre.code_time, total_time: t0.elapsed() },
-        })
+        Ok(WasmHvac { inst, bindings, info, n_channels, stats: LoadStats { code: pre.code, code_time: pre.code_time, total_time: t0.elapsed() } })
     }
 
     /// Reads a file and loads it as a battery.
-    pub fn load_battery_file(
-        &self,
-        path: &Path,
-        setup: &BatterySetup,
-        params: &[(String, f64)],
-    ) -> Result<WasmBattery, LoadError> {
+    pub fn load_battery_file(&self, path: &Path, setup: &BatterySetup, params: &[(String, f64)]) -> Result<WasmBattery, LoadError> {
         let bytes = read(path)?;
         self.load_battery(&bytes, &path.display().to_string(), setup, params)
     }
 
     /// Reads a file and loads it as an HVAC.
-    pub fn load_hvac_file(
-        &self,
-        path: &Path,
-        setup: &HvacSetup,
-        params: &[(String, f64)],
-    ) -> Result<WasmHvac, LoadError> {
+    pub fn load_hvac_file(&self, path: &Path, setup: &HvacSetup, params: &[(String, f64)]) -> Result<WasmHvac, LoadError> {
         let bytes = read(path)?;
         self.load_hvac(&bytes, &path.display().to_string(), setup, params)
     }
@@ -595,36 +516,21 @@ impl Host {
         let slot = match export.interface.as_str() {
             "battery" => Slot::Battery,
             "hvac" => Slot::Hvac,
-            other => {
-                return Err(ctx.err(
-                    LoadErrorKind::WrongWorld,
-                    format!("exports {} which is neither a battery nor an hvac model", export_name(&export, other)),
-                ))
-            }
+            other => return Err(ctx.err(LoadErrorKind::WrongWorld, format!("exports {} which is neither a battery nor an hvac model", export_name(&export, other)))),
         };
         let pre = self.prepare_component(component, &ctx, slot, CodeSource::Cache, Duration::ZERO)?;
         let mut inst = self.new_instance(pre.needs_wasi);
         let (info, world) = match slot {
             Slot::Battery => {
-                let bpre = v010::battery_world::BatteryModelPre::new(pre.pre)
-                    .map_err(|e| ctx.err(LoadErrorKind::WrongWorld, e.to_string()))?;
-                let b = inst
-                    .call_load(|s| bpre.instantiate(s))
-                    .map_err(|e| ctx.err(LoadErrorKind::Instantiate, format!("instantiation failed: {e}")))?;
-                let d = inst
-                    .call_load(|s| b.vehron_models_battery().call_describe(s))
-                    .map_err(|e| ctx.err(LoadErrorKind::Trap, format!("describe trapped: {e}")))?;
+                let bpre = v010::battery_world::BatteryModelPre::new(pre.pre).map_err(|e| ctx.err(LoadErrorKind::WrongWorld, e.to_string()))?;
+                let b = inst.call_load(|s| bpre.instantiate(s)).map_err(|e| ctx.err(LoadErrorKind::Instantiate, format!("instantiation failed: {e}")))?;
+                let d = inst.call_load(|s| b.vehron_models_battery().call_describe(s)).map_err(|e| ctx.err(LoadErrorKind::Trap, format!("describe trapped: {e}")))?;
                 (v010::battery_info(d), "battery-model")
             }
             Slot::Hvac => {
-                let hpre = v010::hvac_world::HvacModelPre::new(pre.pre)
-                    .map_err(|e| ctx.err(LoadErrorKind::WrongWorld, e.to_string()))?;
-                let h = inst
-                    .call_load(|s| hpre.instantiate(s))
-                    .map_err(|e| ctx.err(LoadErrorKind::Instantiate, format!("instantiation failed: {e}")))?;
-                let d = inst
-                    .call_load(|s| h.vehron_models_hvac().call_describe(s))
-                    .map_err(|e| ctx.err(LoadErrorKind::Trap, format!("describe trapped: {e}")))?;
+                let hpre = v010::hvac_world::HvacModelPre::new(pre.pre).map_err(|e| ctx.err(LoadErrorKind::WrongWorld, e.to_string()))?;
+                let h = inst.call_load(|s| hpre.instantiate(s)).map_err(|e| ctx.err(LoadErrorKind::Instantiate, format!("instantiation failed: {e}")))?;
+                let d = inst.call_load(|s| h.vehron_models_hvac().call_describe(s)).map_err(|e| ctx.err(LoadErrorKind::Trap, format!("describe trapped: {e}")))?;
                 (v010::hvac_info(d), "hvac-model")
             }
         };
@@ -672,15 +578,9 @@ impl Host {
         Instance { store, dead: false, captured }
     }
 
-    fn compile_checked(
-        &self,
-        bytes: &[u8],
-        ctx: &Ctx<'_>,
-    ) -> Result<(Component, CodeSource, Duration), LoadError> {
+    fn compile_checked(&self, bytes: &[u8], ctx: &Ctx<'_>) -> Result<(Component, CodeSource, Duration), LoadError> {
         let t = Instant::now();
-        let (c, src) = self
-            .compile(bytes, ctx.sha)
-            .map_err(|e| ctx.err(LoadErrorKind::Invalid, format!("is not a valid WebAssembly component: {e}")))?;
+        let (c, src) = self.compile(bytes, ctx.sha).map_err(|e| ctx.err(LoadErrorKind::Invalid, format!("is not a valid WebAssembly component: {e}")))?;
         Ok((c, src, t.elapsed()))
     }
 
@@ -690,26 +590,11 @@ impl Host {
         self.prepare_component(component, ctx, slot, code, code_time)
     }
 
-    fn prepare_component(
-        &self,
-        component: Component,
-        ctx: &Ctx<'_>,
-        slot: Slot,
-        code: CodeSource,
-        code_time: Duration,
-    ) -> Result<Prepared, LoadError> {
+    fn prepare_component(&self, component: Component, ctx: &Ctx<'_>, slot: Slot, code: CodeSource, code_time: Duration) -> Result<Prepared, LoadError> {
         let surface = surface(&self.engine, &component);
         let export = find_export(&surface.exports, ctx)?;
         if export.interface != slot.interface() {
-            return Err(ctx.err(
-                LoadErrorKind::WrongWorld,
-                format!(
-                    "exports {} but the {} slot needs {}",
-                    export.full,
-                    slot.interface(),
-                    slot.wit_name()
-                ),
-            ));
+            return Err(ctx.err(LoadErrorKind::WrongWorld, format!("exports {} but the {} slot needs {}", export.full, slot.interface(), slot.wit_name())));
         }
         // Imports: only WASI preview 2 and the type-only `types` interface.
         let mut needs_wasi = false;
@@ -727,65 +612,34 @@ impl Host {
             refused.push(name.clone());
         }
         if !refused.is_empty() {
-            return Err(ctx.err(
-                LoadErrorKind::BadImports,
-                format!(
-                    "imports {} which the host does not provide (a model may import nothing, or WASI preview 2 interfaces wasi:*@0.2.x)",
-                    refused.join(", ")
-                ),
-            ));
+            return Err(
+                ctx.err(LoadErrorKind::BadImports, format!("imports {} which the host does not provide (a model may import nothing, or WASI preview 2 interfaces wasi:*@0.2.x)", refused.join(", ")))
+            );
         }
         let linker = if needs_wasi { &self.wasi_linker } else { &self.plain_linker };
-        let pre = linker.instantiate_pre(&component).map_err(|e| {
-            ctx.err(
-                LoadErrorKind::BadImports,
-                format!("its imports cannot be satisfied ({}): {e}", surface.imports.join(", ")),
-            )
-        })?;
+        let pre = linker.instantiate_pre(&component).map_err(|e| ctx.err(LoadErrorKind::BadImports, format!("its imports cannot be satisfied ({}): {e}", surface.imports.join(", "))))?;
         Ok(Prepared { pre, needs_wasi, export, code, code_time })
     }
 }
 
 fn read(path: &Path) -> Result<Vec<u8>, LoadError> {
-    std::fs::read(path).map_err(|e| LoadError {
-        kind: LoadErrorKind::Io,
-        path: path.display().to_string(),
-        sha256: None,
-        message: format!("cannot read: {e}"),
-    })
+    std::fs::read(path).map_err(|e| LoadError { kind: LoadErrorKind::Io, path: path.display().to_string(), sha256: None, message: format!("cannot read: {e}") })
 }
 
 fn write_atomic(path: &Path, data: &[u8]) -> std::io::Result<()> {
     let dir = path.parent().unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir)?;
-    let tmp = dir.join(format!(
-        ".{}.{}.tmp",
-        path.file_name().and_then(|n| n.to_str()).unwrap_or("cwasm"),
-        std::process::id()
-    ));
+    let tmp = dir.join(format!(".{}.{}.tmp", path.file_name().and_then(|n| n.to_str()).unwrap_or("cwasm"), std::process::id()));
     std::fs::write(&tmp, data)?;
     std::fs::rename(&tmp, path).inspect_err(|_| {
         let _ = std::fs::remove_file(&tmp);
     })
 }
 
-fn finish_info(
-    info: &mut ModelInfo,
-    bytes: &[u8],
-    path: &str,
-    sha: &str,
-    export: &ExportName,
-    world: &str,
-    params: &[(String, f64)],
-) {
+fn finish_info(info: &mut ModelInfo, bytes: &[u8], path: &str, sha: &str, export: &ExportName, world: &str, params: &[(String, f64)]) {
     info.kind = "wasm".into();
-    info.source = Some(ModelSource {
-        path: path.to_string(),
-        size_bytes: bytes.len() as u64,
-        sha256: sha.to_string(),
-        wit_package: format!("{}@{}", export.package, export.version),
-        world: world.to_string(),
-    });
+    info.source =
+        Some(ModelSource { path: path.to_string(), size_bytes: bytes.len() as u64, sha256: sha.to_string(), wit_package: format!("{}@{}", export.package, export.version), world: world.to_string() });
     let mut values: Vec<(String, f64)> = info
         .params
         .iter()
@@ -853,12 +707,7 @@ fn parse_name(name: &str) -> Option<ExportName> {
     if !package.contains(':') {
         return None;
     }
-    Some(ExportName {
-        full: name.to_string(),
-        package: package.to_string(),
-        interface: interface.to_string(),
-        version: version.to_string(),
-    })
+    Some(ExportName { full: name.to_string(), package: package.to_string(), interface: interface.to_string(), version: version.to_string() })
 }
 
 /// `>=0.1.0, <0.2.0`.
@@ -873,10 +722,9 @@ fn version_supported(v: &str) -> bool {
 
 fn check_magic(bytes: &[u8], ctx: &Ctx<'_>) -> Result<(), LoadError> {
     if bytes.len() < 8 || &bytes[0..4] != b"\0asm" {
-        return Err(ctx.err(
-            LoadErrorKind::NotWasm,
-            "is not a WebAssembly file (no \\0asm header); a model must be a WebAssembly component (.wasm) exporting vehron:models/battery or vehron:models/hvac",
-        ));
+        return Err(
+            ctx.err(LoadErrorKind::NotWasm, "is not a WebAssembly file (no \\0asm header); a model must be a WebAssembly component (.wasm) exporting vehron:models/battery or vehron:models/hvac")
+        );
     }
     match bytes[4..8] {
         [1, 0, 0, 0] => Err(ctx.err(
@@ -898,44 +746,26 @@ struct Surface {
 
 fn surface(engine: &Engine, c: &Component) -> Surface {
     let ty = c.component_type();
-    Surface {
-        exports: ty.exports(engine).map(|(n, _)| n.to_string()).collect(),
-        imports: ty.imports(engine).map(|(n, _)| n.to_string()).collect(),
-    }
+    Surface { exports: ty.exports(engine).map(|(n, _)| n.to_string()).collect(), imports: ty.imports(engine).map(|(n, _)| n.to_string()).collect() }
 }
 
 fn find_export(exports: &[String], ctx: &Ctx<'_>) -> Result<ExportName, LoadError> {
-    let ours: Vec<ExportName> = exports
-        .iter()
-        .filter_map(|e| parse_name(e))
-        .filter(|p| p.package == WIT_PACKAGE && (p.interface == "battery" || p.interface == "hvac"))
-        .collect();
+    let ours: Vec<ExportName> = exports.iter().filter_map(|e| parse_name(e)).filter(|p| p.package == WIT_PACKAGE && (p.interface == "battery" || p.interface == "hvac")).collect();
     let Some(first) = ours.first() else {
         let list = if exports.is_empty() { "nothing".to_string() } else { exports.join(", ") };
-        return Err(ctx.err(
-            LoadErrorKind::WrongWorld,
-            format!(
-                "exports {list}, not a vehron:models battery or hvac interface (supported: {SUPPORTED_RANGE})"
-            ),
-        ));
+        return Err(ctx.err(LoadErrorKind::WrongWorld, format!("exports {list}, not a vehron:models battery or hvac interface (supported: {SUPPORTED_RANGE})")));
     };
     if !version_supported(&first.version) {
         let v = if first.version.is_empty() { "(unversioned)".to_string() } else { first.version.clone() };
         return Err(ctx.err(
             LoadErrorKind::UnsupportedVersion,
-            format!(
-                "exports {}, built against an unsupported version {WIT_PACKAGE}@{v} of the WIT (supported: {SUPPORTED_RANGE}); rebuild the model against wit/since_v0.1.0",
-                first.full
-            ),
+            format!("exports {}, built against an unsupported version {WIT_PACKAGE}@{v} of the WIT (supported: {SUPPORTED_RANGE}); rebuild the model against wit/since_v0.1.0", first.full),
         ));
     }
     if ours.len() > 1 {
         return Err(ctx.err(
             LoadErrorKind::WrongWorld,
-            format!(
-                "exports several model interfaces ({}); a component must fill exactly one slot",
-                ours.iter().map(|o| o.full.as_str()).collect::<Vec<_>>().join(", ")
-            ),
+            format!("exports several model interfaces ({}); a component must fill exactly one slot", ours.iter().map(|o| o.full.as_str()).collect::<Vec<_>>().join(", ")),
         ));
     }
     Ok(first.clone())
@@ -960,10 +790,7 @@ impl Instance {
 
     /// A load-time call: large budget, error converted to text (with the
     /// trap described in words).
-    fn call_load<R>(
-        &mut self,
-        f: impl FnOnce(&mut Store<State>) -> wasmtime::Result<R>,
-    ) -> Result<R, String> {
+    fn call_load<R>(&mut self, f: impl FnOnce(&mut Store<State>) -> wasmtime::Result<R>) -> Result<R, String> {
         if self.dead {
             return Err(DEAD.into());
         }
@@ -977,10 +804,7 @@ impl Instance {
 
     /// A per-step call.
     #[inline]
-    fn call<R>(
-        &mut self,
-        f: impl FnOnce(&mut Store<State>) -> wasmtime::Result<R>,
-    ) -> Result<R, SlotError> {
+    fn call<R>(&mut self, f: impl FnOnce(&mut Store<State>) -> wasmtime::Result<R>) -> Result<R, SlotError> {
         if self.dead {
             return Err(SlotError::Trap(DEAD.into()));
         }
@@ -1000,11 +824,7 @@ impl Instance {
         let bytes = err.contents();
         let text = String::from_utf8_lossy(&bytes);
         let text = text.trim_end();
-        let lines: Vec<&str> = text
-            .lines()
-            .map(str::trim)
-            .filter(|l| !l.is_empty() && !l.starts_with("note: run with `RUST_BACKTRACE"))
-            .collect();
+        let lines: Vec<&str> = text.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with("note: run with `RUST_BACKTRACE")).collect();
         let tail = lines[lines.len().saturating_sub(6)..].join(" / ");
         if tail.len() > 1024 {
             let mut cut = tail.len() - 1024;
@@ -1044,9 +864,7 @@ impl Instance {
                 Trap::IntegerDivisionByZero => "integer division by zero".to_string(),
                 Trap::IntegerOverflow => "integer overflow".to_string(),
                 Trap::BadConversionToInteger => "invalid float-to-integer conversion".to_string(),
-                Trap::IndirectCallToNull | Trap::BadSignature => {
-                    "invalid indirect call".to_string()
-                }
+                Trap::IndirectCallToNull | Trap::BadSignature => "invalid indirect call".to_string(),
                 other => other.to_string(),
             };
         }
@@ -1104,11 +922,7 @@ fn backtrace_names(e: &wasmtime::Error) -> String {
         names.push(clean);
     }
     // Skip the panic / abort machinery of the guest's standard library.
-    let runtime = |n: &str| {
-        ["std::", "core::", "alloc::", "__rustc::", "__rust", "rust_panic", "abort", "<std::", "<core::", "<alloc::"]
-            .iter()
-            .any(|p| n.starts_with(p))
-    };
+    let runtime = |n: &str| ["std::", "core::", "alloc::", "__rustc::", "__rust", "rust_panic", "abort", "<std::", "<core::", "<alloc::"].iter().any(|p| n.starts_with(p));
     let user: Vec<&str> = names.iter().map(String::as_str).filter(|n| !runtime(n)).take(3).collect();
     if user.is_empty() {
         names.iter().take(3).cloned().collect::<Vec<_>>().join(" <- ")
@@ -1256,11 +1070,7 @@ impl HvacModel for WasmHvac {
 
 fn copy_channels(v: &[f64], out: &mut [f64], declared: usize) -> Result<(), SlotError> {
     if v.len() != declared || out.len() != declared {
-        return Err(SlotError::BadOutput(format!(
-            "channels returned {} values; the model declares {declared} (buffer {})",
-            v.len(),
-            out.len()
-        )));
+        return Err(SlotError::BadOutput(format!("channels returned {} values; the model declares {declared} (buffer {})", v.len(), out.len())));
     }
     out.copy_from_slice(v);
     Ok(())
@@ -1293,36 +1103,19 @@ pub struct Inspection {
 }
 
 /// Same as [`Host::load_battery`].
-pub fn load_battery(
-    host: &Host,
-    bytes: &[u8],
-    display_path: &str,
-    setup: &BatterySetup,
-    params: &[(String, f64)],
-) -> Result<WasmBattery, LoadError> {
+pub fn load_battery(host: &Host, bytes: &[u8], display_path: &str, setup: &BatterySetup, params: &[(String, f64)]) -> Result<WasmBattery, LoadError> {
     host.load_battery(bytes, display_path, setup, params)
 }
 
 /// Same as [`Host::load_hvac`].
-pub fn load_hvac(
-    host: &Host,
-    bytes: &[u8],
-    display_path: &str,
-    setup: &HvacSetup,
-    params: &[(String, f64)],
-) -> Result<WasmHvac, LoadError> {
+pub fn load_hvac(host: &Host, bytes: &[u8], display_path: &str, setup: &HvacSetup, params: &[(String, f64)]) -> Result<WasmHvac, LoadError> {
     host.load_hvac(bytes, display_path, setup, params)
 }
 
 /// Inspect with a throw-away host (default compiled-code cache). A caller
 /// that already has a [`Host`] should use [`Host::inspect`].
 pub fn inspect(bytes: &[u8], display_path: &str) -> Result<Inspection, LoadError> {
-    let host = Host::new().map_err(|m| LoadError {
-        kind: LoadErrorKind::Instantiate,
-        path: display_path.into(),
-        sha256: Some(sha256_hex(bytes)),
-        message: m,
-    })?;
+    let host = Host::new().map_err(|m| LoadError { kind: LoadErrorKind::Instantiate, path: display_path.into(), sha256: Some(sha256_hex(bytes)), message: m })?;
     host.inspect(bytes, display_path)
 }
 

@@ -38,21 +38,8 @@ macro_rules! info_conv {
                 name: i.name,
                 version: i.version,
                 description: i.description,
-                params: i
-                    .params
-                    .into_iter()
-                    .map(|p| core::ParamSpec {
-                        name: p.name,
-                        unit: p.unit,
-                        default_value: p.default_value,
-                        description: p.description,
-                    })
-                    .collect(),
-                channels: i
-                    .channels
-                    .into_iter()
-                    .map(|c| core::ChannelSpec { name: c.name, unit: c.unit })
-                    .collect(),
+                params: i.params.into_iter().map(|p| core::ParamSpec { name: p.name, unit: p.unit, default_value: p.default_value, description: p.description }).collect(),
+                channels: i.channels.into_iter().map(|c| core::ChannelSpec { name: c.name, unit: c.unit }).collect(),
                 kind: "wasm".into(),
                 source: None,
                 param_values: Vec::new(),
@@ -65,15 +52,11 @@ info_conv!(battery_info, battery_world::vehron::models::types::ModelInfo);
 info_conv!(hvac_info, hvac_world::vehron::models::types::ModelInfo);
 
 pub fn battery_params(p: &[(String, f64)]) -> Vec<battery_world::vehron::models::types::Param> {
-    p.iter()
-        .map(|(n, v)| battery_world::vehron::models::types::Param { name: n.clone(), value: *v })
-        .collect()
+    p.iter().map(|(n, v)| battery_world::vehron::models::types::Param { name: n.clone(), value: *v }).collect()
 }
 
 pub fn hvac_params(p: &[(String, f64)]) -> Vec<hvac_world::vehron::models::types::Param> {
-    p.iter()
-        .map(|(n, v)| hvac_world::vehron::models::types::Param { name: n.clone(), value: *v })
-        .collect()
+    p.iter().map(|(n, v)| hvac_world::vehron::models::types::Param { name: n.clone(), value: *v }).collect()
 }
 
 #[inline]
@@ -94,13 +77,7 @@ pub fn battery_setup(s: &core::BatterySetup) -> wit_battery::BatterySetup {
 
 #[inline]
 pub fn battery_input(i: &core::BatteryInput) -> wit_battery::BatteryInput {
-    wit_battery::BatteryInput {
-        dt_s: i.dt_s,
-        power_demand_w: i.power_demand_w,
-        ambient_temp_k: i.ambient_temp_k,
-        pack_temp_k: i.pack_temp_k,
-        plugged_in: i.plugged_in,
-    }
+    wit_battery::BatteryInput { dt_s: i.dt_s, power_demand_w: i.power_demand_w, ambient_temp_k: i.ambient_temp_k, pack_temp_k: i.pack_temp_k, plugged_in: i.plugged_in }
 }
 
 #[inline]
@@ -118,12 +95,7 @@ pub fn battery_output(o: wit_battery::BatteryOutput) -> core::BatteryOutput {
 
 #[inline]
 pub fn hvac_setup(s: &core::HvacSetup) -> wit_hvac::HvacSetup {
-    wit_hvac::HvacSetup {
-        cabin_temp_init_k: s.cabin_temp_init_k,
-        setpoint_k: s.setpoint_k,
-        ambient_temp_k: s.ambient_temp_k,
-        dt_s: s.dt_s,
-    }
+    wit_hvac::HvacSetup { cabin_temp_init_k: s.cabin_temp_init_k, setpoint_k: s.setpoint_k, ambient_temp_k: s.ambient_temp_k, dt_s: s.dt_s }
 }
 
 #[inline]
@@ -141,9 +113,5 @@ pub fn hvac_input(i: &core::HvacInput) -> wit_hvac::HvacInput {
 
 #[inline]
 pub fn hvac_output(o: wit_hvac::HvacOutput) -> core::HvacOutput {
-    core::HvacOutput {
-        electrical_power_w: o.electrical_power_w,
-        thermal_power_w: o.thermal_power_w,
-        cabin_temp_k: o.cabin_temp_k,
-    }
+    core::HvacOutput { electrical_power_w: o.electrical_power_w, thermal_power_w: o.thermal_power_w, cabin_temp_k: o.cabin_temp_k }
 }

@@ -79,10 +79,7 @@ fn two_fresh_instances_are_bit_identical() {
     for i in 0..2000 {
         let x = a.step(&battery_input(demand(i))).unwrap();
         let y = c.step(&battery_input(demand(i))).unwrap();
-        let bits = |o: &vehron_core::slots::BatteryOutput| {
-            [o.current_a, o.terminal_voltage_v, o.soc, o.ocv_v, o.loss_power_w, o.max_discharge_power_w, o.max_charge_power_w]
-                .map(f64::to_bits)
-        };
+        let bits = |o: &vehron_core::slots::BatteryOutput| [o.current_a, o.terminal_voltage_v, o.soc, o.ocv_v, o.loss_power_w, o.max_discharge_power_w, o.max_charge_power_w].map(f64::to_bits);
         assert_eq!(bits(&x), bits(&y), "step {i}");
         a.channels(&mut ca).unwrap();
         c.channels(&mut cc).unwrap();
@@ -93,10 +90,7 @@ fn two_fresh_instances_are_bit_identical() {
     let mut d = host2.load_battery(&b, &p, &battery_setup(), &[]).unwrap();
     let mut e = host.load_battery(&b, &p, &battery_setup(), &[]).unwrap();
     for i in 0..100 {
-        assert_eq!(
-            d.step(&battery_input(demand(i))).unwrap().soc.to_bits(),
-            e.step(&battery_input(demand(i))).unwrap().soc.to_bits()
-        );
+        assert_eq!(d.step(&battery_input(demand(i))).unwrap().soc.to_bits(), e.step(&battery_input(demand(i))).unwrap().soc.to_bits());
     }
 }
 

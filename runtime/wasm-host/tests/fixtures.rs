@@ -87,10 +87,7 @@ fn wrong_world_is_refused() {
     let host = host();
     let e = load_err(&host, "hvac_wrong_slot.wasm");
     assert_eq!(e.kind, LoadErrorKind::WrongWorld, "{e}");
-    assert!(
-        e.to_string().contains("exports vehron:models/hvac@0.1.0 but the battery slot needs vehron:models/battery@0.1.0"),
-        "{e}"
-    );
+    assert!(e.to_string().contains("exports vehron:models/hvac@0.1.0 but the battery slot needs vehron:models/battery@0.1.0"), "{e}");
     let (b, p) = fixture("battery_well_behaved.wasm");
     let e = host.load_hvac(&b, &p, &hvac_setup(), &[]).err().expect("battery in the hvac slot");
     assert_eq!(e.kind, LoadErrorKind::WrongWorld, "{e}");
@@ -206,25 +203,10 @@ fn wasi_sandbox_is_locked_down_and_deterministic() {
 fn all_hostile_fixtures_on_one_host() {
     // Every fixture in sequence on one host; the control case still runs.
     let host = host();
-    for f in [
-        "not_wasm.wasm",
-        "core_module.wasm",
-        "battery_wit_0_2_0.wasm",
-        "battery_wit_1_0_0.wasm",
-        "hvac_wrong_slot.wasm",
-        "battery_init_error.wasm",
-        "wasi_probe.wasm",
-    ] {
+    for f in ["not_wasm.wasm", "core_module.wasm", "battery_wit_0_2_0.wasm", "battery_wit_1_0_0.wasm", "hvac_wrong_slot.wasm", "battery_init_error.wasm", "wasi_probe.wasm"] {
         assert!(load(&host, f).is_err(), "{f}");
     }
-    for f in [
-        "battery_infinite_loop.wasm",
-        "battery_memory_hog.wasm",
-        "battery_panic_stderr.wasm",
-        "battery_panic_trap.wasm",
-        "battery_nan_current.wasm",
-        "battery_soc_out_of_range.wasm",
-    ] {
+    for f in ["battery_infinite_loop.wasm", "battery_memory_hog.wasm", "battery_panic_stderr.wasm", "battery_panic_trap.wasm", "battery_nan_current.wasm", "battery_soc_out_of_range.wasm"] {
         let mut b = load(&host, f).unwrap();
         assert!(b.step(&battery_input(5000.0)).is_err(), "{f}");
     }

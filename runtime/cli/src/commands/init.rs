@@ -48,7 +48,11 @@ fn pick(given: Option<String>, kind: &str, default: &str, label: &str, interacti
             let mut line = String::new();
             std::io::stdin().lock().read_line(&mut line).map_err(|e| CliError::input(format!("cannot read the answer: {e}"), None))?;
             let line = line.trim();
-            if line.is_empty() { default.to_string() } else { line.to_string() }
+            if line.is_empty() {
+                default.to_string()
+            } else {
+                line.to_string()
+            }
         }
         None => default.to_string(),
     };

@@ -40,7 +40,18 @@ fn inspect(file: &std::path::Path) -> Result<(), CliError> {
 
 /// A reference pack and cabin for the standard load profile.
 fn battery_setup() -> BatterySetup {
-    BatterySetup { capacity_ah: 150.0, nominal_voltage_v: 400.0, internal_resistance_ohm: 0.08, soc_init: 0.9, soc_min: 0.05, soc_max: 0.98, max_charge_current_a: 300.0, max_discharge_current_a: 600.0, ambient_temp_k: 298.15, dt_s: 0.5 }
+    BatterySetup {
+        capacity_ah: 150.0,
+        nominal_voltage_v: 400.0,
+        internal_resistance_ohm: 0.08,
+        soc_init: 0.9,
+        soc_min: 0.05,
+        soc_max: 0.98,
+        max_charge_current_a: 300.0,
+        max_discharge_current_a: 600.0,
+        ambient_temp_k: 298.15,
+        dt_s: 0.5,
+    }
 }
 
 fn check(file: &std::path::Path, slot: Slot) -> Result<(), CliError> {
@@ -72,7 +83,15 @@ fn check(file: &std::path::Path, slot: Slot) -> Result<(), CliError> {
             let mut cabin = 263.15;
             for k in 0..4000 {
                 let ambient = if k < 2000 { 263.15 } else { 308.15 };
-                let input = HvacInput { dt_s: 2.0, ambient_temp_k: ambient, cabin_temp_k: cabin, vehicle_speed_ms: 15.0, solar_irradiance_wm2: if k < 2000 { 0.0 } else { 800.0 }, occupants: 2, setpoint_k: 295.15 };
+                let input = HvacInput {
+                    dt_s: 2.0,
+                    ambient_temp_k: ambient,
+                    cabin_temp_k: cabin,
+                    vehicle_speed_ms: 15.0,
+                    solar_irradiance_wm2: if k < 2000 { 0.0 } else { 800.0 },
+                    occupants: 2,
+                    setpoint_k: 295.15,
+                };
                 let o = h.step(&input).map_err(|e| fail(k, e))?;
                 slots::check_hvac_output(&o).map_err(|e| fail(k, e))?;
                 h.channels(&mut extra).map_err(|e| fail(k, e))?;

@@ -16,7 +16,10 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
                 return Err(CliError::input(format!("case folder {} does not exist", dir.display()), Some("create one with `vehron init DIR`".into())));
             }
             if !dir.join(CASE_MARKER).is_file() {
-                return Err(CliError::input(format!("{} is not a VEHRON case folder (no {CASE_MARKER} marker)", dir.display()), Some(format!("run `vehron init {}` first, or pass --vehicle and --testcase", dir.display()))));
+                return Err(CliError::input(
+                    format!("{} is not a VEHRON case folder (no {CASE_MARKER} marker)", dir.display()),
+                    Some(format!("run `vehron init {}` first, or pass --vehicle and --testcase", dir.display())),
+                ));
             }
             (dir.join("vehicle.yaml"), dir.join("testcase.yaml"), a.output.clone().unwrap_or_else(|| dir.join("output")))
         }

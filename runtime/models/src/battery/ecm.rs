@@ -130,7 +130,18 @@ mod tests {
     use super::*;
 
     fn setup() -> BatterySetup {
-        BatterySetup { capacity_ah: 150.0, nominal_voltage_v: 360.0, internal_resistance_ohm: 0.08, soc_init: 0.8, soc_min: 0.05, soc_max: 0.98, max_charge_current_a: 300.0, max_discharge_current_a: 750.0, ambient_temp_k: 298.15, dt_s: 0.5 }
+        BatterySetup {
+            capacity_ah: 150.0,
+            nominal_voltage_v: 360.0,
+            internal_resistance_ohm: 0.08,
+            soc_init: 0.8,
+            soc_min: 0.05,
+            soc_max: 0.98,
+            max_charge_current_a: 300.0,
+            max_discharge_current_a: 750.0,
+            ambient_temp_k: 298.15,
+            dt_s: 0.5,
+        }
     }
 
     fn ecm() -> Ecm2Rc {

@@ -22,9 +22,7 @@ pub fn guest(rel: &str) -> (Vec<u8>, String) {
             return (b, p.display().to_string());
         }
     }
-    panic!(
-        "missing guest component {rel} (looked in $VEHRON_GUEST_DIR, guest-models/out/ and resources/models/); build the guests and fixtures from the repository root with:\n    {BUILD_CMD}"
-    );
+    panic!("missing guest component {rel} (looked in $VEHRON_GUEST_DIR, guest-models/out/ and resources/models/); build the guests and fixtures from the repository root with:\n    {BUILD_CMD}");
 }
 
 pub fn fixture(name: &str) -> (Vec<u8>, String) {
@@ -67,15 +65,7 @@ pub fn hvac_setup() -> HvacSetup {
 }
 
 pub fn hvac_input(cabin: f64) -> HvacInput {
-    HvacInput {
-        dt_s: 1.0,
-        ambient_temp_k: 273.15,
-        cabin_temp_k: cabin,
-        vehicle_speed_ms: 15.0,
-        solar_irradiance_wm2: 100.0,
-        occupants: 1,
-        setpoint_k: 295.15,
-    }
+    HvacInput { dt_s: 1.0, ambient_temp_k: 273.15, cabin_temp_k: cabin, vehicle_speed_ms: 15.0, solar_irradiance_wm2: 100.0, occupants: 1, setpoint_k: 295.15 }
 }
 
 /// A demand profile with discharge and regen.

@@ -1,0 +1,8 @@
+//! Hostile inputs through the real `vehron` binary: each module is one
+//! way a shared case, a file or a model could hang, exhaust memory, leak
+//! a file or destroy a run (issue "bare clone and hostile input").
+//! Every run here has a timeout and a peak-memory reading
+//! ([`common::Run`]), so a regression fails instead of hanging CI.
+
+#[allow(dead_code)] // each module uses a different part of it
+mod common;

@@ -156,10 +156,14 @@ fn module_json(m: &vehron_engine::ModuleRecord) -> Value {
     Value::Object(o)
 }
 
+/// An input as recorded: its path relative to the root (or
+/// `packaged:NAME`), so the bytes do not depend on where the study folder
+/// is, and how it was found (a compatibility lookup is not silent).
 fn input_json(f: &vehron_config::InputFile) -> Value {
     json!({
         "role": f.role,
-        "path": f.display,
+        "path": f.path,
+        "resolved_by": f.lookup.as_str(),
         "sha256": sha256_hex(&f.bytes),
         "size_bytes": f.bytes.len(),
     })

@@ -81,6 +81,10 @@ pub struct RunArgs {
     /// Parent folder of the case package (default: ./output/cases, or the case's output/).
     #[arg(long)]
     pub output: Option<PathBuf>,
+    /// Folder that referenced files (cycles, maps, models) must lie under
+    /// (default: the nearest folder holding the files named here).
+    #[arg(long, value_name = "DIR")]
+    pub root: Option<PathBuf>,
     #[command(flatten)]
     pub flags: OutputFlags,
 }
@@ -106,6 +110,10 @@ pub struct ValidateArgs {
     /// Files to check: vehicle or testcase YAML (detected), or drive-cycle CSV.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
+    /// Folder that referenced files (cycles, maps, models) must lie under
+    /// (default: the nearest folder holding the files named here).
+    #[arg(long, value_name = "DIR")]
+    pub root: Option<PathBuf>,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug)]
@@ -155,4 +163,8 @@ pub struct CalibrateArgs {
     /// Where to write the calibrated vehicle YAML (default: <vehicle>.calibrated.yaml).
     #[arg(long)]
     pub write: Option<PathBuf>,
+    /// Folder that referenced files (cycles, maps, models) must lie under
+    /// (default: the nearest folder holding the files named here).
+    #[arg(long, value_name = "DIR")]
+    pub root: Option<PathBuf>,
 }

@@ -7,6 +7,7 @@ mod commands;
 mod error;
 mod packaged;
 mod report;
+mod root;
 pub mod slots;
 
 pub use error::CliError;

@@ -5,7 +5,7 @@
 //! BOM and Windows line endings are accepted. Time must start at 0 and
 //! increase strictly; speeds must be finite and >= 0.
 
-use crate::diag::{ConfigError, Diags};
+use crate::diag::{excerpt, ConfigError, Diags};
 use crate::yaml::Pos;
 
 /// How grade varies along a cycle.
@@ -52,6 +52,7 @@ enum Third {
 
 /// Parses a cycle; `file` names it in messages.
 pub fn parse_cycle(text: &str, file: &str, name: &str) -> Result<DriveCycle, ConfigError> {
+    crate::diag::refuse_binary(file, text, "time_s,speed_kmh")?;
     let mut d = Diags::new(file);
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut third = Third::None;
@@ -86,7 +87,7 @@ pub fn parse_cycle(text: &str, file: &str, name: &str) -> Result<DriveCycle, Con
             match cell.parse::<f64>() {
                 Ok(x) if x.is_finite() => nums[k] = x,
                 _ => {
-                    d.error(Some(Pos { line: line_no, col: col_of(raw, k) }), "", format!("`{cell}` is not a finite number"), Some(columns_hint(third)));
+                    d.error(Some(Pos { line: line_no, col: col_of(raw, k) }), "", format!("`{}` is not a finite number", excerpt(cell)), Some(columns_hint(third)));
                     ok = false;
                 }
             }
@@ -138,7 +139,7 @@ pub fn parse_cycle(text: &str, file: &str, name: &str) -> Result<DriveCycle, Con
 fn read_header(cells: &[&str], d: &mut Diags, pos: Option<Pos>) -> Option<Third> {
     let names: Vec<String> = cells.iter().map(|c| c.to_ascii_lowercase()).collect();
     if names.len() < 2 || names[0] != "time_s" || names[1] != "speed_kmh" {
-        d.error(pos, "", format!("unexpected header `{}`", cells.join(",")), Some("the columns are `time_s,speed_kmh` optionally followed by `grade_pct` or `elevation_m`".into()));
+        d.error(pos, "", format!("unexpected header `{}`", excerpt(&cells.join(","))), Some("the columns are `time_s,speed_kmh` optionally followed by `grade_pct` or `elevation_m`".into()));
         return None;
     }
     match names.get(2).map(String::as_str) {
@@ -147,7 +148,7 @@ fn read_header(cells: &[&str], d: &mut Diags, pos: Option<Pos>) -> Option<Third>
         Some("elevation_m") if names.len() == 3 => Some(Third::Elevation),
         Some(other) => {
             let extra = if names.len() > 3 { names[2..].join(",") } else { other.to_string() };
-            d.error(pos, "", format!("unknown column `{extra}`"), Some("a third column may be `grade_pct` or `elevation_m`, nothing else".into()));
+            d.error(pos, "", format!("unknown column `{}`", excerpt(&extra)), Some("a third column may be `grade_pct` or `elevation_m`, nothing else".into()));
             None
         }
     }

@@ -5,6 +5,58 @@
 use crate::yaml::Pos;
 use std::fmt;
 
+/// Most characters of file content a message quotes: enough to
+/// recognise a cell or a value, too few to leak a file through errors.
+pub const EXCERPT_CHARS: usize = 40;
+
+/// A short, printable piece of file content for a message: at most
+/// [`EXCERPT_CHARS`] characters, control and invisible characters
+/// escaped (`\0`, `\t`, `\u{1b}`), and `…` when cut.
+pub fn excerpt(text: &str) -> String {
+    excerpt_n(text, EXCERPT_CHARS)
+}
+
+/// [`excerpt`] with another length, for paths (which may be long).
+pub fn excerpt_n(text: &str, max_chars: usize) -> String {
+    let mut out = String::new();
+    for (i, c) in text.chars().enumerate() {
+        if i == max_chars {
+            out.push('…');
+            break;
+        }
+        push_escaped(&mut out, c);
+    }
+    out
+}
+
+/// Characters a terminal would act on or not show: C0/C1 controls,
+/// zero-width and bidirectional formatting marks, the BOM.
+fn is_unprintable(c: char) -> bool {
+    c.is_control() || matches!(c, '\u{200b}'..='\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}' | '\u{feff}')
+}
+
+fn push_escaped(out: &mut String, c: char) {
+    match c {
+        '\0' => out.push_str("\\0"),
+        '\t' => out.push_str("\\t"),
+        '\r' => out.push_str("\\r"),
+        '\n' => out.push_str("\\n"),
+        c if is_unprintable(c) => out.push_str(&format!("\\u{{{:x}}}", c as u32)),
+        c => out.push(c),
+    }
+}
+
+/// `text` with every unprintable character escaped, whatever its length:
+/// the last guard before a message reaches a terminal.
+fn escaped(text: &str) -> std::borrow::Cow<'_, str> {
+    if !text.chars().any(is_unprintable) {
+        return text.into();
+    }
+    let mut out = String::with_capacity(text.len());
+    text.chars().for_each(|c| push_escaped(&mut out, c));
+    out.into()
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Severity {
     Error,
@@ -33,15 +85,37 @@ impl fmt::Display for Diagnostic {
             write!(f, ":{}:{}", p.line, p.col)?;
         }
         if !self.yaml_path.is_empty() {
-            write!(f, ": {}", self.yaml_path)?;
+            write!(f, ": {}", escaped(&self.yaml_path))?;
         }
-        write!(f, ": {}", self.message)?;
+        write!(f, ": {}", escaped(&self.message))?;
         if let Some(h) = &self.hint {
             write!(f, "\n  hint: {h}")?;
         }
         Ok(())
     }
 }
+
+/// Line and column of the first NUL character, if any: a text file has
+/// none, so the file is binary (or `/proc/self/environ`) and is refused
+/// without quoting it.
+pub fn nul_position(text: &str) -> Option<Pos> {
+    let offset = text.find('\0')?;
+    let before = &text[..offset];
+    let line = before.matches('\n').count() as u32 + 1;
+    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) as u32 + 1;
+    Some(Pos { line, col })
+}
+
+/// The refusal of a CSV with a NUL byte, quoting nothing of it.
+pub(crate) fn refuse_binary(file: &str, text: &str, rows: &str) -> Result<(), ConfigError> {
+    match nul_position(text) {
+        None => Ok(()),
+        Some(at) => Err(ConfigError::single(file, Some(at), "", "is not a text file: it contains a NUL byte", Some(format!("expected a CSV text file of rows `{rows}`")))),
+    }
+}
+
+/// Most errors (and, apart, warnings) one file reports.
+pub const MAX_PER_FILE: usize = 50;
 
 /// Collector for one file.
 #[derive(Debug, Clone, Default)]
@@ -64,7 +138,21 @@ impl Diags {
     }
 
     fn push(&mut self, severity: Severity, pos: Option<Pos>, path: &str, message: String, hint: Option<String>) {
-        self.items.push(Diagnostic { severity, file: self.file.clone(), pos, yaml_path: path.to_owned(), message, hint });
+        // A file of a million bad rows must not become a million messages
+        // (nor their memory): keep the first ones and say so once.
+        let same = self.items.iter().filter(|d| d.severity == severity).count();
+        if same > MAX_PER_FILE {
+            return;
+        }
+        if same == MAX_PER_FILE {
+            let what = if severity == Severity::Error { "errors" } else { "warnings" };
+            let message = format!("further {what} in this file are not shown (the first {MAX_PER_FILE} are above)");
+            self.items.push(Diagnostic { severity, file: self.file.clone(), pos: None, yaml_path: String::new(), message, hint: None });
+            return;
+        }
+        // Paths are built from the file's own keys: quote each one short.
+        let yaml_path = if path.len() <= EXCERPT_CHARS { path.to_owned() } else { path.split('.').map(excerpt).collect::<Vec<_>>().join(".") };
+        self.items.push(Diagnostic { severity, file: self.file.clone(), pos, yaml_path, message, hint });
     }
 
     pub fn has_errors(&self) -> bool {
@@ -152,6 +240,22 @@ mod tests {
         assert_eq!(did_you_mean("mas_kg", keys), Some("mass_kg"));
         assert_eq!(did_you_mean("frontal_area", keys), Some("frontal_area_m2"));
         assert_eq!(did_you_mean("colour", keys), None);
+    }
+
+    #[test]
+    fn excerpts_are_short_and_printable() {
+        assert_eq!(excerpt("abc"), "abc");
+        assert_eq!(excerpt("a\0b\tc\u{1b}[31m"), "a\\0b\\tc\\u{1b}[31m");
+        let long = "x".repeat(100);
+        assert_eq!(excerpt(&long), format!("{}…", "x".repeat(EXCERPT_CHARS)));
+        assert_eq!(excerpt("\u{202e}evil"), "\\u{202e}evil");
+    }
+
+    #[test]
+    fn display_escapes_what_a_terminal_would_act_on() {
+        let mut d = Diags::new("t.yaml");
+        d.error(None, "a\u{1b}b", "found `\u{1b}[2J`", None);
+        assert_eq!(d.items[0].to_string(), "error: t.yaml: a\\u{1b}b: found `\\u{1b}[2J`");
     }
 
     #[test]

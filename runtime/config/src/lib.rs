@@ -8,6 +8,7 @@
 //!   resolved output and JSON Schema ([`json_schema`]).
 //! - [`cycle`] and [`motor_map`] read the CSV inputs.
 
+pub mod bounded;
 pub mod cycle;
 pub mod diag;
 pub mod emit;
@@ -21,32 +22,20 @@ pub mod testcase;
 pub mod vehicle;
 pub mod yaml;
 
+pub use bounded::{read_bounded, InputKind, MAX_CYCLE_CSV_BYTES, MAX_MOTOR_MAP_BYTES, MAX_WASM_BYTES, MAX_YAML_BYTES};
 pub use cycle::{parse_cycle, DriveCycle, GradeProfile};
 pub use diag::{ConfigError, Diagnostic, Diags, Severity};
-pub use files::{FileSource, Filesystem, InputFile};
+pub use files::{FileError, FileSource, Filesystem, InputFile, Lookup, Resolved, Root, RootedFilesystem};
 pub use load_testcase::{load_testcase, parse_testcase, TestcaseConfig};
 pub use load_vehicle::{load_vehicle, parse_vehicle, BatteryChoice, HvacChoice, VehicleConfig, WasmRef};
 pub use motor_map::{parse_motor_map, MotorMap};
 
 use yaml::{Limits, Node, Pos, Value};
 
-/// Reads a config file, refusing what is too large before reading it all.
-pub(crate) fn read_config_file(path: &std::path::Path, display: &str) -> Result<Vec<u8>, ConfigError> {
-    let meta = std::fs::metadata(path).map_err(|e| ConfigError::single(display, None, "", format!("cannot open: {}", io_reason(&e)), None))?;
-    if meta.is_dir() {
-        return Err(ConfigError::single(display, None, "", "is a folder, not a YAML file", None));
-    }
-    let limit = Limits::default().max_bytes as u64;
-    if meta.len() > limit {
-        return Err(ConfigError::single(
-            display,
-            None,
-            "",
-            format!("file is {} bytes; configuration files are limited to {limit} bytes", meta.len()),
-            Some("a vehicle or testcase file is a few kilobytes; is this the right file?".into()),
-        ));
-    }
-    std::fs::read(path).map_err(|e| ConfigError::single(display, None, "", format!("cannot read: {}", io_reason(&e)), None))
+/// Reads a vehicle or testcase file: a regular file of at most
+/// [`MAX_YAML_BYTES`], refused before it is read whole.
+pub fn read_config_file(path: &std::path::Path, display: &str) -> Result<Vec<u8>, ConfigError> {
+    read_bounded(path, InputKind::Yaml).map_err(|e| ConfigError::single(display, None, "", e.message, e.hint))
 }
 
 pub fn io_reason(e: &std::io::Error) -> String {
@@ -97,4 +86,43 @@ pub(crate) fn key_pos(node: Option<&Node>, key: &str) -> Option<Pos> {
         Some(Value::Map(entries)) => entries.iter().find(|(k, _)| k.name == key).map(|(k, _)| k.pos),
         _ => None,
     }
+}
+
+/// A file a YAML key names, resolved and read: pushed onto `inputs`
+/// (its index returned), with a warning when a compatibility lookup found
+/// it, or an error at the key when it cannot be used.
+pub(crate) struct Reference<'a> {
+    pub files: &'a dyn FileSource,
+    pub base_dir: &'a std::path::Path,
+    /// `drive_cycle`, `motor_map` or `wasm`.
+    pub kind: &'a str,
+    pub role: String,
+    pub pos: Option<Pos>,
+    pub yaml_path: &'a str,
+    /// Hint for a file that is not found.
+    pub hint: &'a str,
+}
+
+impl Reference<'_> {
+    pub fn read(self, rel: &str, d: &mut Diags, inputs: &mut Vec<InputFile>) -> Option<usize> {
+        match self.files.resolve(self.base_dir, rel, self.kind) {
+            Ok(r) => {
+                if let Some((message, hint)) = files::fallback_warning(rel, &d.file, &r) {
+                    d.warn(self.pos, self.yaml_path, message, Some(hint));
+                }
+                inputs.push(InputFile { role: self.role, display: r.display, path: r.path, lookup: r.lookup, bytes: r.bytes });
+                Some(inputs.len() - 1)
+            }
+            Err(e) => {
+                d.error(self.pos, self.yaml_path, e.message, Some(e.hint.unwrap_or_else(|| self.hint.to_string())));
+                None
+            }
+        }
+    }
+}
+
+/// The record of a vehicle or testcase file itself.
+pub(crate) fn named_input(role: &str, display: &str, bytes: &[u8], files: &dyn FileSource) -> InputFile {
+    let lookup = if display.starts_with("packaged:") { files::Lookup::Packaged } else { files::Lookup::CommandLine };
+    InputFile { role: role.into(), display: display.into(), path: files.record(std::path::Path::new(display)), lookup, bytes: bytes.to_vec() }
 }

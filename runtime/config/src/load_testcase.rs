@@ -92,7 +92,7 @@ pub fn parse_testcase(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn 
     let charging = read_section(&mut top, &mut d, "charging", false, ChargingUse::read_fields, ChargingUse::KEYS, &[]);
     top.finish(&mut d, TESTCASE_SECTIONS, OUTPUTS_INERT);
 
-    let mut inputs = vec![InputFile { role: "testcase".into(), display: display.into(), bytes: bytes.to_vec() }];
+    let mut inputs = vec![crate::named_input("testcase", display, bytes, files)];
     let route_node = crate::section_node(&root, "route");
     let rpos = |k: &str| crate::key_pos(route_node, k);
     let cycle = check_route(&route, &mut d, &rpos, files, base_dir, &mut inputs);
@@ -127,26 +127,23 @@ fn check_route(route: &Route, d: &mut Diags, rpos: &dyn Fn(&str) -> Option<crate
         d.error(rpos("mode"), "route.drive_cycle_file", "required when mode is `drive_cycle`", Some("name a CSV (time_s,speed_kmh) or a packaged cycle such as `wltc_class3b.csv`".into()));
         return None;
     };
-    match files.read(base_dir, path, "drive_cycle") {
-        Ok((display, bytes)) => {
-            let text = String::from_utf8_lossy(&bytes).into_owned();
-            inputs.push(InputFile { role: "drive_cycle".into(), display: display.clone(), bytes });
-            let name = Path::new(path).file_stem().map_or(path.clone(), |s| s.to_string_lossy().into_owned());
-            match parse_cycle(&text, &display, &name) {
-                Ok(c) => Some(c),
-                Err(e) => {
-                    d.items.extend(e.diagnostics);
-                    None
-                }
-            }
-        }
+    let reference = crate::Reference {
+        files,
+        base_dir,
+        kind: "drive_cycle",
+        role: "drive_cycle".into(),
+        pos: rpos("drive_cycle_file"),
+        yaml_path: "route.drive_cycle_file",
+        hint: "relative paths are resolved against the testcase file's folder; `vehron list-examples` shows the packaged cycles",
+    };
+    let at = reference.read(path, d, inputs)?;
+    let input = &inputs[at];
+    let text = String::from_utf8_lossy(&input.bytes);
+    let name = Path::new(path).file_stem().map_or(path.clone(), |s| s.to_string_lossy().into_owned());
+    match parse_cycle(&text, &input.display, &name) {
+        Ok(c) => Some(c),
         Err(e) => {
-            d.error(
-                rpos("drive_cycle_file"),
-                "route.drive_cycle_file",
-                e,
-                Some("relative paths are resolved against the testcase file's folder; `vehron list-examples` shows the packaged cycles".into()),
-            );
+            d.items.extend(e.diagnostics);
             None
         }
     }

@@ -109,7 +109,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     warn_present(&mut d, sect("battery"), "battery", BATTERY_INERT_FIELDS);
     warn_present(&mut d, sect("charging"), "charging", CHARGING_INERT_FIELDS);
 
-    let mut inputs = vec![InputFile { role: "vehicle".into(), display: display.into(), bytes: bytes.to_vec() }];
+    let mut inputs = vec![crate::named_input("vehicle", display, bytes, files)];
     let mut battery = battery;
     check_battery(&mut battery, &mut d, sect("battery"));
     let battery_choice =
@@ -232,7 +232,7 @@ fn slot_choice(
                 d.error(
                     pos("external_module_path"),
                     &format!("{slot}.external_module_path"),
-                    format!("`{p}` is not a WebAssembly component"),
+                    format!("`{}` is not a WebAssembly component", crate::diag::excerpt_n(p, 160)),
                     Some(format!("external models run as sandboxed .wasm components, not Python files: build the model for the `{slot}-model` world and set `model: wasm` and `wasm_file:`; {guide}")),
                 );
                 return None;
@@ -252,19 +252,16 @@ fn slot_choice(
             return Some(None);
         }
     };
-    match files.read(base_dir, &path, "wasm") {
-        Ok((display, bytes)) => {
-            inputs.push(InputFile { role: format!("{slot}_model"), display: display.clone(), bytes });
-            let key = if model == "wasm" { "wasm_file" } else { "external_module_path" };
-            let at = pos(key).map_or(String::new(), |p| format!(":{}:{}", p.line, p.col));
-            Some(Some(WasmRef { display, named_at: format!("{}{at}: {slot}.{key}", d.file) }))
-        }
-        Err(e) => {
-            let key = if model == "wasm" { "wasm_file" } else { "external_module_path" };
-            d.error(pos(key), &format!("{slot}.{key}"), e, Some("relative paths are resolved against the vehicle file's folder".into()));
-            None
-        }
-    }
+    let key = if model == "wasm" { "wasm_file" } else { "external_module_path" };
+    let yaml_path = format!("{slot}.{key}");
+    let reference =
+        crate::Reference { files, base_dir, kind: "wasm", role: format!("{slot}_model"), pos: pos(key), yaml_path: &yaml_path, hint: "relative paths are resolved against the vehicle file's folder" };
+    let at = reference.read(&path, d, inputs)?;
+    let input = &inputs[at];
+    let at = pos(key).map_or(String::new(), |p| format!(":{}:{}", p.line, p.col));
+    // The recorded path, so the model's entry in summary.json does not
+    // change with where the study folder is.
+    Some(Some(WasmRef { display: input.path.clone(), named_at: format!("{}{at}: {yaml_path}", d.file) }))
 }
 
 fn check_motor(m: &Motor, d: &mut Diags, node: Option<&Node>, files: &dyn FileSource, base_dir: &Path, inputs: &mut Vec<InputFile>) -> Option<MotorMap> {
@@ -277,23 +274,26 @@ fn check_motor(m: &Motor, d: &mut Diags, node: Option<&Node>, files: &dyn FileSo
             d.error(pos("model"), "motor.map_file", "required when model is `efficiency_map`", Some("add `map_file: path/to/map.csv` (speed_rpm,torque_nm,efficiency)".into()));
             None
         }
-        ("efficiency_map", Some(path)) => match files.read(base_dir, path, "motor_map") {
-            Ok((display, bytes)) => {
-                let text = String::from_utf8_lossy(&bytes).into_owned();
-                inputs.push(InputFile { role: "motor_map".into(), display: display.clone(), bytes });
-                match parse_motor_map(&text, &display) {
-                    Ok(map) => Some(map),
-                    Err(e) => {
-                        d.items.extend(e.diagnostics);
-                        None
-                    }
+        ("efficiency_map", Some(path)) => {
+            let reference = crate::Reference {
+                files,
+                base_dir,
+                kind: "motor_map",
+                role: "motor_map".into(),
+                pos: pos("map_file"),
+                yaml_path: "motor.map_file",
+                hint: "relative paths are resolved against the vehicle file's folder",
+            };
+            let at = reference.read(path, d, inputs)?;
+            let input = &inputs[at];
+            match parse_motor_map(&String::from_utf8_lossy(&input.bytes), &input.display) {
+                Ok(map) => Some(map),
+                Err(e) => {
+                    d.items.extend(e.diagnostics);
+                    None
                 }
             }
-            Err(e) => {
-                d.error(pos("map_file"), "motor.map_file", e, Some("relative paths are resolved against the vehicle file's folder".into()));
-                None
-            }
-        },
+        }
         (_, Some(_)) => {
             d.warn(pos("map_file"), "motor.map_file", "ignored because motor.model is `analytical`", Some("set `model: efficiency_map` to use the map".into()));
             None

@@ -2,7 +2,7 @@
 //! covering a full rectangular grid (every speed with every torque,
 //! once). A ragged or incomplete grid is an error, not a silent fallback.
 
-use crate::diag::{ConfigError, Diags};
+use crate::diag::{excerpt, ConfigError, Diags};
 use crate::yaml::Pos;
 
 /// A rectangular grid, row-major: `eff[i_speed * torques.len() + i_torque]`.
@@ -14,6 +14,7 @@ pub struct MotorMap {
 }
 
 pub fn parse_motor_map(text: &str, file: &str) -> Result<MotorMap, ConfigError> {
+    crate::diag::refuse_binary(file, text, "speed_rpm,torque_nm,efficiency")?;
     let mut d = Diags::new(file);
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut rows: Vec<(f64, f64, f64, u32)> = Vec::new();
@@ -28,7 +29,7 @@ pub fn parse_motor_map(text: &str, file: &str) -> Result<MotorMap, ConfigError> 
         if rows.is_empty() && cells.first().is_some_and(|c| c.parse::<f64>().is_err()) {
             let header: Vec<String> = cells.iter().map(|c| c.to_ascii_lowercase()).collect();
             if header != ["speed_rpm", "torque_nm", "efficiency"] {
-                d.error(pos, "", format!("unexpected header `{line}`"), Some("the columns are `speed_rpm,torque_nm,efficiency`".into()));
+                d.error(pos, "", format!("unexpected header `{}`", excerpt(line)), Some("the columns are `speed_rpm,torque_nm,efficiency`".into()));
                 return Err(ConfigError { diagnostics: d.items });
             }
             continue;
@@ -50,7 +51,7 @@ pub fn parse_motor_map(text: &str, file: &str) -> Result<MotorMap, ConfigError> 
                 // the axes below are deduplicated and searched by total order.
                 rows.push((s + 0.0, t + 0.0, e, line_no));
             }
-            _ => d.error(pos, "", format!("`{line}` has a cell that is not a finite number"), None),
+            _ => d.error(pos, "", format!("`{}` has a cell that is not a finite number", excerpt(line)), None),
         }
     }
     if d.has_errors() {

@@ -113,8 +113,8 @@ pub trait FieldType: Sized + Clone {
 
 fn found(node: &Node) -> String {
     match &node.value {
-        Value::Str { text, quoted: true } => format!("the string \"{text}\""),
-        Value::Str { text, quoted: false } => format!("`{text}`"),
+        Value::Str { text, quoted: true } => format!("the string \"{}\"", crate::diag::excerpt(text)),
+        Value::Str { text, quoted: false } => format!("`{}`", crate::diag::excerpt(text)),
         Value::Number(x) => format!("{x}"),
         Value::Bool(b) => b.to_string(),
         other => Node { value: other.clone(), pos: node.pos }.type_name().to_string(),
@@ -225,7 +225,7 @@ impl FieldType for String {
         if ok {
             Ok(())
         } else {
-            Err(format!("\"{self}\""))
+            Err(format!("\"{}\"", crate::diag::excerpt(self)))
         }
     }
     fn to_json(&self) -> Json {
@@ -295,8 +295,8 @@ impl FieldType for ParamMap {
                 .iter()
                 .map(|(k, v)| match f64::from_node(v) {
                     Ok(x) if x.is_finite() => Ok((k.name.clone(), x)),
-                    Ok(x) => Err(format!("parameter `{}`: expected a finite number, found {x}", k.name)),
-                    Err(e) => Err(format!("parameter `{}`: {e}", k.name)),
+                    Ok(x) => Err(format!("parameter `{}`: expected a finite number, found {x}", crate::diag::excerpt(&k.name))),
+                    Err(e) => Err(format!("parameter `{}`: {e}", crate::diag::excerpt(&k.name))),
                 })
                 .collect(),
             Value::Null => Ok(Vec::new()),
@@ -444,7 +444,7 @@ impl<'n> MapView<'n> {
                 Some(s) => format!("did you mean `{s}`?"),
                 None => format!("known keys here: {}", known.join(", ")),
             };
-            d.error(Some(key.pos), &path, format!("unknown key `{}`", key.name), Some(hint));
+            d.error(Some(key.pos), &path, format!("unknown key `{}`", crate::diag::excerpt(&key.name)), Some(hint));
         }
     }
 }

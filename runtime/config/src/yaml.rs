@@ -23,7 +23,7 @@ pub struct Limits {
 
 impl Default for Limits {
     fn default() -> Self {
-        Self { max_bytes: 4 << 20, max_depth: 64, max_nodes: 200_000 }
+        Self { max_bytes: crate::bounded::MAX_YAML_BYTES as usize, max_depth: 64, max_nodes: 200_000 }
     }
 }
 
@@ -142,7 +142,7 @@ impl Builder {
                     if let Some(tag) = tag {
                         return Err(SyntaxError {
                             pos,
-                            message: format!("YAML tags are not supported (found `{}{}`)", tag.handle, tag.suffix),
+                            message: format!("YAML tags are not supported (found `{}`)", crate::diag::excerpt(&format!("{}{}", tag.handle, tag.suffix))),
                             hint: Some("write the plain value without a `!` tag".into()),
                         });
                     }
@@ -219,7 +219,7 @@ impl Builder {
                     if let Some((first, _)) = entries.iter().find(|(k, _)| k.name == name) {
                         return Err(SyntaxError {
                             pos: node.pos,
-                            message: format!("duplicate key `{name}` (first given at line {})", first.pos.line),
+                            message: format!("duplicate key `{}` (first given at line {})", crate::diag::excerpt(&name), first.pos.line),
                             hint: Some("keep one of the two entries; YAML does not allow repeated keys".into()),
                         });
                     }
@@ -295,7 +295,10 @@ fn scan_error(text: &str, e: &saphyr_parser::ScanError) -> SyntaxError {
     let m = e.marker();
     let line_no = m.line().max(1);
     let line_text = text.lines().nth(line_no - 1).unwrap_or("");
-    let hint = if line_text.contains('\t') || e.info().contains("tab") {
+    let hint = if let Some(at) = crate::diag::nul_position(text) {
+        // saphyr reads NUL as the end of input; name the byte, not a tab.
+        Some(format!("the file contains a NUL byte (\\0) at line {}, column {}; YAML files are plain text: is this the right file?", at.line, at.col))
+    } else if line_text.contains('\t') || e.info().contains("tab") {
         Some("YAML indentation must use spaces; this line contains a tab".into())
     } else if e.info().contains("recursion limit") {
         return SyntaxError {
@@ -365,6 +368,14 @@ mod tests {
         let e = p("vehicle:\n\tmass_kg: 1\n").unwrap_err();
         assert_eq!(e.pos.line, 2);
         assert!(e.hint.unwrap().contains("tab"));
+    }
+
+    #[test]
+    fn a_nul_byte_is_named_not_taken_for_a_tab() {
+        let e = p("vehicle:\n  name: a\0b\n\tx: 1\n").unwrap_err();
+        let hint = e.hint.unwrap();
+        assert!(hint.contains("NUL byte (\\0) at line 2, column 10"), "{hint}");
+        assert!(!hint.contains("tab"), "{hint}");
     }
 
     #[test]

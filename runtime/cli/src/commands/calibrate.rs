@@ -5,13 +5,15 @@ use crate::args::CalibrateArgs;
 use crate::error::CliError;
 use crate::packaged;
 use std::path::Path;
-use vehron_config::Filesystem;
+use vehron_config::RootedFilesystem;
 
 pub fn calibrate(a: CalibrateArgs) -> Result<(), CliError> {
-    let fs = Filesystem { packaged: Some(&packaged::lookup) };
+    let root = crate::root::for_files(a.root.as_deref(), &[&a.vehicle, &a.testcase])?;
+    let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
     let t = vehron_config::load_testcase(&a.testcase, &fs)?;
     let display = a.vehicle.display().to_string();
-    let text = std::fs::read_to_string(&a.vehicle).map_err(|e| CliError::input(format!("{display}: cannot read: {}", vehron_config::io_reason(&e)), None))?;
+    let bytes = vehron_config::read_config_file(&a.vehicle, &display)?;
+    let text = String::from_utf8(bytes).map_err(|_| CliError::input(format!("{display}: is not UTF-8 text"), Some("save the file as UTF-8".into())))?;
     // Loading once first reports config errors with their locations.
     vehron_config::load_vehicle(&a.vehicle, &fs)?;
     let bounds = match a.bounds.as_deref() {

@@ -14,7 +14,8 @@ pub fn model(m: ModelCommand) -> Result<(), CliError> {
 }
 
 fn read(file: &std::path::Path) -> Result<Vec<u8>, CliError> {
-    std::fs::read(file).map_err(|e| CliError::input(format!("{}: cannot read: {}", file.display(), vehron_config::io_reason(&e)), None))
+    // Bounded: a device, FIFO or sparse giant is refused before it is read.
+    vehron_config::read_bounded(file, vehron_config::InputKind::Wasm).map_err(|e| CliError::input(format!("{}: {}", file.display(), e.message), e.hint))
 }
 
 fn inspect(file: &std::path::Path) -> Result<(), CliError> {

@@ -4,12 +4,11 @@ use crate::args::{OutputFlags, RunArgs, RunExampleArgs};
 use crate::error::CliError;
 use crate::{packaged, report, slots};
 use std::path::{Path, PathBuf};
-use vehron_config::{FileSource, Filesystem, TestcaseConfig, VehicleConfig};
+use vehron_config::{FileSource, RootedFilesystem, TestcaseConfig, VehicleConfig};
 
 pub const CASE_MARKER: &str = ".vehron-case";
 
 pub fn run(a: RunArgs) -> Result<(), CliError> {
-    let fs = Filesystem { packaged: Some(&packaged::lookup) };
     let (vehicle, testcase, parent) = match (&a.case, &a.vehicle, &a.testcase) {
         (Some(dir), _, _) => {
             if !dir.is_dir() {
@@ -26,6 +25,8 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
         (None, Some(v), Some(t)) => (v.clone(), t.clone(), a.output.clone().unwrap_or_else(|| PathBuf::from("output/cases"))),
         _ => return Err(CliError::input("give either --case DIR, or both --vehicle FILE and --testcase FILE", Some("`vehron run --help` shows the options".into()))),
     };
+    let root = crate::root::for_files(a.root.as_deref(), &[&vehicle, &testcase])?;
+    let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
     let v = vehron_config::load_vehicle(&vehicle, &fs)?;
     let t = vehron_config::load_testcase(&testcase, &fs)?;
     execute(&v, &t, &parent, &a.flags)

@@ -3,28 +3,17 @@
 use crate::args::ValidateArgs;
 use crate::error::CliError;
 use crate::packaged;
-use vehron_config::Filesystem;
+use std::path::{Path, PathBuf};
+use vehron_config::{ConfigError, Diagnostic, InputKind, RootedFilesystem};
 
 pub fn validate(a: ValidateArgs) -> Result<(), CliError> {
-    let fs = Filesystem { packaged: Some(&packaged::lookup) };
+    let named: Vec<&Path> = a.files.iter().map(PathBuf::as_path).collect();
+    let root = crate::root::for_files(a.root.as_deref(), &named)?;
+    let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
     let mut failed = 0;
     for path in &a.files {
         let display = path.display().to_string();
-        let is_csv = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv"));
-        let outcome: Result<(String, Vec<vehron_config::Diagnostic>), vehron_config::ConfigError> = if is_csv {
-            std::fs::read(path)
-                .map_err(|e| vehron_config::ConfigError::single(&display, None, "", format!("cannot open: {}", vehron_config::io_reason(&e)), None))
-                .and_then(|bytes| {
-                    let name = path.file_stem().map_or(String::new(), |s| s.to_string_lossy().into_owned());
-                    vehron_config::parse_cycle(&String::from_utf8_lossy(&bytes), &display, &name)
-                })
-                .map(|c| (format!("drive cycle, {} rows, {:.0} s, {:.3} km, top {:.1} km/h", c.time_s.len(), c.duration_s(), c.distance_m() / 1000.0, c.max_speed_ms() * 3.6), Vec::new()))
-        } else if looks_like_testcase(path) {
-            vehron_config::load_testcase(path, &fs).map(|t| (format!("testcase `{}`", t.identity.name), t.warnings))
-        } else {
-            vehron_config::load_vehicle(path, &fs).map(|v| (format!("vehicle `{}`", v.body.name), v.warnings))
-        };
-        match outcome {
+        match check_one(path, &display, &fs) {
             Ok((what, warnings)) => {
                 for w in warnings {
                     eprintln!("{w}");
@@ -43,7 +32,24 @@ pub fn validate(a: ValidateArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+/// What the file is, and its warnings; every file is read once, bounded.
+fn check_one(path: &Path, display: &str, fs: &RootedFilesystem) -> Result<(String, Vec<Diagnostic>), ConfigError> {
+    let base = path.parent().unwrap_or(Path::new("."));
+    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv")) {
+        let bytes = vehron_config::read_bounded(path, InputKind::DriveCycle).map_err(|e| ConfigError::single(display, None, "", e.message, e.hint))?;
+        let name = path.file_stem().map_or(String::new(), |s| s.to_string_lossy().into_owned());
+        let c = vehron_config::parse_cycle(&String::from_utf8_lossy(&bytes), display, &name)?;
+        return Ok((format!("drive cycle, {} rows, {:.0} s, {:.3} km, top {:.1} km/h", c.time_s.len(), c.duration_s(), c.distance_m() / 1000.0, c.max_speed_ms() * 3.6), Vec::new()));
+    }
+    let bytes = vehron_config::read_config_file(path, display)?;
+    if looks_like_testcase(&bytes) {
+        vehron_config::parse_testcase(&bytes, display, base, fs).map(|t| (format!("testcase `{}`", t.identity.name), t.warnings))
+    } else {
+        vehron_config::parse_vehicle(&bytes, display, base, fs).map(|v| (format!("vehicle `{}`", v.body.name), v.warnings))
+    }
+}
+
 /// A testcase has a `testcase:` or `route:` section at the top level.
-fn looks_like_testcase(path: &std::path::Path) -> bool {
-    std::fs::read_to_string(path).is_ok_and(|s| s.lines().any(|l| l.starts_with("testcase:") || l.starts_with("route:")))
+fn looks_like_testcase(bytes: &[u8]) -> bool {
+    String::from_utf8_lossy(bytes).lines().any(|l| l.starts_with("testcase:") || l.starts_with("route:"))
 }

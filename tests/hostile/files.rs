@@ -109,7 +109,16 @@ fn proc_self_environ_as_a_drive_cycle_prints_no_environment() {
     // Even allowed, a file with NUL bytes is not text: nothing is quoted.
     let allowed = run(&["--root", "/"]);
     assert_short_refusal(&allowed, "is not a text file: it contains a NUL byte");
-    for r in [&outside, &allowed] {
+    let calibrate = crate::common::run_command(
+        {
+            let mut c = crate::common::command(t.path(), &["calibrate", "--vehicle", "v.yaml", "--testcase", "t.yaml", "--target", "14"]);
+            c.env_clear().env("VEHRON_TEST_SECRET", "hunter2-do-not-print");
+            c
+        },
+        DEADLINE,
+    );
+    assert_short_refusal(&calibrate, "`/proc/self/environ` lies outside the root folder");
+    for r in [&outside, &allowed, &calibrate] {
         assert!(!r.stderr.contains("hunter2") && !r.stderr.contains(secret), "environment leaked:\n{}", r.stderr);
     }
     no_package(t.path());

@@ -40,8 +40,8 @@ pub enum Lookup {
     CommandLine,
     /// The path as written: absolute, or relative to the referencing file.
     AsWritten,
-    /// A packaged file referenced the way packaged files and `vehron
-    /// init` copies write it (`../drive_cycles/NAME`, `../models/NAME`).
+    /// A packaged file by its bare name, or referenced the way packaged
+    /// files and `vehron init` copies write it (`../drive_cycles/NAME`).
     Packaged,
     /// The path taken relative to the root instead (VEHRON `data/...`).
     Root,
@@ -251,15 +251,17 @@ fn is_absent(e: &std::io::Error) -> bool {
     e.kind() == std::io::ErrorKind::NotFound || e.raw_os_error() == Some(ENOTDIR)
 }
 
-/// The path packaged testcases and vehicles use for packaged data, so a
-/// case made by `vehron init` finds it without a warning.
+/// A packaged file named the documented ways, found without a warning:
+/// by bare name (`wltc_class3b.csv`, as `vehron list-examples` shows
+/// them), or by the path packaged testcases and vehicles use, which a
+/// case made by `vehron init` keeps.
 fn is_packaged_layout(rel: &Path, kind: &str) -> bool {
     let folder = match kind {
         "drive_cycle" => "../drive_cycles",
         "wasm" => "../models",
         _ => return false,
     };
-    rel.parent() == Some(Path::new(folder))
+    rel.parent().is_some_and(|p| p.as_os_str().is_empty() || p == Path::new(folder))
 }
 
 fn read_candidate(c: &Candidate, rel: &str, kind: &str, root: Option<&Root>) -> Result<Resolved, FileError> {
@@ -318,6 +320,21 @@ mod tests {
         let r = fs.resolve(&d.join("study/testcases"), "cycles/c.csv", "drive_cycle").unwrap();
         assert_eq!((r.display.as_str(), r.lookup), ("study/cycles/c.csv", Lookup::Root));
         assert_eq!(fs.record(&d.join("study/testcases/../testcases/t.yaml")), "testcases/t.yaml");
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn packaged_files_are_silent_by_bare_name_and_announced_by_a_folder_path() {
+        let d = tmp("packaged");
+        let lookup =
+            |kind: &str, rel: &str| -> Option<(&'static str, &'static [u8])> { (kind == "drive_cycle" && Path::new(rel).file_name()? == "p.csv").then_some(("p.csv", b"0,0\n1,1\n".as_slice())) };
+        let fs = RootedFilesystem { root: Root::new(&d.join("study"), "study").unwrap(), packaged: Some(&lookup) };
+        let base = d.join("study/testcases");
+        let how = |rel: &str| fs.resolve(&base, rel, "drive_cycle").map(|r| r.lookup);
+        assert_eq!(how("p.csv"), Ok(Lookup::Packaged));
+        assert_eq!(how("../drive_cycles/p.csv"), Ok(Lookup::Packaged));
+        assert_eq!(how("data/drive_cycles/p.csv"), Ok(Lookup::PackagedName));
+        assert!(how("q.csv").unwrap_err().message.contains("not found"));
         let _ = std::fs::remove_dir_all(&d);
     }
 

@@ -277,12 +277,28 @@ fn read_candidate(c: &Candidate, rel: &str, kind: &str, root: Option<&Root>) -> 
 }
 
 fn outside_root(rel: &str, shown: &str, canonical: &Path, root: &Root) -> FileError {
-    let target = canonical.display().to_string();
-    let via = if target == shown { String::new() } else { format!(" (it resolves to {})", excerpt_n(&target, PATH_CHARS)) };
+    // Name the target only when symlinks lead there; `..` alone is plain.
+    let lexical = std::path::absolute(shown).map(|p| lexical_normal(&p));
+    let via = if lexical.is_ok_and(|l| l == canonical) { String::new() } else { format!(" (it resolves to {})", excerpt_n(&canonical.display().to_string(), PATH_CHARS)) };
     FileError {
         message: format!("`{}` lies outside the root folder `{}`{via}", excerpt_n(rel, PATH_CHARS), root.shown),
         hint: Some(format!("referenced files must lie under the root; pass --root DIR to allow files outside {}", root.shown)),
     }
+}
+
+/// `p` with `.` and `..` removed by the text alone, as if no symlinks.
+fn lexical_normal(p: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in p.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    out
 }
 
 /// The warning for a file found by a compatibility lookup: what was not

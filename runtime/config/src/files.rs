@@ -226,6 +226,9 @@ fn candidates(base_dir: &Path, rel: &Path, root: Option<&Root>) -> Vec<Candidate
 }
 
 fn resolve(base_dir: &Path, rel: &str, kind: &str, root: Option<&Root>, packaged: Option<&PackagedLookup>) -> Result<Resolved, FileError> {
+    if rel.trim().is_empty() {
+        return Err(FileError { message: "the path is empty".into(), hint: Some("name a file, relative to the YAML's folder".into()) });
+    }
     let p = Path::new(rel);
     let mut tried = Vec::new();
     for c in candidates(base_dir, p, root) {
@@ -351,6 +354,7 @@ mod tests {
         assert_eq!(how("../drive_cycles/p.csv"), Ok(Lookup::Packaged));
         assert_eq!(how("data/drive_cycles/p.csv"), Ok(Lookup::PackagedName));
         assert!(how("q.csv").unwrap_err().message.contains("not found"));
+        assert_eq!(how("").unwrap_err().message, "the path is empty");
         let _ = std::fs::remove_dir_all(&d);
     }
 

@@ -3,10 +3,15 @@
 //! derived along distance). A header row is optional for the two-column
 //! form (VEHRON files often have none); `#` lines are comments; a UTF-8
 //! BOM and Windows line endings are accepted. Time must start at 0 and
-//! increase strictly; speeds must be finite and >= 0.
+//! increase strictly; speeds must be finite and in 0..=500 km/h.
 
 use crate::diag::{ConfigError, Diags};
+use crate::schema::compact;
 use crate::yaml::Pos;
+
+/// Fastest speed a trace may hold, km/h: past any road vehicle, and low
+/// enough that the road-load terms stay far from overflow.
+pub const MAX_SPEED_KMH: f64 = 500.0;
 
 /// How grade varies along a cycle.
 #[derive(Debug, Clone, PartialEq)]
@@ -95,15 +100,22 @@ pub fn parse_cycle(text: &str, file: &str, name: &str) -> Result<DriveCycle, Con
             continue;
         }
         if nums[1] < 0.0 {
-            d.error(Some(Pos { line: line_no, col: col_of(raw, 1) }), "", format!("speed {} km/h is negative", nums[1]), Some("speeds are magnitudes in km/h, >= 0".into()));
+            d.error(Some(Pos { line: line_no, col: col_of(raw, 1) }), "", format!("speed {} km/h is negative", compact(nums[1])), Some("speeds are magnitudes in km/h, >= 0".into()));
+        } else if nums[1] > MAX_SPEED_KMH {
+            d.error(
+                Some(Pos { line: line_no, col: col_of(raw, 1) }),
+                "",
+                format!("speed {} km/h is above {MAX_SPEED_KMH} km/h", compact(nums[1])),
+                Some("the second column is the speed in km/h; no road vehicle trace goes past 500 km/h".into()),
+            );
         }
         if let Some(&prev) = time_s.last() {
             if nums[0] <= prev {
                 let what = if nums[0] == prev { "repeats" } else { "goes back from" };
-                d.error(pos, "", format!("time {} s {what} {prev} s on the previous row", nums[0]), Some("time_s must increase strictly, row by row".into()));
+                d.error(pos, "", format!("time {} s {what} {} s on the previous row", compact(nums[0]), compact(prev)), Some("time_s must increase strictly, row by row".into()));
             }
         } else if nums[0] != 0.0 {
-            d.error(pos, "", format!("the first time is {} s; a cycle starts at 0 s", nums[0]), Some("shift the times so the first row is at 0".into()));
+            d.error(pos, "", format!("the first time is {} s; a cycle starts at 0 s", compact(nums[0])), Some("shift the times so the first row is at 0".into()));
         }
         time_s.push(nums[0]);
         speed_ms.push(nums[1] / 3.6);
@@ -122,7 +134,7 @@ pub fn parse_cycle(text: &str, file: &str, name: &str) -> Result<DriveCycle, Con
         Third::Grade => {
             for (g, line) in extra.iter().zip(&data_lines) {
                 if g.abs() > 50.0 {
-                    d.error(Some(Pos { line: *line, col: 1 }), "", format!("grade {g} % is outside -50..=50"), None);
+                    d.error(Some(Pos { line: *line, col: 1 }), "", format!("grade {} % is outside -50..=50", compact(*g)), None);
                 }
             }
             GradeProfile::Points(extra.iter().map(|g| (g / 100.0).atan()).collect())
@@ -226,6 +238,14 @@ mod tests {
         assert!(text.contains("bad.csv:2:3: `abc` is not a finite number"), "{text}");
         assert!(text.contains("bad.csv:4:1: time 2 s repeats"), "{text}");
         assert!(text.contains("bad.csv:5:3: speed -2 km/h is negative"), "{text}");
+    }
+
+    #[test]
+    fn speeds_past_500_kmh_are_refused_with_a_short_number() {
+        assert!(parse_cycle("0,0\n1,500\n", "x.csv", "x").is_ok());
+        let text = parse_cycle("0,0\n1,1e200\n2,500.5\n", "x.csv", "x").unwrap_err().to_string();
+        assert!(text.contains("x.csv:2:3: speed 1e200 km/h is above 500 km/h"), "{text}");
+        assert!(text.contains("x.csv:3:3: speed 500.5 km/h is above 500 km/h"), "{text}");
     }
 
     #[test]

@@ -4,7 +4,7 @@ use crate::cycle::{parse_cycle, DriveCycle};
 use crate::diag::{ConfigError, Diagnostic, Diags};
 use crate::files::{FileSource, InputFile};
 use crate::load_vehicle::read_section;
-use crate::schema::MapView;
+use crate::schema::{compact, MapView};
 use crate::testcase::*;
 use crate::yaml::Limits;
 use serde_json::{json, Value as Json};
@@ -158,13 +158,18 @@ fn check_windows(sim: &Simulation, ch: &ChargingUse, d: &mut Diags, root: &crate
         d.error(
             crate::key_pos(sim_node, "external_charging_end_s"),
             "simulation.external_charging_end_s",
-            format!("must be after external_charging_start_s ({} s)", sim.external_charging_start_s),
+            format!("must be after external_charging_start_s ({} s)", compact(sim.external_charging_start_s)),
             None,
         );
     }
     let ch_node = crate::section_node(root, "charging");
     if ch.enabled && ch.mode == "ac" && ch.end_s <= ch.start_s {
-        d.error(crate::key_pos(ch_node, "end_s"), "charging.end_s", format!("must be after start_s ({} s), found {}", ch.start_s, ch.end_s), Some("the plug-in window is start_s..end_s".into()));
+        d.error(
+            crate::key_pos(ch_node, "end_s"),
+            "charging.end_s",
+            format!("must be after start_s ({} s), found {}", compact(ch.start_s), compact(ch.end_s)),
+            Some("the plug-in window is start_s..end_s".into()),
+        );
     }
     if ch.enabled && ch.mode == "none" {
         d.warn(crate::key_pos(ch_node, "enabled"), "charging.enabled", "is true but mode is `none`: no charging happens", Some("set `mode: ac`".into()));

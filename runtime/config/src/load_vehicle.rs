@@ -3,7 +3,7 @@
 use crate::diag::{ConfigError, Diagnostic, Diags};
 use crate::files::{FileSource, InputFile};
 use crate::motor_map::{parse_motor_map, MotorMap};
-use crate::schema::MapView;
+use crate::schema::{compact, MapView};
 use crate::vehicle::*;
 use crate::yaml::{Limits, Node};
 use serde_json::{json, Value as Json};
@@ -124,7 +124,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     if let (Some(lo), Some(hi)) = (charging.temp_min_charge_c, charging.temp_max_charge_c) {
         if lo >= hi {
             let pos = crate::key_pos(sect("charging"), "temp_max_charge_c");
-            d.error(pos, "charging.temp_max_charge_c", format!("must be greater than temp_min_charge_c ({lo} °C), found {hi}"), None);
+            d.error(pos, "charging.temp_max_charge_c", format!("must be greater than temp_min_charge_c ({} °C), found {}", compact(lo), compact(hi)), None);
         }
     }
 
@@ -181,12 +181,17 @@ fn check_battery(b: &mut Battery, d: &mut Diags, node: Option<&Node>) {
         d.error(
             pos("soc_max").or(pos("soc_min")),
             "battery.soc_max",
-            format!("must be greater than soc_min ({}), found {}", b.soc_min, b.soc_max),
+            format!("must be greater than soc_min ({}), found {}", compact(b.soc_min), compact(b.soc_max)),
             Some("the usable window is soc_min < soc_max".into()),
         );
     } else if b.soc_init > b.soc_max || b.soc_init < b.soc_min {
         let clamped = b.soc_init.clamp(b.soc_min, b.soc_max);
-        d.warn(pos("soc_init"), "battery.soc_init", format!("{} lies outside [soc_min, soc_max] = [{}, {}]; the run starts at {clamped}", b.soc_init, b.soc_min, b.soc_max), None);
+        d.warn(
+            pos("soc_init"),
+            "battery.soc_init",
+            format!("{} lies outside [soc_min, soc_max] = [{}, {}]; the run starts at {}", compact(b.soc_init), compact(b.soc_min), compact(b.soc_max), compact(clamped)),
+            None,
+        );
         b.soc_init = clamped;
     }
     if b.model != "ecm_2rc" {
@@ -198,7 +203,7 @@ fn check_battery(b: &mut Battery, d: &mut Diags, node: Option<&Node>) {
     }
     if let (Some(e), Some(f)) = (b.ocv_empty_v, b.ocv_full_v) {
         if e >= f {
-            d.error(pos("ocv_full_v"), "battery.ocv_full_v", format!("must be greater than ocv_empty_v ({e}), found {f}"), None);
+            d.error(pos("ocv_full_v"), "battery.ocv_full_v", format!("must be greater than ocv_empty_v ({}), found {}", compact(e), compact(f)), None);
         }
     }
 }
@@ -270,7 +275,7 @@ fn slot_choice(
 fn check_motor(m: &Motor, d: &mut Diags, node: Option<&Node>, files: &dyn FileSource, base_dir: &Path, inputs: &mut Vec<InputFile>) -> Option<MotorMap> {
     let pos = |k| crate::key_pos(node, k);
     if m.min_efficiency > m.max_efficiency {
-        d.error(pos("max_efficiency"), "motor.max_efficiency", format!("must be >= min_efficiency ({}), found {}", m.min_efficiency, m.max_efficiency), None);
+        d.error(pos("max_efficiency"), "motor.max_efficiency", format!("must be >= min_efficiency ({}), found {}", compact(m.min_efficiency), compact(m.max_efficiency)), None);
     }
     match (m.model.as_str(), &m.map_file) {
         ("efficiency_map", None) => {

@@ -3,7 +3,12 @@
 //! once). A ragged or incomplete grid is an error, not a silent fallback.
 
 use crate::diag::{ConfigError, Diags};
+use crate::schema::compact;
 use crate::yaml::Pos;
+
+/// Axis ceilings, the same as the motor section's.
+pub const MAX_SPEED_RPM: f64 = 100_000.0;
+pub const MAX_TORQUE_NM: f64 = 100_000.0;
 
 /// A rectangular grid, row-major: `eff[i_speed * torques.len() + i_torque]`.
 #[derive(Debug, Clone, PartialEq)]
@@ -41,10 +46,25 @@ pub fn parse_motor_map(text: &str, file: &str) -> Result<MotorMap, ConfigError> 
         match (nums[0], nums[1], nums[2]) {
             (Some(s), Some(t), Some(e)) => {
                 if s < 0.0 {
-                    d.error(pos, "", format!("speed {s} rpm is negative"), None);
+                    d.error(pos, "", format!("speed {} rpm is negative", compact(s)), None);
+                } else if s > MAX_SPEED_RPM {
+                    d.error(
+                        pos,
+                        "",
+                        format!("speed {} rpm is above {MAX_SPEED_RPM} rpm", compact(s)),
+                        Some("the first column is the motor speed in rpm (motor.max_speed_rpm has the same ceiling)".into()),
+                    );
+                }
+                if t.abs() > MAX_TORQUE_NM {
+                    d.error(
+                        pos,
+                        "",
+                        format!("torque {} N*m is outside -{MAX_TORQUE_NM}..={MAX_TORQUE_NM}", compact(t)),
+                        Some("the second column is the motor torque in N*m (motor.peak_torque_nm has the same ceiling)".into()),
+                    );
                 }
                 if !(e > 0.0 && e <= 1.0) {
-                    d.error(pos, "", format!("efficiency {e} is outside (0, 1]"), Some("efficiencies are fractions, e.g. 0.93, not percent".into()));
+                    d.error(pos, "", format!("efficiency {} is outside (0, 1]", compact(e)), Some("efficiencies are fractions, e.g. 0.93, not percent".into()));
                 }
                 // `-0` and `0` are one grid line (adding 0.0 turns -0.0 into 0.0);
                 // the axes below are deduplicated and searched by total order.
@@ -77,7 +97,7 @@ pub fn parse_motor_map(text: &str, file: &str) -> Result<MotorMap, ConfigError> 
         let i = speeds.binary_search_by(|x| x.total_cmp(&s)).unwrap();
         let j = torques.binary_search_by(|x| x.total_cmp(&t)).unwrap();
         if !eff[i * nt + j].is_nan() {
-            d.error(Some(Pos { line, col: 1 }), "", format!("point ({s} rpm, {t} N*m) is given twice"), None);
+            d.error(Some(Pos { line, col: 1 }), "", format!("point ({} rpm, {} N*m) is given twice", compact(s), compact(t)), None);
         }
         eff[i * nt + j] = e;
     }

@@ -20,8 +20,12 @@ pub enum Check {
     Efficiency,
     /// lo ..= hi
     Range(f64, f64),
+    /// (0, hi]: a size that must be positive, with a physical ceiling.
+    PositiveUpTo(f64),
     /// >= 1 (rate divisors, repetitions)
     AtLeastOne,
+    /// A whole number in lo ..= hi (counts, rate divisors).
+    Count(u32, u32),
     NonEmpty,
     OneOf(&'static [&'static str]),
 }
@@ -35,8 +39,10 @@ impl Check {
             Check::NonNegative => "a number >= 0".into(),
             Check::Fraction => "a number in 0..=1".into(),
             Check::Efficiency => "a fraction in (0, 1]".into(),
-            Check::Range(lo, hi) => format!("a number in {lo}..={hi}"),
+            Check::Range(lo, hi) => format!("a number in {}..={}", compact(lo), compact(hi)),
+            Check::PositiveUpTo(hi) => format!("a number in (0, {}]", compact(hi)),
             Check::AtLeastOne => "a whole number >= 1".into(),
+            Check::Count(lo, hi) => format!("a whole number in {lo}..={hi}"),
             Check::NonEmpty => "a non-empty string".into(),
             Check::OneOf(options) => format!("one of {}", quote_list(options)),
         }
@@ -53,7 +59,9 @@ impl Check {
             Check::Fraction => (0.0..=1.0).contains(&x),
             Check::Efficiency => x > 0.0 && x <= 1.0,
             Check::Range(lo, hi) => (lo..=hi).contains(&x),
+            Check::PositiveUpTo(hi) => x > 0.0 && x <= hi,
             Check::AtLeastOne => x >= 1.0,
+            Check::Count(lo, hi) => x.fract() == 0.0 && (f64::from(lo)..=f64::from(hi)).contains(&x),
         }
     }
 
@@ -77,8 +85,16 @@ impl Check {
                 s.insert("minimum".into(), json!(lo));
                 s.insert("maximum".into(), json!(hi));
             }
+            Check::PositiveUpTo(hi) => {
+                s.insert("exclusiveMinimum".into(), json!(0));
+                s.insert("maximum".into(), json!(hi));
+            }
             Check::AtLeastOne => {
                 s.insert("minimum".into(), json!(1));
+            }
+            Check::Count(lo, hi) => {
+                s.insert("minimum".into(), json!(lo));
+                s.insert("maximum".into(), json!(hi));
             }
             Check::NonEmpty => {
                 s.insert("minLength".into(), json!(1));
@@ -88,6 +104,18 @@ impl Check {
             }
             Check::Any => {}
         }
+    }
+}
+
+/// A number as messages show it: the shortest text that reads back as the
+/// same value, in exponent form outside 1e-4..1e6 so a hostile 1e300
+/// prints as `1e300`, not as 301 digits.
+pub fn compact(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 
@@ -104,6 +132,11 @@ pub trait FieldType: Sized + Clone {
     fn schema_type() -> Json;
     /// Converts a node, or explains what was wrong.
     fn from_node(node: &Node) -> Result<Self, String>;
+    /// As [`FieldType::from_node`], for a field declared with `check`, so
+    /// a value the type cannot hold is refused naming the declared range.
+    fn from_node_checked(node: &Node, _check: Check) -> Result<Self, String> {
+        Self::from_node(node)
+    }
     /// Applies the field's check; `Err` is the found value as text.
     fn check(&self, check: Check) -> Result<(), String>;
     fn to_json(&self) -> Json;
@@ -115,7 +148,7 @@ fn found(node: &Node) -> String {
     match &node.value {
         Value::Str { text, quoted: true } => format!("the string \"{text}\""),
         Value::Str { text, quoted: false } => format!("`{text}`"),
-        Value::Number(x) => format!("{x}"),
+        Value::Number(x) => compact(*x),
         Value::Bool(b) => b.to_string(),
         other => Node { value: other.clone(), pos: node.pos }.type_name().to_string(),
     }
@@ -147,7 +180,7 @@ impl FieldType for f64 {
         if check.number_ok(*self) {
             Ok(())
         } else {
-            Err(format!("{self}"))
+            Err(compact(*self))
         }
     }
     fn to_json(&self) -> Json {
@@ -163,9 +196,18 @@ impl FieldType for u32 {
         json!("integer")
     }
     fn from_node(node: &Node) -> Result<Self, String> {
+        Self::from_node_checked(node, Check::NonNegative)
+    }
+    fn from_node_checked(node: &Node, check: Check) -> Result<Self, String> {
         match f64::from_node(node) {
             Ok(x) if x.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&x) => Ok(x as u32),
-            Ok(x) => Err(format!("expected a whole number >= 0, found {x}")),
+            Ok(x) => {
+                let expected = match check {
+                    Check::Count(..) | Check::AtLeastOne => check.describe(),
+                    _ => "a whole number >= 0".into(),
+                };
+                Err(format!("expected {expected}, found {}", compact(x)))
+            }
             Err(_) => Err(format!("expected a whole number, found {}", found(node))),
         }
     }
@@ -246,6 +288,12 @@ impl<T: FieldType> FieldType for Option<T> {
             _ => T::from_node(node).map(Some),
         }
     }
+    fn from_node_checked(node: &Node, check: Check) -> Result<Self, String> {
+        match node.value {
+            Value::Null => Ok(None),
+            _ => T::from_node_checked(node, check).map(Some),
+        }
+    }
     fn check(&self, check: Check) -> Result<(), String> {
         match self {
             Some(v) => v.check(check),
@@ -295,7 +343,7 @@ impl FieldType for ParamMap {
                 .iter()
                 .map(|(k, v)| match f64::from_node(v) {
                     Ok(x) if x.is_finite() => Ok((k.name.clone(), x)),
-                    Ok(x) => Err(format!("parameter `{}`: expected a finite number, found {x}", k.name)),
+                    Ok(x) => Err(format!("parameter `{}`: expected a finite number, found {}", k.name, compact(x))),
                     Err(e) => Err(format!("parameter `{}`: {e}", k.name)),
                 })
                 .collect(),
@@ -405,7 +453,7 @@ impl<'n> MapView<'n> {
                     return T::placeholder();
                 }
             },
-            Some(n) => match T::from_node(n) {
+            Some(n) => match T::from_node_checked(n, check) {
                 Ok(v) => v,
                 Err(msg) => {
                     d.error(Some(n.pos), &path, msg, Some(doc.to_string()));

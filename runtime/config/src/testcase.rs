@@ -15,9 +15,9 @@ section! {
     /// `environment:` — ambient conditions.
     pub struct Environment {
         ambient_temp_c: f64 = (25.0), Check::Range(-60.0, 70.0), "degC", "Ambient air temperature";
-        wind_speed_ms: f64 = (0.0), Check::NonNegative, "m/s", "Wind speed";
+        wind_speed_ms: f64 = (0.0), Check::Range(0.0, 60.0), "m/s", "Wind speed; 60 m/s is past the strongest gusts measured at road level";
         wind_angle_deg: f64 = (0.0), Check::Range(-360.0, 360.0), "deg", "Direction the wind blows from, relative to the heading: 0 = headwind, 180 = tailwind";
-        solar_irradiance_wm2: f64 = (0.0), Check::NonNegative, "W/m2", "Solar irradiance on the glazing";
+        solar_irradiance_wm2: f64 = (0.0), Check::Range(0.0, 1500.0), "W/m2", "Solar irradiance on the glazing; the solar constant above the atmosphere is 1361 W/m2";
     }
 }
 
@@ -27,11 +27,11 @@ section! {
     /// `route:` — what the vehicle drives.
     pub struct Route {
         mode: String = ("parametric"), Check::OneOf(ROUTE_MODES), "", "parametric (constant speed) or drive_cycle (speed trace CSV)";
-        distance_km: Option<f64> = (None), Check::Positive, "km", "Stop when this distance is reached (drive cycles repeat until then); required for parametric";
+        distance_km: Option<f64> = (None), Check::PositiveUpTo(100_000.0), "km", "Stop when this distance is reached (drive cycles repeat until then); required for parametric";
         grade_pct: f64 = (0.0), Check::Range(-50.0, 50.0), "%", "Constant road grade (a cycle's grade or elevation column replaces it)";
         target_speed_kmh: f64 = (0.0), Check::Range(0.0, 400.0), "km/h", "Constant speed of a parametric route";
         drive_cycle_file: Option<String> = (None), Check::Any, "", "Speed trace CSV (time_s,speed_kmh[,grade_pct|elevation_m]); a packaged cycle name also works";
-        repeat: Option<u32> = (None), Check::AtLeastOne, "", "Run the cycle this many times (when no distance_km is given; default 1)";
+        repeat: Option<u32> = (None), Check::Count(1, 100_000), "", "Run the cycle this many times (when no distance_km is given; default 1)";
         range_test: bool = (false), Check::Any, "", "Repeat the cycle until soc_min and report the range";
     }
 }
@@ -39,9 +39,9 @@ section! {
 section! {
     /// `payload:` — people and cargo.
     pub struct Payload {
-        passengers: u32 = (0u32), Check::Range(0.0, 100.0), "", "Occupants: add mass and sensible heat";
-        passenger_mass_kg: f64 = (75.0), Check::NonNegative, "kg", "Mass per passenger";
-        cargo_kg: f64 = (0.0), Check::NonNegative, "kg", "Cargo mass";
+        passengers: u32 = (0u32), Check::Count(0, 100), "", "Occupants: add mass and sensible heat (100 fills a bus)";
+        passenger_mass_kg: f64 = (75.0), Check::Range(0.0, 500.0), "kg", "Mass per passenger";
+        cargo_kg: f64 = (0.0), Check::Range(0.0, 100_000.0), "kg", "Cargo mass";
     }
 }
 
@@ -49,22 +49,22 @@ section! {
     /// `simulation:` — the clock and the run's limits.
     pub struct Simulation {
         dt_s: f64 = (0.1), Check::Range(1e-4, 10.0), "s", "Master time step";
-        max_duration_s: Option<f64> = (None), Check::Positive, "s", "Stop after this simulated time (default 3600 s; 720000 s for a range test)";
+        max_duration_s: Option<f64> = (None), Check::PositiveUpTo(1e7), "s", "Stop after this simulated time (default 3600 s; 720000 s for a range test)";
         stop_on_soc_min: bool = (true), Check::Any, "", "Stop when the battery reaches soc_min";
-        external_charging_power_kw: f64 = (0.0), Check::NonNegative, "kW", "Legacy constant-power charging (battery side)";
-        external_charging_start_s: f64 = (0.0), Check::NonNegative, "s", "Start of the constant-power charging window";
-        external_charging_end_s: f64 = (0.0), Check::NonNegative, "s", "End of the constant-power charging window";
+        external_charging_power_kw: f64 = (0.0), Check::Range(0.0, 5000.0), "kW", "Legacy constant-power charging (battery side)";
+        external_charging_start_s: f64 = (0.0), Check::Range(0.0, 1e7), "s", "Start of the constant-power charging window";
+        external_charging_end_s: f64 = (0.0), Check::Range(0.0, 1e7), "s", "End of the constant-power charging window";
     }
 }
 
 section! {
     /// `simulation.rate_divisors:` — how many master steps between module steps.
     pub struct RateDivisors {
-        battery: u32 = (5u32), Check::AtLeastOne, "", "Battery electrical model";
-        hvac: u32 = (20u32), Check::AtLeastOne, "", "Cabin HVAC";
-        aux: u32 = (10u32), Check::AtLeastOne, "", "Auxiliary loads";
-        thermal: u32 = (20u32), Check::AtLeastOne, "", "Battery and motor thermal trends";
-        coolant: u32 = (100u32), Check::AtLeastOne, "", "Coolant loop";
+        battery: u32 = (5u32), Check::Count(1, 1_000_000), "", "Battery electrical model (every rate divisor is at most 1e6 master steps)";
+        hvac: u32 = (20u32), Check::Count(1, 1_000_000), "", "Cabin HVAC";
+        aux: u32 = (10u32), Check::Count(1, 1_000_000), "", "Auxiliary loads";
+        thermal: u32 = (20u32), Check::Count(1, 1_000_000), "", "Battery and motor thermal trends";
+        coolant: u32 = (100u32), Check::Count(1, 1_000_000), "", "Coolant loop";
     }
 }
 
@@ -73,8 +73,8 @@ section! {
     pub struct ChargingUse {
         enabled: bool = (false), Check::Any, "", "Plug in during the window";
         mode: String = ("none"), Check::OneOf(&["none", "ac"]), "", "none or ac";
-        start_s: f64 = (0.0), Check::NonNegative, "s", "Plug-in time";
-        end_s: f64 = (0.0), Check::NonNegative, "s", "Unplug time";
+        start_s: f64 = (0.0), Check::Range(0.0, 1e7), "s", "Plug-in time";
+        end_s: f64 = (0.0), Check::Range(0.0, 1e7), "s", "Unplug time";
         target_soc: Option<f64> = (None), Check::Fraction, "", "Stop charging at this SoC (default min(soc_max, 0.8))";
     }
 }

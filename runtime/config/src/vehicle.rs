@@ -4,6 +4,13 @@
 //! efficiency and ceiling, thermal constants, ...). Defaults are VEHRON's
 //! constants, so a VEHRON file gives VEHRON's numbers where VEHRON is
 //! not defective.
+//!
+//! Every number has a physical range, not just a sign: the ceilings sit
+//! well past any road vehicle (a 100 t truck, a 5 MW drive, a 2 kV pack,
+//! 10 MWh) so no real vehicle is refused, while a typo or a hostile
+//! `1e155` is refused at load instead of overflowing the run. Time
+//! constants must also exceed the window their trend updates over; that
+//! needs the testcase and is checked when the pair is planned (`pair.rs`).
 
 use crate::schema::{Check, ParamMap};
 use crate::section;
@@ -14,13 +21,13 @@ section! {
         name: String = required, Check::NonEmpty, "", "Vehicle name, shown in reports";
         archetype: String = ("car"), Check::Any, "", "Free-text class, used in the case folder name";
         powertrain: String = ("bev"), Check::OneOf(&["bev"]), "", "Only battery-electric is supported";
-        mass_kg: f64 = required, Check::Positive, "kg", "Kerb mass";
-        payload_kg: f64 = (0.0), Check::NonNegative, "kg", "Fixed payload added to the kerb mass";
-        frontal_area_m2: f64 = required, Check::Positive, "m2", "Frontal area A";
-        drag_coefficient: f64 = required, Check::Positive, "", "Aerodynamic drag coefficient Cd";
-        wheel_radius_m: f64 = required, Check::Positive, "m", "Dynamic rolling radius of the driven wheels";
-        primary_reduction_ratio: f64 = (1.0), Check::Positive, "", "First reduction stage; the total ratio is primary × secondary";
-        secondary_reduction_ratio: f64 = (1.0), Check::Positive, "", "Second reduction stage";
+        mass_kg: f64 = required, Check::Range(50.0, 100_000.0), "kg", "Kerb mass; 50 kg..100 t spans a light quadricycle to a heavy truck";
+        payload_kg: f64 = (0.0), Check::Range(0.0, 100_000.0), "kg", "Fixed payload added to the kerb mass";
+        frontal_area_m2: f64 = required, Check::PositiveUpTo(50.0), "m2", "Frontal area A; a double-deck bus is about 12 m2";
+        drag_coefficient: f64 = required, Check::PositiveUpTo(5.0), "", "Aerodynamic drag coefficient Cd; a flat plate is about 2";
+        wheel_radius_m: f64 = required, Check::Range(0.05, 3.0), "m", "Dynamic rolling radius of the driven wheels";
+        primary_reduction_ratio: f64 = (1.0), Check::PositiveUpTo(100.0), "", "First reduction stage; the total ratio is primary × secondary";
+        secondary_reduction_ratio: f64 = (1.0), Check::PositiveUpTo(100.0), "", "Second reduction stage";
         transmission_efficiency: f64 = (0.97), Check::Efficiency, "", "Reducer efficiency, applied on the traction path";
         drivetrain_efficiency: f64 = (0.95), Check::Efficiency, "", "Scales the logged throttle only (no energy effect, as in VEHRON)";
     }
@@ -36,23 +43,23 @@ section! {
         params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number)";
         external_module_path: Option<String> = (None), Check::Any, "", "VEHRON's external slot; only a .wasm path is accepted here";
         external_class_name: Option<String> = (None), Check::Any, "", "VEHRON's external class name (unused for .wasm)";
-        capacity_kwh: f64 = required, Check::Positive, "kWh", "Usable energy at nominal voltage";
-        nominal_voltage_v: f64 = required, Check::Positive, "V", "Nominal pack voltage; also the Rint open-circuit voltage";
-        internal_resistance_ohm: f64 = required, Check::Positive, "ohm", "Pack internal resistance (R0 of the ECM by default)";
-        thermal_mass_kjk: f64 = (25.0), Check::Positive, "kJ/K", "Accepted for VEHRON files; the thermal trend uses thermal.battery_heat_gain_k_per_j";
-        max_charge_rate_c: f64 = (2.0), Check::Positive, "1/h", "Charge current limit as a C-rate";
-        max_discharge_rate_c: f64 = (4.0), Check::Positive, "1/h", "Discharge current limit as a C-rate";
+        capacity_kwh: f64 = required, Check::PositiveUpTo(10_000.0), "kWh", "Usable energy at nominal voltage";
+        nominal_voltage_v: f64 = required, Check::Range(1.0, 2000.0), "V", "Nominal pack voltage; also the Rint open-circuit voltage";
+        internal_resistance_ohm: f64 = required, Check::Range(1e-6, 10.0), "ohm", "Pack internal resistance (R0 of the ECM by default); resistances lie in 1 µohm..10 ohm";
+        thermal_mass_kjk: f64 = (25.0), Check::PositiveUpTo(100_000.0), "kJ/K", "Accepted for VEHRON files; the thermal trend uses thermal.battery_heat_gain_k_per_j";
+        max_charge_rate_c: f64 = (2.0), Check::PositiveUpTo(100.0), "1/h", "Charge current limit as a C-rate";
+        max_discharge_rate_c: f64 = (4.0), Check::PositiveUpTo(100.0), "1/h", "Discharge current limit as a C-rate";
         soc_init: f64 = (1.0), Check::Fraction, "", "Initial state of charge; must lie in [soc_min, soc_max]";
         soc_min: f64 = (0.05), Check::Fraction, "", "Lowest usable state of charge";
         soc_max: f64 = (0.98), Check::Fraction, "", "Highest usable state of charge";
-        r0_ohm: Option<f64> = (None), Check::Positive, "ohm", "ECM series resistance (default internal_resistance_ohm)";
-        r1_ohm: Option<f64> = (None), Check::Positive, "ohm", "ECM first RC resistance (default 0.6 × R0)";
-        c1_f: Option<f64> = (None), Check::Positive, "F", "ECM first RC capacitance (default 8000 F)";
-        r2_ohm: Option<f64> = (None), Check::Positive, "ohm", "ECM second RC resistance (default 0.9 × R0)";
-        c2_f: Option<f64> = (None), Check::Positive, "F", "ECM second RC capacitance (default 35000 F)";
-        ocv_empty_v: Option<f64> = (None), Check::Positive, "V", "ECM OCV curve end point at SoC 0 (default 0.90 × nominal)";
-        ocv_full_v: Option<f64> = (None), Check::Positive, "V", "ECM OCV curve end point at SoC 1 (default 1.08 × nominal); default AC CV target";
-        ocv_shape_gain: Option<f64> = (None), Check::NonNegative, "", "ECM OCV tanh shape gain (default 0.08)";
+        r0_ohm: Option<f64> = (None), Check::Range(1e-6, 10.0), "ohm", "ECM series resistance (default internal_resistance_ohm)";
+        r1_ohm: Option<f64> = (None), Check::Range(1e-6, 10.0), "ohm", "ECM first RC resistance (default 0.6 × R0)";
+        c1_f: Option<f64> = (None), Check::PositiveUpTo(1e7), "F", "ECM first RC capacitance (default 8000 F)";
+        r2_ohm: Option<f64> = (None), Check::Range(1e-6, 10.0), "ohm", "ECM second RC resistance (default 0.9 × R0)";
+        c2_f: Option<f64> = (None), Check::PositiveUpTo(1e7), "F", "ECM second RC capacitance (default 35000 F)";
+        ocv_empty_v: Option<f64> = (None), Check::Range(1.0, 2000.0), "V", "ECM OCV curve end point at SoC 0 (default 0.90 × nominal)";
+        ocv_full_v: Option<f64> = (None), Check::Range(1.0, 2000.0), "V", "ECM OCV curve end point at SoC 1 (default 1.08 × nominal); default AC CV target";
+        ocv_shape_gain: Option<f64> = (None), Check::Fraction, "", "ECM OCV tanh shape gain (default 0.08)";
     }
 }
 
@@ -63,16 +70,16 @@ section! {
     pub struct Motor {
         model: String = ("analytical"), Check::OneOf(MOTOR_MODELS), "", "analytical, or efficiency_map (bilinear lookup in map_file)";
         map_file: Option<String> = (None), Check::Any, "", "Efficiency map CSV: speed_rpm,torque_nm,efficiency on a full grid";
-        peak_power_kw: f64 = required, Check::Positive, "kW", "Peak motoring power P_pk";
-        peak_torque_nm: f64 = required, Check::Positive, "N*m", "Peak motoring torque T_pk";
-        max_speed_rpm: f64 = required, Check::Positive, "rpm", "Maximum motor speed";
+        peak_power_kw: f64 = required, Check::PositiveUpTo(5000.0), "kW", "Peak motoring power P_pk";
+        peak_torque_nm: f64 = required, Check::PositiveUpTo(100_000.0), "N*m", "Peak motoring torque T_pk";
+        max_speed_rpm: f64 = required, Check::PositiveUpTo(100_000.0), "rpm", "Maximum motor speed";
         base_efficiency: f64 = (0.93), Check::Efficiency, "", "eta_base of the analytical efficiency model";
-        base_speed_rpm: Option<f64> = (None), Check::Positive, "rpm", "Corner speed; default P_pk/T_pk clipped to max speed";
-        max_regen_power_kw: Option<f64> = (None), Check::Positive, "kW", "Regen power ceiling P_regen,max (default 0.45 × peak power)";
-        max_regen_torque_nm: Option<f64> = (None), Check::Positive, "N*m", "Generating torque limit (default peak torque)";
+        base_speed_rpm: Option<f64> = (None), Check::PositiveUpTo(100_000.0), "rpm", "Corner speed; default P_pk/T_pk clipped to max speed";
+        max_regen_power_kw: Option<f64> = (None), Check::PositiveUpTo(5000.0), "kW", "Regen power ceiling P_regen,max (default 0.45 × peak power)";
+        max_regen_torque_nm: Option<f64> = (None), Check::PositiveUpTo(100_000.0), "N*m", "Generating torque limit (default peak torque)";
         regen_efficiency: Option<f64> = (None), Check::Efficiency, "", "Regen path efficiency eta_regen (default 0.7)";
         regen_blend_factor: f64 = (1.0), Check::Fraction, "", "beta: share of braking opportunity routed to regen";
-        regen_min_speed_ms: f64 = (0.5), Check::NonNegative, "m/s", "Regen is suppressed below this speed";
+        regen_min_speed_ms: f64 = (0.5), Check::Range(0.0, 100.0), "m/s", "Regen is suppressed below this speed";
         min_efficiency: f64 = (0.70), Check::Efficiency, "", "Lower clip of motor efficiency";
         max_efficiency: f64 = (0.98), Check::Efficiency, "", "Upper clip of motor efficiency";
         inverter_efficiency: f64 = (0.97), Check::Efficiency, "", "Inverter efficiency on the traction path";
@@ -83,7 +90,7 @@ section! {
     /// `tyre:` — rolling resistance.
     pub struct Tyre {
         model: String = ("rolling_resistance"), Check::OneOf(&["rolling_resistance"]), "", "Rolling-resistance model (the only one)";
-        rolling_resistance_coeff: f64 = (0.010), Check::Positive, "", "Crr; rolling force is m g Crr cos(theta) (1 + 0.01 v)";
+        rolling_resistance_coeff: f64 = (0.010), Check::PositiveUpTo(0.5), "", "Crr; rolling force is m g Crr cos(theta) (1 + 0.01 v)";
         tyre_size: String = (""), Check::Any, "", "Informational tyre size";
     }
 }
@@ -98,37 +105,37 @@ section! {
         params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model";
         external_module_path: Option<String> = (None), Check::Any, "", "VEHRON's external slot; only a .wasm path is accepted here";
         external_class_name: Option<String> = (None), Check::Any, "", "VEHRON's external class name (unused for .wasm)";
-        rated_power_kw: f64 = (4.0), Check::Positive, "kW", "Thermal power limit of heating and cooling";
-        cabin_volume_m3: f64 = (2.8), Check::Positive, "m3", "Cabin air volume";
-        cop_cooling: f64 = (2.5), Check::Positive, "", "Cooling coefficient of performance";
-        cop_heating: f64 = (2.0), Check::Positive, "", "Heating coefficient of performance";
+        rated_power_kw: f64 = (4.0), Check::PositiveUpTo(100.0), "kW", "Thermal power limit of heating and cooling";
+        cabin_volume_m3: f64 = (2.8), Check::PositiveUpTo(200.0), "m3", "Cabin air volume";
+        cop_cooling: f64 = (2.5), Check::Range(0.1, 10.0), "", "Cooling coefficient of performance";
+        cop_heating: f64 = (2.0), Check::Range(0.1, 10.0), "", "Heating coefficient of performance";
         cabin_setpoint_c: f64 = (22.0), Check::Range(-40.0, 60.0), "degC", "Cabin set-point";
-        interior_thermal_mass_kjk: f64 = (75.0), Check::Positive, "kJ/K", "Heat capacity of the interior besides the air";
-        body_ua_wk: f64 = (120.0), Check::Positive, "W/K", "Body conductance at standstill";
-        speed_ua_per_ms_wk: f64 = (3.0), Check::NonNegative, "W/K per m/s", "Increase of conductance with speed";
-        glazed_area_m2: f64 = (2.2), Check::Positive, "m2", "Glazed area for solar gain";
+        interior_thermal_mass_kjk: f64 = (75.0), Check::PositiveUpTo(10_000.0), "kJ/K", "Heat capacity of the interior besides the air";
+        body_ua_wk: f64 = (120.0), Check::PositiveUpTo(10_000.0), "W/K", "Body conductance at standstill";
+        speed_ua_per_ms_wk: f64 = (3.0), Check::Range(0.0, 1000.0), "W/K per m/s", "Increase of conductance with speed";
+        glazed_area_m2: f64 = (2.2), Check::PositiveUpTo(100.0), "m2", "Glazed area for solar gain";
         solar_transmittance: f64 = (0.55), Check::Efficiency, "", "Effective solar transmittance of the glazing";
-        fresh_air_ach: f64 = (8.0), Check::Positive, "1/h", "Fresh-air changes per hour";
-        occupant_sensible_w: f64 = (75.0), Check::Positive, "W", "Sensible heat per occupant";
-        control_tau_s: f64 = (240.0), Check::Positive, "s", "Time constant of the cabin control law";
-        deadband_k: f64 = (0.25), Check::NonNegative, "K", "Heating only below set-point − band, cooling only above set-point + band; both inside";
+        fresh_air_ach: f64 = (8.0), Check::PositiveUpTo(500.0), "1/h", "Fresh-air changes per hour";
+        occupant_sensible_w: f64 = (75.0), Check::PositiveUpTo(500.0), "W", "Sensible heat per occupant";
+        control_tau_s: f64 = (240.0), Check::Range(1.0, 86_400.0), "s", "Time constant of the cabin control law; must also exceed the HVAC window (dt_s × hvac divisor)";
+        deadband_k: f64 = (0.25), Check::Range(0.0, 20.0), "K", "Heating only below set-point − band, cooling only above set-point + band; both inside";
     }
 }
 
 section! {
     /// `charging:` — the vehicle's charger capability.
     pub struct Charging {
-        ac_power_limit_kw: f64 = (7.2), Check::NonNegative, "kW", "On-board AC charger input power limit";
-        dc_power_limit_kw: f64 = (80.0), Check::NonNegative, "kW", "Accepted for VEHRON files; DC charging is not modelled";
+        ac_power_limit_kw: f64 = (7.2), Check::Range(0.0, 500.0), "kW", "On-board AC charger input power limit";
+        dc_power_limit_kw: f64 = (80.0), Check::Range(0.0, 5000.0), "kW", "Accepted for VEHRON files; DC charging is not modelled";
         charge_efficiency_ac: f64 = (0.95), Check::Efficiency, "", "AC charger efficiency (grid to battery)";
         charge_efficiency_dc: f64 = (0.95), Check::Efficiency, "", "Accepted for VEHRON files; DC charging is not modelled";
-        target_voltage_v: Option<f64> = (None), Check::Positive, "V", "CV threshold (default battery.ocv_full_v, else 1.05 × nominal)";
-        termination_current_a: f64 = (5.0), Check::NonNegative, "A", "CV phase ends below this current";
-        max_charge_current_a: Option<f64> = (None), Check::Positive, "A", "Charger current limit";
+        target_voltage_v: Option<f64> = (None), Check::Range(1.0, 2000.0), "V", "CV threshold (default battery.ocv_full_v, else 1.05 × nominal)";
+        termination_current_a: f64 = (5.0), Check::Range(0.0, 10_000.0), "A", "CV phase ends below this current";
+        max_charge_current_a: Option<f64> = (None), Check::PositiveUpTo(10_000.0), "A", "Charger current limit";
         temp_min_charge_c: Option<f64> = (None), Check::Range(-60.0, 100.0), "degC", "No charging below this battery temperature";
         temp_max_charge_c: Option<f64> = (None), Check::Range(-60.0, 100.0), "degC", "No charging above this battery temperature";
         cv_enabled: bool = (true), Check::Any, "", "Switch to constant voltage at the target voltage";
-        charge_resistance_ohm: Option<f64> = (None), Check::Positive, "ohm", "R_chg of the CV taper (default battery internal resistance)";
+        charge_resistance_ohm: Option<f64> = (None), Check::Range(1e-6, 10.0), "ohm", "R_chg of the CV taper (default battery internal resistance)";
         dc_soc_taper_start: f64 = (0.8), Check::Fraction, "", "Accepted for VEHRON files; DC charging is not modelled";
         dc_min_taper_fraction: f64 = (0.15), Check::Fraction, "", "Accepted for VEHRON files; DC charging is not modelled";
     }
@@ -137,23 +144,23 @@ section! {
 section! {
     /// `aux_loads:` — constant low-voltage loads, drawn from the HV bus.
     pub struct AuxLoads {
-        headlights_w: f64 = (80.0), Check::NonNegative, "W", "Headlights";
-        adas_w: f64 = (150.0), Check::NonNegative, "W", "Driver assistance";
-        infotainment_w: f64 = (60.0), Check::NonNegative, "W", "Infotainment";
-        power_steering_w: f64 = (100.0), Check::NonNegative, "W", "Electric power steering";
-        other_w: f64 = (0.0), Check::NonNegative, "W", "Any other constant load";
+        headlights_w: f64 = (80.0), Check::Range(0.0, 50_000.0), "W", "Headlights";
+        adas_w: f64 = (150.0), Check::Range(0.0, 50_000.0), "W", "Driver assistance";
+        infotainment_w: f64 = (60.0), Check::Range(0.0, 50_000.0), "W", "Infotainment";
+        power_steering_w: f64 = (100.0), Check::Range(0.0, 50_000.0), "W", "Electric power steering";
+        other_w: f64 = (0.0), Check::Range(0.0, 50_000.0), "W", "Any other constant load";
     }
 }
 
 section! {
     /// `thermal:` — constants of the battery, motor and coolant trends.
     pub struct Thermal {
-        battery_tau_s: f64 = (600.0), Check::Positive, "s", "Battery relaxation time constant to ambient";
-        motor_tau_s: f64 = (450.0), Check::Positive, "s", "Motor relaxation time constant to ambient";
-        coolant_tau_s: f64 = (900.0), Check::Positive, "s", "Coolant relaxation toward the battery/motor mean";
-        battery_loss_w_per_a: f64 = (3.0), Check::NonNegative, "W/A", "Battery heat source per ampere (Q = k |I|)";
-        battery_heat_gain_k_per_j: f64 = (2.0e-5), Check::NonNegative, "K/J", "Battery temperature rise per joule of heat";
-        motor_heat_gain_k_per_j: f64 = (1.0e-5), Check::NonNegative, "K/J", "Motor temperature rise per joule of loss";
+        battery_tau_s: f64 = (600.0), Check::PositiveUpTo(1e6), "s", "Battery relaxation time constant to ambient; must also exceed the thermal window (dt_s × thermal divisor)";
+        motor_tau_s: f64 = (450.0), Check::PositiveUpTo(1e6), "s", "Motor relaxation time constant to ambient; must also exceed the thermal window";
+        coolant_tau_s: f64 = (900.0), Check::PositiveUpTo(1e6), "s", "Coolant relaxation toward the battery/motor mean; must also exceed the coolant window (dt_s × coolant divisor)";
+        battery_loss_w_per_a: f64 = (3.0), Check::Range(0.0, 100.0), "W/A", "Battery heat source per ampere (Q = k |I|)";
+        battery_heat_gain_k_per_j: f64 = (2.0e-5), Check::Range(0.0, 0.01), "K/J", "Battery temperature rise per joule of heat; 0.01 K/J is a heat capacity of only 100 J/K";
+        motor_heat_gain_k_per_j: f64 = (1.0e-5), Check::Range(0.0, 0.01), "K/J", "Motor temperature rise per joule of loss";
     }
 }
 

@@ -7,6 +7,8 @@
 //!   depth and size limits); [`schema`] declares fields once for reading,
 //!   resolved output and JSON Schema ([`json_schema`]).
 //! - [`cycle`] and [`motor_map`] read the CSV inputs.
+//! - [`pair`] locates errors that need both files (checked when a run is
+//!   planned).
 
 pub mod cycle;
 pub mod diag;
@@ -16,6 +18,7 @@ pub mod json_schema;
 pub mod load_testcase;
 pub mod load_vehicle;
 pub mod motor_map;
+pub mod pair;
 pub mod schema;
 pub mod testcase;
 pub mod vehicle;
@@ -27,6 +30,7 @@ pub use files::{FileSource, Filesystem, InputFile};
 pub use load_testcase::{load_testcase, parse_testcase, TestcaseConfig};
 pub use load_vehicle::{load_vehicle, parse_vehicle, BatteryChoice, HvacChoice, VehicleConfig, WasmRef};
 pub use motor_map::{parse_motor_map, MotorMap};
+pub use pair::PairCheck;
 
 use yaml::{Limits, Node, Pos, Value};
 

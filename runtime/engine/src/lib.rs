@@ -4,10 +4,12 @@
 //! multi-rate loop described in [`sim`], producing a [`RunResult`].
 
 pub mod calibrate;
+mod finite;
 pub mod plan;
 pub mod record;
 pub mod route;
 pub mod sim;
+pub mod stability;
 
 pub use plan::{NativeSlots, Plan, SlotFactory};
 pub use record::{Cumulative, ModuleRecord, Row, RunResult, StopReason};

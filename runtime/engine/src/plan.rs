@@ -89,24 +89,29 @@ pub fn native_battery(v: &VehicleConfig, s: &BatterySetup) -> Option<Box<dyn Bat
 }
 
 pub fn native_hvac(v: &VehicleConfig) -> Option<Box<dyn HvacModel>> {
-    let h = &v.hvac;
     match v.hvac_choice {
-        HvacChoice::CabinLoad => Some(Box::new(CabinLoad::new(CabinParams {
-            rated_power_w: h.rated_power_kw * 1000.0,
-            cabin_volume_m3: h.cabin_volume_m3,
-            cop_cooling: h.cop_cooling,
-            cop_heating: h.cop_heating,
-            interior_thermal_mass_jk: h.interior_thermal_mass_kjk * 1000.0,
-            body_ua_wk: h.body_ua_wk,
-            speed_ua_per_ms_wk: h.speed_ua_per_ms_wk,
-            glazed_area_m2: h.glazed_area_m2,
-            solar_transmittance: h.solar_transmittance,
-            fresh_air_ach: h.fresh_air_ach,
-            occupant_sensible_w: h.occupant_sensible_w,
-            control_tau_s: h.control_tau_s,
-            deadband_k: h.deadband_k,
-        }))),
+        HvacChoice::CabinLoad => Some(Box::new(CabinLoad::new(cabin_params(v)))),
         HvacChoice::Wasm { .. } => None,
+    }
+}
+
+/// The native cabin's parameters in SI, from the vehicle's `hvac:`.
+pub fn cabin_params(v: &VehicleConfig) -> CabinParams {
+    let h = &v.hvac;
+    CabinParams {
+        rated_power_w: h.rated_power_kw * 1000.0,
+        cabin_volume_m3: h.cabin_volume_m3,
+        cop_cooling: h.cop_cooling,
+        cop_heating: h.cop_heating,
+        interior_thermal_mass_jk: h.interior_thermal_mass_kjk * 1000.0,
+        body_ua_wk: h.body_ua_wk,
+        speed_ua_per_ms_wk: h.speed_ua_per_ms_wk,
+        glazed_area_m2: h.glazed_area_m2,
+        solar_transmittance: h.solar_transmittance,
+        fresh_air_ach: h.fresh_air_ach,
+        occupant_sensible_w: h.occupant_sensible_w,
+        control_tau_s: h.control_tau_s,
+        deadband_k: h.deadband_k,
     }
 }
 
@@ -163,7 +168,7 @@ impl Plan {
         };
         let max_ticks = clock.ticks_in(t.max_duration_s());
         let record_stride = if t.route.range_test { clock.ticks_in(1.0).max(1) } else { 1 };
-        Ok(Plan {
+        let plan = Plan {
             dt_s,
             max_ticks,
             stop_on_soc_min: sim.stop_on_soc_min || t.route.range_test,
@@ -225,7 +230,9 @@ impl Plan {
             hvac_setup: HvacSetup { cabin_temp_init_k: ambient_k, setpoint_k: v.hvac.cabin_setpoint_c + ZERO_C_K, ambient_temp_k: ambient_k, dt_s: dt_s * f64::from(rates.hvac.get()) },
             rates,
             record_stride,
-        })
+        };
+        crate::stability::check_windows(v, t, &plan)?;
+        Ok(plan)
     }
 }
 

@@ -345,7 +345,19 @@ impl Simulation {
             self.coolant_step();
         }
         self.cum = cumulative(&self.ledger);
-        Ok(())
+        self.check_finite(k, false)
+    }
+
+    /// Stops the run before a NaN or infinity reaches an output.
+    #[inline]
+    fn check_finite(&self, k: u64, books: bool) -> Result<(), RunError> {
+        use crate::finite::*;
+        match sum_is_finite(&self.bus, &self.cum, &self.extra, books.then_some(&self.ledger)) {
+            true => Ok(()),
+            false => {
+                culprit(&self.bus, &self.ledger, &self.extra, self.battery.info(), self.hvac.info()).map_or(Ok(()), |bad| Err(run_error(bad, k, &self.plan, self.battery.info(), self.hvac.info())))
+            }
+        }
     }
 
     fn battery_step(&mut self, k: u64) -> Result<(), RunError> {
@@ -415,7 +427,7 @@ impl Simulation {
         self.thermal_step();
         self.coolant_step();
         self.cum = cumulative(&self.ledger);
-        Ok(())
+        self.check_finite(tick.saturating_sub(1), true)
     }
 }
 
@@ -423,7 +435,7 @@ fn cumulative(l: &EnergyLedger) -> Cumulative {
     Cumulative { drive_wh: l.drive_j / J_PER_WH, regen_wh: l.regen_j / J_PER_WH, hvac_wh: l.hvac_j / J_PER_WH, aux_wh: l.aux_j / J_PER_WH, net_wh: l.net_j() / J_PER_WH }
 }
 
-fn builtin_modules(p: &Plan) -> Vec<ModuleRecord> {
+pub(crate) fn builtin_modules(p: &Plan) -> Vec<ModuleRecord> {
     let record = |slot, info, rate_divisor| ModuleRecord { slot, info, rate_divisor, output: None };
     let native = |name: &str| ModelInfo { name: name.into(), version: env!("CARGO_PKG_VERSION").into(), kind: "native".into(), ..ModelInfo::default() };
     let motor = if p.motor.map.is_some() { "efficiency_map" } else { "analytical" };
@@ -444,20 +456,31 @@ fn builtin_modules(p: &Plan) -> Vec<ModuleRecord> {
     v
 }
 
+/// Watt-hours for a warning: one decimal, in exponent form past 1e6 Wh
+/// so a runaway figure cannot print as hundreds of digits.
+fn wh(j: f64) -> String {
+    let x = j / J_PER_WH;
+    if x.abs() < 1e6 {
+        format!("{x:.1}")
+    } else {
+        vehron_config::schema::compact(x)
+    }
+}
+
 fn run_warnings(l: &EnergyLedger) -> Vec<String> {
     let mut w = Vec::new();
     if l.traction_short_s > 0.0 {
         w.push(format!(
-            "the motor envelope could not follow the trace for {:.1} s: {:.1} Wh of wheel traction were not delivered (the prescribed speed was kept)",
+            "the motor envelope could not follow the trace for {:.1} s: {} Wh of wheel traction were not delivered (the prescribed speed was kept)",
             l.traction_short_s,
-            l.traction_short_j / J_PER_WH
+            wh(l.traction_short_j)
         ));
     }
     if l.regen_refused_j > 0.0 {
-        w.push(format!("the battery refused {:.1} Wh of regen (full pack or charge-current limit); it is not booked as recovered", l.regen_refused_j / J_PER_WH));
+        w.push(format!("the battery refused {} Wh of regen (full pack or charge-current limit); it is not booked as recovered", wh(l.regen_refused_j)));
     }
     if l.unserved_j > 0.0 {
-        w.push(format!("the battery could not serve {:.1} Wh of demand (empty pack or discharge limit)", l.unserved_j / J_PER_WH));
+        w.push(format!("the battery could not serve {} Wh of demand (empty pack or discharge limit)", wh(l.unserved_j)));
     }
     w
 }

@@ -25,6 +25,30 @@ pub struct CabinParams {
     pub deadband_k: f64,
 }
 
+impl CabinParams {
+    /// Heat capacity of air plus interior, J/K.
+    pub fn heat_capacity_jk(&self) -> f64 {
+        (RHO_AIR_KGM3 * self.cabin_volume_m3 * CP_AIR_JKGK + self.interior_thermal_mass_jk).max(1.0)
+    }
+
+    /// Time constant of the cabin left to itself at `speed_ms`: heat
+    /// capacity over envelope plus ventilation conductance, s. The cabin
+    /// update is explicit over the HVAC window, so that window must stay
+    /// below this (when heating or cooling is off or saturated) and below
+    /// the control time constant (when the controller is in charge), or
+    /// the cabin overshoots and, past twice the constant, diverges.
+    pub fn passive_tau_s(&self, speed_ms: f64) -> f64 {
+        let ua = self.body_ua_wk + self.speed_ua_per_ms_wk * speed_ms.max(0.0);
+        let vent = RHO_AIR_KGM3 * self.cabin_volume_m3 * self.fresh_air_ach / 3600.0 * CP_AIR_JKGK;
+        self.heat_capacity_jk() / (ua + vent)
+    }
+
+    /// The control time constant the update uses (at least 1 s).
+    pub fn effective_control_tau_s(&self) -> f64 {
+        self.control_tau_s.max(1.0)
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct CabinLoad {
     info: ModelInfo,
@@ -42,8 +66,7 @@ impl CabinLoad {
             kind: "native".into(),
             ..ModelInfo::default()
         };
-        let c_jk = (RHO_AIR_KGM3 * p.cabin_volume_m3 * CP_AIR_JKGK + p.interior_thermal_mass_jk).max(1.0);
-        Self { info, p, c_jk }
+        Self { info, p, c_jk: p.heat_capacity_jk() }
     }
 
     /// Passive heat flow into the cabin, W.
@@ -64,7 +87,7 @@ impl HvacModel for CabinLoad {
     fn step(&mut self, x: &HvacInput) -> Result<HvacOutput, SlotError> {
         let p = &self.p;
         let q_pass = self.passive_w(x);
-        let q_ctl = self.c_jk * (x.setpoint_k - x.cabin_temp_k) / p.control_tau_s.max(1.0);
+        let q_ctl = self.c_jk * (x.setpoint_k - x.cabin_temp_k) / p.effective_control_tau_s();
         let want = q_ctl - q_pass;
         let heat_ok = x.cabin_temp_k <= x.setpoint_k + p.deadband_k;
         let cool_ok = x.cabin_temp_k >= x.setpoint_k - p.deadband_k;
@@ -131,6 +154,26 @@ mod tests {
         let loss = -h.passive_w(&x);
         assert!((last.thermal_power_w - loss).abs() < 1e-3);
         assert!((last.electrical_power_w - loss / 2.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn passive_time_constant_bounds_the_explicit_update() {
+        let mut p = sedan();
+        // The sedan at 40 m/s: 78 kJ/K over (120 + 120 + 7.5) W/K, over five minutes.
+        let tau = p.passive_tau_s(40.0);
+        assert!((tau - 78_447.09 / (240.0 + 1.2 * 2.8 * 8.0 / 3600.0 * 1005.0)).abs() < 0.5, "{tau}");
+        // A cabin with almost no heat capacity relaxes within a second; a
+        // 2 s window past twice that runs away, switched off or saturated.
+        p.interior_thermal_mass_jk = 1.0;
+        p.cabin_volume_m3 = 0.01;
+        p.rated_power_w = 1.0;
+        let mut h = CabinLoad::new(p);
+        assert!(p.passive_tau_s(0.0) < 1.0);
+        let mut x = HvacInput { dt_s: 2.0, ambient_temp_k: 303.15, cabin_temp_k: 293.15, vehicle_speed_ms: 0.0, solar_irradiance_wm2: 0.0, occupants: 0, setpoint_k: 295.15 };
+        for _ in 0..50 {
+            x.cabin_temp_k = h.step(&x).unwrap().cabin_temp_k;
+        }
+        assert!((x.cabin_temp_k - 303.15).abs() > 1e6, "{}", x.cabin_temp_k);
     }
 
     #[test]

@@ -2,6 +2,16 @@
 //! step): battery and motor relax to ambient and warm with their losses;
 //! the coolant relaxes toward the mean of the two. They feed back only
 //! into the charger's temperature guard.
+//!
+//! Each trend is `T ← T + (T∞ − T)·w/τ + forcing`, so the distance to the
+//! target is multiplied by `1 − w/τ` per window `w`: it decays without
+//! overshoot for `w ≤ τ`, oscillates for `τ < w < 2τ` and grows without
+//! bound for `w ≥ 2τ` (coolant_tau_s 4 s over a 10 s window gave −7e17 °C).
+//! [`ThermalParams::unstable_taus`] lists the time constants not strictly
+//! above their window, so a pair is refused before it runs. The heat
+//! gains only force the trends (no temperature feeds back into a loss),
+//! so they cannot destabilise them; their load-time ceilings bound the
+//! steady rise.
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ThermalParams {
@@ -13,7 +23,27 @@ pub struct ThermalParams {
     pub motor_heat_gain_k_per_j: f64,
 }
 
+/// A time constant that is too short for the window its trend steps over.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShortTau {
+    /// The `thermal:` key that sets it.
+    pub key: &'static str,
+    pub tau_s: f64,
+    pub window_s: f64,
+}
+
 impl ThermalParams {
+    /// The time constants that do not exceed their update window: the
+    /// battery and motor trends step every `thermal_window_s`, the coolant
+    /// every `coolant_window_s`.
+    pub fn unstable_taus(&self, thermal_window_s: f64, coolant_window_s: f64) -> Vec<ShortTau> {
+        [("battery_tau_s", self.battery_tau_s, thermal_window_s), ("motor_tau_s", self.motor_tau_s, thermal_window_s), ("coolant_tau_s", self.coolant_tau_s, coolant_window_s)]
+            .into_iter()
+            .filter(|&(_, tau_s, window_s)| tau_s <= window_s)
+            .map(|(key, tau_s, window_s)| ShortTau { key, tau_s, window_s })
+            .collect()
+    }
+
     #[inline]
     pub fn battery_k(&self, t_batt_k: f64, t_amb_k: f64, mean_abs_current_a: f64, dt_s: f64) -> f64 {
         let q = self.battery_loss_w_per_a * mean_abs_current_a;
@@ -49,5 +79,31 @@ mod tests {
             t = p.motor_k(t, 300.0, 1000.0, 2.0);
         }
         assert!((t - (300.0 + 1000.0 * 1e-5 * 450.0)).abs() < 1e-9);
+    }
+
+    fn params(coolant_tau_s: f64) -> ThermalParams {
+        ThermalParams { battery_tau_s: 600.0, motor_tau_s: 450.0, coolant_tau_s, battery_loss_w_per_a: 3.0, battery_heat_gain_k_per_j: 2e-5, motor_heat_gain_k_per_j: 1e-5 }
+    }
+
+    #[test]
+    fn a_tau_at_or_below_its_window_is_listed_and_diverges() {
+        assert!(params(900.0).unstable_taus(2.0, 10.0).is_empty());
+        assert_eq!(params(10.0).unstable_taus(2.0, 10.0), vec![ShortTau { key: "coolant_tau_s", tau_s: 10.0, window_s: 10.0 }]);
+        let short = params(4.0).unstable_taus(600.0, 10.0);
+        assert_eq!(short.iter().map(|s| s.key).collect::<Vec<_>>(), ["battery_tau_s", "motor_tau_s", "coolant_tau_s"]);
+        // Why the limit: 4 s over a 10 s window multiplies the error by -1.5 per window.
+        let p = params(4.0);
+        let mut t = 300.0;
+        for _ in 0..100 {
+            t = p.coolant_k(t, 310.0, 310.0, 10.0);
+        }
+        assert!((t - 310.0).abs() > 1e15, "{t}");
+        // Just above the window it settles.
+        let p = params(10.001);
+        let mut t = 300.0;
+        for _ in 0..100_000 {
+            t = p.coolant_k(t, 310.0, 310.0, 10.0);
+        }
+        assert!((t - 310.0).abs() < 1e-9, "{t}");
     }
 }

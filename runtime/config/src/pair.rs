@@ -1,0 +1,76 @@
+//! Problems only a vehicle and a testcase together reveal, such as a
+//! vehicle time constant shorter than the window the testcase steps it
+//! over. Each file loads on its own first; the pair is checked when a run
+//! is planned, and the error still points at the vehicle file's line: the
+//! key is found again in the YAML the vehicle was loaded from (kept in
+//! [`VehicleConfig::inputs`]), so loading carries no position tables.
+
+use crate::diag::{ConfigError, Diags};
+use crate::load_vehicle::VehicleConfig;
+use crate::yaml::{self, Limits, Node, Pos};
+
+/// Collects located errors against a loaded vehicle's file.
+pub struct PairCheck<'v> {
+    vehicle: &'v VehicleConfig,
+    /// The vehicle's YAML tree, parsed again on the first error only.
+    root: Option<Option<Node>>,
+    d: Diags,
+}
+
+impl<'v> PairCheck<'v> {
+    pub fn new(vehicle: &'v VehicleConfig) -> Self {
+        let file = vehicle.inputs.iter().find(|f| f.role == "vehicle").map_or_else(|| "vehicle".to_string(), |f| f.display.clone());
+        Self { vehicle, root: None, d: Diags::new(file) }
+    }
+
+    /// Records an error at `section.key` of the vehicle file: the key's
+    /// position when the file sets it, else the section's, else none.
+    pub fn error(&mut self, section: &str, key: &str, message: impl Into<String>, hint: Option<String>) {
+        let pos = self.locate(section, key);
+        self.d.error(pos, &format!("{section}.{key}"), message, hint);
+    }
+
+    /// `Err` with every recorded error, in the usual located form.
+    pub fn finish(self) -> Result<(), ConfigError> {
+        self.d.finish().map(|_| ())
+    }
+
+    fn locate(&mut self, section: &str, key: &str) -> Option<Pos> {
+        let vehicle = self.vehicle;
+        let root = self.root.get_or_insert_with(|| {
+            let bytes = &vehicle.inputs.iter().find(|f| f.role == "vehicle")?.bytes;
+            yaml::parse(std::str::from_utf8(bytes).ok()?, Limits::default()).ok()
+        });
+        let root = root.as_ref()?;
+        let node = crate::section_node(root, section);
+        crate::key_pos(node, key).or_else(|| crate::key_pos(Some(root), section))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::files::Filesystem;
+    use std::path::Path;
+
+    const CAR: &str = "vehicle:\n  name: c\n  mass_kg: 1500\n  frontal_area_m2: 2.2\n  drag_coefficient: 0.3\n  wheel_radius_m: 0.3\nbattery:\n  capacity_kwh: 50\n  nominal_voltage_v: 400\n  internal_resistance_ohm: 0.1\nmotor:\n  peak_power_kw: 100\n  peak_torque_nm: 250\n  max_speed_rpm: 12000\nthermal:\n  coolant_tau_s: 4\n";
+
+    #[test]
+    fn errors_point_at_the_key_or_its_section() {
+        let v = crate::parse_vehicle(CAR.as_bytes(), "car.yaml", Path::new(""), &Filesystem { packaged: None }).unwrap();
+        let mut p = PairCheck::new(&v);
+        p.error("thermal", "coolant_tau_s", "too short", Some("raise it".into()));
+        p.error("thermal", "motor_tau_s", "also short", None);
+        p.error("hvac", "control_tau_s", "no section", None);
+        let text = p.finish().unwrap_err().to_string();
+        assert!(text.starts_with("error: car.yaml:16:3: thermal.coolant_tau_s: too short\n  hint: raise it\n"), "{text}");
+        assert!(text.contains("error: car.yaml:15:1: thermal.motor_tau_s: also short"), "{text}");
+        assert!(text.contains("error: car.yaml: hvac.control_tau_s: no section"), "{text}");
+    }
+
+    #[test]
+    fn nothing_recorded_is_ok() {
+        let v = crate::parse_vehicle(CAR.as_bytes(), "car.yaml", Path::new(""), &Filesystem { packaged: None }).unwrap();
+        assert!(PairCheck::new(&v).finish().is_ok());
+    }
+}

@@ -1,0 +1,190 @@
+//! No NaN or infinity may reach an output: the time series, the summary
+//! and the plots all read the bus and the books, and a non-finite value
+//! there once made plotting loop forever. After every master step the
+//! state is checked; the run stops with a [`RunError`] naming the channel,
+//! the model that writes it, the step and the simulated time.
+//!
+//! The check must not slow the loop: the fast path sums every value and
+//! tests the sum once; the culprit is looked for only when that fails.
+
+use crate::plan::Plan;
+use crate::record::Cumulative;
+use crate::sim::RunError;
+use vehron_core::{Bus, EnergyLedger, ModelInfo, SlotError};
+
+/// A non-finite value found after a step.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct NonFinite {
+    /// Slot of the model that writes it (`battery`, `coolant_loop`, ...).
+    pub slot: &'static str,
+    pub channel: String,
+    pub value: f64,
+}
+
+/// Declares the checked fields once: their names for the message and a
+/// plain array of their values for the fast path.
+macro_rules! channels {
+    ($names:ident, $values:ident, $sum:ident, $T:ty, [$($field:ident => $slot:expr),* $(,)?]) => {
+        const $names: &[(&str, &str)] = &[$((stringify!($field), $slot)),*];
+        fn $values(x: &$T) -> [f64; $names.len()] {
+            [$(x.$field),*]
+        }
+        /// Read straight from the fields: no copy into an array (and
+        /// kept out of line, where it compiles to one add per field).
+        #[inline(never)]
+        fn $sum(x: &$T) -> f64 {
+            0.0 $(+ x.$field)*
+        }
+    };
+}
+
+// Every numeric bus channel with the slot that writes it.
+channels!(BUS, bus_values, bus_sum, Bus, [
+    v_ms => "dynamics",
+    a_ms2 => "dynamics",
+    distance_m => "dynamics",
+    grade_rad => "dynamics",
+    target_v_ms => "dynamics",
+    throttle => "dynamics",
+    brake => "dynamics",
+    f_aero_n => "dynamics",
+    f_roll_n => "dynamics",
+    f_grade_n => "dynamics",
+    f_inertia_n => "dynamics",
+    wheel_torque_nm => "dynamics",
+    wheel_power_w => "dynamics",
+    motor_torque_nm => "motor",
+    motor_speed_rads => "motor",
+    motor_efficiency => "motor",
+    motor_torque_limit_nm => "motor",
+    motor_loss_w => "motor",
+    inverter_efficiency => "inverter",
+    traction_short_w => "motor",
+    p_drive_w => "inverter",
+    p_regen_w => "regen",
+    p_friction_brake_w => "regen",
+    p_hvac_w => "hvac",
+    q_hvac_w => "hvac",
+    p_aux_w => "aux_loads",
+    p_external_charge_w => "charger",
+    charger_input_power_w => "charger",
+    soc => "battery",
+    v_batt_v => "battery",
+    i_batt_a => "battery",
+    p_batt_w => "battery",
+    v_ocv_v => "battery",
+    p_batt_loss_w => "battery",
+    t_batt_k => "battery_thermal",
+    t_motor_k => "motor_thermal",
+    t_coolant_k => "coolant_loop",
+    t_cabin_k => "hvac",
+    t_ambient_k => "environment",
+]);
+
+// Every account of the books.
+channels!(LEDGER, ledger_values, ledger_sum, EnergyLedger, [
+    aero_j => "ledger", rolling_j => "ledger", grade_j => "ledger", inertia_j => "ledger", inertia_accel_j => "ledger", wheel_traction_j => "ledger", wheel_braking_j => "ledger", traction_short_j => "ledger", traction_short_s => "ledger", transmission_loss_j => "ledger", motor_loss_j => "ledger", inverter_loss_j => "ledger", friction_brake_j => "ledger", regen_path_loss_j => "ledger", drive_j => "ledger", regen_j => "ledger", regen_refused_j => "ledger", aux_j => "ledger", hvac_j => "ledger", charge_j => "ledger", charge_refused_j => "ledger", charger_input_j => "ledger", unserved_j => "ledger", battery_terminal_j => "ledger", battery_loss_j => "ledger",
+]);
+
+/// The first non-finite value: bus channels first (a bad book follows a
+/// bad channel), then model channels, then the books themselves.
+fn find(bus: &Bus, ledger: &EnergyLedger, extra: &[f64], extra_names: &dyn Fn(usize) -> (&'static str, String)) -> Option<NonFinite> {
+    if let Some(((name, slot), value)) = BUS.iter().zip(bus_values(bus)).find(|c| !c.1.is_finite()) {
+        return Some(NonFinite { slot, channel: (*name).into(), value });
+    }
+    if let Some((i, value)) = extra.iter().copied().enumerate().find(|(_, x)| !x.is_finite()) {
+        let (slot, channel) = extra_names(i);
+        return Some(NonFinite { slot, channel, value });
+    }
+    LEDGER.iter().zip(ledger_values(ledger)).find(|c| !c.1.is_finite()).map(|((name, _), value)| NonFinite { slot: "ledger", channel: format!("energy book {name}"), value })
+}
+
+/// The per-step fast path: NaN and infinities survive a sum, so one
+/// finite sum clears every value. (Finite values can only sum to
+/// infinity near 1e308, far past any bound; [`culprit`] then finds none.)
+///
+/// Each step checks what a row records: the bus, the model channels and
+/// the running totals (`cum`, which the net total ties to six accounts).
+/// The books are a sink of the bus (every account integrates a bus
+/// power), so a bad account follows a bad channel in the same step; only
+/// an account overflowing from finite inputs would not, and `ledger`, given
+/// when the run ends, catches that before the summary is written.
+#[inline]
+pub(crate) fn sum_is_finite(bus: &Bus, cum: &Cumulative, extra: &[f64], ledger: Option<&EnergyLedger>) -> bool {
+    let books = ledger.map_or(0.0, ledger_sum);
+    let totals = cum.drive_wh + cum.regen_wh + cum.hvac_wh + cum.aux_wh + cum.net_wh;
+    (bus_sum(bus) + totals + extra.iter().sum::<f64>() + books).is_finite()
+}
+
+/// The non-finite value, if any; `n_battery` model channels come first in
+/// `extra`, then the HVAC model's.
+#[cold]
+#[inline(never)]
+pub(crate) fn culprit(bus: &Bus, ledger: &EnergyLedger, extra: &[f64], battery: &ModelInfo, hvac: &ModelInfo) -> Option<NonFinite> {
+    // The running totals are the books in Wh, so the books name the culprit.
+    let n_battery = battery.channels.len();
+    let names = |i: usize| {
+        if i < n_battery {
+            ("battery", battery.channels[i].column("battery"))
+        } else {
+            ("hvac", hvac.channels.get(i - n_battery).map_or_else(|| format!("hvac channel {}", i - n_battery), |c| c.column("hvac")))
+        }
+    };
+    find(bus, ledger, extra, &names)
+}
+
+/// The run error for `bad`, found after step `tick`.
+#[cold]
+pub(crate) fn run_error(bad: NonFinite, tick: u64, plan: &Plan, battery: &ModelInfo, hvac: &ModelInfo) -> RunError {
+    let info = match bad.slot {
+        "battery" => battery.clone(),
+        "hvac" => hvac.clone(),
+        slot => crate::sim::builtin_modules(plan).into_iter().find(|m| m.slot == slot).map_or_else(|| native(slot), |m| m.info),
+    };
+    let model = match &info.source {
+        Some(src) => format!("`{}` {} ({})", info.name, info.version, src.path),
+        None => format!("`{}` {}", info.name, info.version),
+    };
+    let error = SlotError::BadOutput(format!("{} became {}, expected a finite number; the run stops before it reaches an output", bad.channel, bad.value));
+    RunError { slot: bad.slot, model, tick, time_s: tick as f64 * plan.dt_s, error }
+}
+
+fn native(name: &str) -> ModelInfo {
+    ModelInfo { name: name.into(), version: env!("CARGO_PKG_VERSION").into(), kind: "native".into(), ..ModelInfo::default() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn info() -> ModelInfo {
+        ModelInfo::default()
+    }
+
+    fn sum_is_finite(bus: &Bus, ledger: &EnergyLedger, extra: &[f64]) -> bool {
+        super::sum_is_finite(bus, &Cumulative::default(), extra, Some(ledger))
+    }
+
+    #[test]
+    fn finite_state_passes_and_each_kind_of_bad_value_is_found() {
+        let (mut bus, mut ledger) = (Bus { soc: 0.5, t_batt_k: 300.0, ..Bus::default() }, EnergyLedger::default());
+        assert!(sum_is_finite(&bus, &ledger, &[1.0, -2.0]));
+        // The largest finite values are not mistaken for infinity.
+        bus.distance_m = f64::MAX;
+        ledger.aero_j = -f64::MAX;
+        assert!(sum_is_finite(&bus, &ledger, &[f64::MIN_POSITIVE]));
+        assert_eq!(culprit(&bus, &ledger, &[], &info(), &info()), None);
+        bus.t_coolant_k = f64::NEG_INFINITY;
+        assert!(!sum_is_finite(&bus, &ledger, &[]));
+        let bad = culprit(&bus, &ledger, &[], &info(), &info()).unwrap();
+        assert_eq!((bad.slot, bad.channel.as_str()), ("coolant_loop", "t_coolant_k"));
+        bus.t_coolant_k = 300.0;
+        ledger.hvac_j = f64::INFINITY;
+        assert!(!sum_is_finite(&bus, &ledger, &[]));
+        assert_eq!(culprit(&bus, &ledger, &[], &info(), &info()).unwrap().slot, "ledger");
+        ledger.hvac_j = 0.0;
+        assert!(!sum_is_finite(&bus, &ledger, &[0.0, f64::NAN]));
+        let bad = culprit(&bus, &ledger, &[0.0, f64::NAN], &info(), &info()).unwrap();
+        assert_eq!((bad.slot, bad.channel.as_str()), ("hvac", "hvac channel 1"));
+    }
+}

@@ -206,13 +206,15 @@ impl FieldType for u32 {
                     Check::Count(..) | Check::AtLeastOne => check.describe(),
                     _ => "a whole number >= 0".into(),
                 };
-                Err(format!("expected {expected}, found {}", compact(x)))
+                // A whole number is shown as typed while it is short.
+                let shown = if x.fract() == 0.0 && x.abs() < 1e15 { format!("{}", x as i64) } else { compact(x) };
+                Err(format!("expected {expected}, found {shown}"))
             }
             Err(_) => Err(format!("expected a whole number, found {}", found(node))),
         }
     }
     fn check(&self, check: Check) -> Result<(), String> {
-        f64::from(*self).check(check)
+        f64::from(*self).check(check).map_err(|_| self.to_string())
     }
     fn to_json(&self) -> Json {
         json!(self)

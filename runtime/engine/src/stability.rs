@@ -45,7 +45,11 @@ impl Window<'_> {
 
 /// Seconds, rounded to 9 significant digits so 100 × 0.1 shows as 10.
 fn secs(x: f64) -> String {
-    compact(format!("{x:.8e}").parse().unwrap_or(x))
+    significant(x, 9)
+}
+
+fn significant(x: f64, digits: usize) -> String {
+    compact(format!("{x:.*e}", digits - 1).parse().unwrap_or(x))
 }
 
 /// Every time constant of `v` that is not above its window under `t`.
@@ -100,9 +104,9 @@ fn check_cabin(check: &mut PairCheck<'_>, cabin: &CabinParams, w: &Window<'_>, t
             "interior_thermal_mass_kjk",
             format!(
                 "leaves the cabin a time constant of {} s (heat capacity {} J/K over the envelope and ventilation conductance at {} km/h), which must be > {} s: the cabin temperature steps explicitly {} and would overshoot and diverge whenever heating or cooling is off or at its limit",
-                secs(passive_tau_s),
-                secs(cabin.heat_capacity_jk()),
-                secs(top_speed_ms * 3.6),
+                significant(passive_tau_s, 3),
+                significant(cabin.heat_capacity_jk(), 3),
+                significant(top_speed_ms * 3.6, 4),
                 secs(w.s()),
                 w.every()
             ),

@@ -124,7 +124,7 @@ fn bad_input_paths_give_one_clear_message_and_no_package() {
     assert_input_error(&vehron(d, &["run-example", "no_such_car", "wltc_class3b"]), "no packaged vehicle named `no_such_car`");
     std::fs::write(d.join("bad.yaml"), "vehicle:\n  name: x\n  mass_kg: -5\n  mas_kg: 3\n").unwrap();
     let o = vehron(d, &["validate", "bad.yaml"]);
-    assert_input_error(&o, "bad.yaml:3:12: vehicle.mass_kg: expected a number > 0, found -5");
+    assert_input_error(&o, "bad.yaml:3:12: vehicle.mass_kg: expected a number in 50..=100000, found -5");
     assert!(stderr(&o).contains("did you mean `mass_kg`?"), "{}", stderr(&o));
     assert!(stderr(&o).contains("required section `battery:` is missing"));
     assert!(!d.join("output").exists(), "no output for bad input");

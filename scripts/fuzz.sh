@@ -9,7 +9,7 @@
 # Uses `cargo fuzz` (cargo install cargo-fuzz) when it is on PATH, else
 # builds the same instrumented binaries with plain cargo and RUSTFLAGS.
 # Seeds come from tests/fixtures, tests/bad_input, resources/ and
-# fuzz/regressions; the growing corpus is fuzz/corpus/<target> (ignored by git).
+# fuzz/seeds and fuzz/regressions; the growing corpus is fuzz/corpus/<target> (ignored by git).
 set -euo pipefail
 
 SECONDS_EACH="${1:-60}"
@@ -54,9 +54,9 @@ seed() { # seed TARGET FILE...
 }
 shopt -s nullglob
 seed config_loader "$ROOT"/tests/fixtures/*.yaml "$ROOT"/resources/vehicles/*.yaml "$ROOT"/resources/testcases/*.yaml \
-    "$ROOT"/tests/bad_input/*/*.yaml "$FUZZ"/regressions/config_loader/*
-seed drive_cycle "$ROOT"/resources/drive_cycles/*.csv "$ROOT"/tests/bad_input/*/cycle.csv "$FUZZ"/regressions/drive_cycle/*
-seed motor_map "$ROOT"/tests/bad_input/*/map.csv "$FUZZ"/regressions/motor_map/*
+    "$ROOT"/tests/bad_input/*/*.yaml "$FUZZ"/seeds/config_loader/* "$FUZZ"/regressions/config_loader/*
+seed drive_cycle "$ROOT"/resources/drive_cycles/*.csv "$ROOT"/tests/bad_input/*/cycle.csv "$FUZZ"/seeds/drive_cycle/* "$FUZZ"/regressions/drive_cycle/*
+seed motor_map "$ROOT"/tests/bad_input/*/map.csv "$FUZZ"/seeds/motor_map/* "$FUZZ"/regressions/motor_map/*
 
 failed=()
 for t in "${TARGETS[@]}"; do

@@ -252,26 +252,37 @@ fn corpus() {
     assert!(failed.is_empty(), "{} of {} case(s) failed:\n{}", failed.len(), results.len(), failed.join("\n\n"));
 }
 
-/// Each input a fuzz target once crashed on, kept under
-/// `fuzz/regressions/<target>/`, fed to the same function.
+/// Each fuzz target's committed seeds (`fuzz/seeds/<target>/`, required)
+/// and every input it once crashed on (`fuzz/regressions/<target>/`), fed
+/// to the same function.
 #[test]
 fn fuzz_regressions() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/regressions");
-    let mut count = 0;
+    let fuzz = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz");
     for target in ["config_loader", "drive_cycle", "motor_map"] {
-        let Ok(rd) = std::fs::read_dir(root.join(target)) else { continue };
-        for e in rd.flatten() {
-            let p = e.path();
-            if !p.is_file() || p.extension().is_some_and(|x| x == "md") {
-                continue;
-            }
-            let bytes = std::fs::read(&p).unwrap();
-            let r = std::panic::catch_unwind(|| fuzz_body(target, &bytes));
-            assert!(r.is_ok(), "{} panicked again", p.display());
-            count += 1;
-        }
+        // Seeds are committed for every target, so an empty or missing
+        // folder means something was lost, not that there is nothing to do.
+        let seeds = replay_folder(target, &fuzz.join("seeds").join(target));
+        assert!(seeds > 0, "fuzz/seeds/{target}/ is missing or empty; every fuzz target keeps a seed corpus there");
+        let regressions = replay_folder(target, &fuzz.join("regressions").join(target));
+        eprintln!("{target}: {seeds} seed(s), {regressions} regression input(s) replayed");
     }
-    eprintln!("{count} fuzz regression input(s) replayed");
+}
+
+/// Replays every input file of `dir` (none when it does not exist).
+fn replay_folder(target: &str, dir: &Path) -> usize {
+    let Ok(rd) = std::fs::read_dir(dir) else { return 0 };
+    let mut count = 0;
+    for e in rd.flatten() {
+        let p = e.path();
+        if !p.is_file() || p.extension().is_some_and(|x| x == "md") {
+            continue;
+        }
+        let bytes = std::fs::read(&p).unwrap();
+        let r = std::panic::catch_unwind(|| fuzz_body(target, &bytes));
+        assert!(r.is_ok(), "{} panicked again", p.display());
+        count += 1;
+    }
+    count
 }
 
 /// What each fuzz target does with one input (kept in step with fuzz/fuzz_targets/).

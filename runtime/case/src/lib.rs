@@ -11,6 +11,7 @@
 //! rasterisation is a pure function of the run: writing the same run twice
 //! gives byte-identical summary, time series, README and SVG plots.
 
+pub mod naming;
 pub mod plots;
 pub mod readme;
 pub mod summary;
@@ -23,6 +24,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use vehron_config::{TestcaseConfig, VehicleConfig};
 use vehron_engine::RunResult;
 
+pub use naming::{case_name, slug};
 pub use summary::{energy_terms_wh, summary_json};
 pub use timeseries::{write_timeseries, EXTRA_COLUMNS, VEHRON_COLUMNS};
 
@@ -73,33 +75,6 @@ fn io_err(path: &Path, action: &'static str, e: std::io::Error) -> CaseError {
         _ => e.to_string(),
     };
     CaseError { path: path.to_path_buf(), action, reason }
-}
-
-/// Lower-case, spaces and every non-alphanumeric character become `_`,
-/// runs of `_` collapse, no leading or trailing `_` (VEHRON's slug).
-pub fn slug(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars().flat_map(char::to_lowercase) {
-        if c.is_alphanumeric() && c.is_ascii() {
-            out.push(c);
-        } else if !out.ends_with('_') {
-            out.push('_');
-        }
-    }
-    out.trim_matches('_').to_string()
-}
-
-/// `case_<powertrain>_<archetype>_<testcase slug>` (VEHRON's name without
-/// its timestamp; [`write_case`] appends a counter instead).
-pub fn case_name(inputs: &CaseInputs) -> String {
-    let body = &inputs.vehicle.body;
-    let mut parts = vec!["case".to_string()];
-    for p in [slug(&body.powertrain), slug(&body.archetype), slug(&inputs.testcase.identity.name)] {
-        if !p.is_empty() {
-            parts.push(p);
-        }
-    }
-    parts.join("_")
 }
 
 /// File name an input is copied under, relative to the package root.

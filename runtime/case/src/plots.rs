@@ -153,7 +153,9 @@ impl PlotData {
             tp: pick(&t, &idx_power),
             tq: pick(&t, &idx_plain),
             energy,
-            title,
+            // No font draws a control character and XML 1.0 forbids most;
+            // plotters escapes `<`, `&` and quotes itself.
+            title: vehron_core::text::label(&title),
         }
     }
 }

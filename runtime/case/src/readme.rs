@@ -9,9 +9,10 @@ fn wh(j: f64) -> f64 {
     j / vehron_core::J_PER_WH
 }
 
-/// Markdown table cell text: pipes escaped, newlines flattened.
-fn cell(s: &str) -> String {
-    s.replace('|', "\\|").replace('\n', " ")
+/// Text from the inputs or from a model's self-description, made inert
+/// for Markdown (no HTML, no emphasis, no broken table rows).
+fn md(s: &str) -> String {
+    vehron_core::text::markdown(s)
 }
 
 pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String {
@@ -24,12 +25,12 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     let _ = writeln!(s, "Written by VEHRON-rs {}.\n", inputs.program_version);
 
     let _ = writeln!(s, "## What was run\n");
-    let _ = writeln!(s, "- Vehicle: **{}** ({}, {})", v.body.name, v.body.powertrain, v.body.archetype);
-    let _ = writeln!(s, "- Testcase: **{}**", t.identity.name);
+    let _ = writeln!(s, "- Vehicle: **{}** ({}, {})", md(&v.body.name), md(&v.body.powertrain), md(&v.body.archetype));
+    let _ = writeln!(s, "- Testcase: **{}**", md(&t.identity.name));
     if !t.identity.description.is_empty() {
-        let _ = writeln!(s, "- Description: {}", t.identity.description.replace('\n', " "));
+        let _ = writeln!(s, "- Description: {}", md(&t.identity.description));
     }
-    let _ = writeln!(s, "- Route mode: {}", t.route.mode);
+    let _ = writeln!(s, "- Route mode: {}", md(&t.route.mode));
     match t.route.distance_km {
         Some(d) => {
             let _ = writeln!(s, "- Target distance: {d} km");
@@ -46,8 +47,8 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     let _ = writeln!(s, "|---|---|---|---|---|---|");
     for m in &run.modules {
         let every = (m.rate_divisor as f64 * run.dt_s * 1e9).round() / 1e9;
-        let src = m.info.source.as_ref().map_or(String::new(), |src| format!("`{}` (sha256 {}…)", cell(&src.path), &src.sha256[..src.sha256.len().min(12)]));
-        let _ = writeln!(s, "| {} | {} | {} | {} | {} step(s) = {} s | {} |", m.slot, cell(&m.info.name), cell(&m.info.version), cell(&m.info.kind), m.rate_divisor, every, src);
+        let src = m.info.source.as_ref().map_or(String::new(), |src| format!("{} (sha256 {}…)", md(&src.path), md(&src.sha256[..src.sha256.len().min(12)])));
+        let _ = writeln!(s, "| {} | {} | {} | {} | {} step(s) = {} s | {} |", m.slot, md(&m.info.name), md(&m.info.version), md(&m.info.kind), m.rate_divisor, every, src);
     }
 
     let _ = writeln!(s, "\n## Results\n");
@@ -110,7 +111,8 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
         let _ = writeln!(s, "None.\n");
     } else {
         for w in &warnings {
-            let _ = writeln!(s, "- {}", w.replace('\n', "\n  "));
+            let lines: Vec<String> = w.lines().map(md).collect();
+            let _ = writeln!(s, "- {}", lines.join("\n  "));
         }
         s.push('\n');
     }

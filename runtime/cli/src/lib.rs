@@ -26,7 +26,7 @@ pub fn main() -> ExitCode {
     match commands::dispatch(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("{e}");
+            report::say(&e);
             ExitCode::from(e.code)
         }
     }

@@ -1,4 +1,6 @@
 //! What a person sees on stderr: the spec sheet, progress, the headline.
+//! Names and messages from the inputs pass through [`shown`] so that no
+//! control character (an escape sequence) reaches the terminal.
 
 use std::io::{IsTerminal, Write};
 use std::path::Path;
@@ -6,17 +8,28 @@ use vehron_config::{TestcaseConfig, VehicleConfig};
 use vehron_core::{Bus, J_PER_WH};
 use vehron_engine::RunResult;
 
+/// Input text for one line of the terminal.
+pub fn shown(s: &str) -> String {
+    vehron_core::text::terminal(s)
+}
+
+/// Prints a message that may span lines (an error or warning with its
+/// hint) with every other control character made visible.
+pub fn say(message: &impl std::fmt::Display) {
+    eprintln!("{}", vehron_core::text::terminal_lines(&message.to_string()));
+}
+
 pub fn spec_sheet(v: &VehicleConfig, t: &TestcaseConfig) {
     let b = &v.body;
     let bat = &v.battery;
     let route = match &t.cycle {
-        Some(c) => format!("drive cycle {} ({:.0} s, {:.3} km per pass)", c.name, c.duration_s(), c.distance_m() / 1000.0),
+        Some(c) => format!("drive cycle {} ({:.0} s, {:.3} km per pass)", shown(&c.name), c.duration_s(), c.distance_m() / 1000.0),
         None => format!("constant {:.1} km/h", t.route.target_speed_kmh),
     };
-    eprintln!("vehicle   {} — {:.0} kg + {:.0} kg payload, CdA {:.3} m², Crr {}", b.name, v.mass_kg(), t.payload_kg(), b.drag_coefficient * b.frontal_area_m2, v.tyre.rolling_resistance_coeff);
+    eprintln!("vehicle   {} — {:.0} kg + {:.0} kg payload, CdA {:.3} m², Crr {}", shown(&b.name), v.mass_kg(), t.payload_kg(), b.drag_coefficient * b.frontal_area_m2, v.tyre.rolling_resistance_coeff);
     eprintln!("battery   {} {:.1} kWh @ {:.0} V, SoC {:.3} in [{}, {}]", bat.model, bat.capacity_kwh, bat.nominal_voltage_v, bat.soc_init, bat.soc_min, bat.soc_max);
     eprintln!("motor     {} {:.0} kW / {:.0} N·m, β = {}", v.motor.model, v.motor.peak_power_kw, v.motor.peak_torque_nm, v.motor.regen_blend_factor);
-    eprintln!("testcase  {} — {route}, {:.1} °C, dt {} s", t.identity.name, t.environment.ambient_temp_c, t.simulation.dt_s);
+    eprintln!("testcase  {} — {route}, {:.1} °C, dt {} s", shown(&t.identity.name), t.environment.ambient_temp_c, t.simulation.dt_s);
 }
 
 pub struct Progress {
@@ -55,7 +68,7 @@ impl Progress {
 pub fn headline(run: &RunResult, dir: &Path) {
     let l = &run.ledger;
     for w in &run.warnings {
-        eprintln!("warning: {w}");
+        say(&format!("warning: {w}"));
     }
     eprintln!("distance  {:.3} km in {:.1} s ({})", run.distance_km(), run.sim_time_s(), run.stop.as_str());
     eprintln!("SoC       {:.4} → {:.4}", run.soc_initial, run.last().soc);
@@ -72,5 +85,5 @@ pub fn headline(run: &RunResult, dir: &Path) {
         l.charge_j / J_PER_WH
     );
     eprintln!("          {:.2} kWh/100 km", run.kwh_per_100km());
-    eprintln!("case      {}", dir.display());
+    eprintln!("case      {}", shown(&dir.display().to_string()));
 }

@@ -24,7 +24,29 @@ pub enum Check {
     AtLeastOne,
     NonEmpty,
     OneOf(&'static [&'static str]),
+    /// A name shown in reports and used in folder names: 1 to
+    /// [`MAX_NAME_CHARS`] characters, no control characters.
+    Name,
+    /// Short free text that may be empty: at most [`MAX_NAME_CHARS`]
+    /// characters, no control characters.
+    Label,
+    /// Longer free text: at most [`MAX_TEXT_CHARS`] characters; line
+    /// breaks and tabs are the only control characters allowed.
+    Text,
+    /// A file path, relative to the file that names it: at most
+    /// [`MAX_PATH_CHARS`] characters, no control characters.
+    Path,
 }
+
+/// Longest name or label, in characters: room for a readable title; a
+/// folder name derived from it is bounded separately.
+pub const MAX_NAME_CHARS: usize = 120;
+/// Longest description, in characters.
+pub const MAX_TEXT_CHARS: usize = 4000;
+/// Longest referenced path, in characters (PATH_MAX on Linux is 4096 bytes).
+pub const MAX_PATH_CHARS: usize = 1024;
+/// How much of a wrong value an error message quotes.
+const QUOTE_CHARS: usize = 60;
 
 impl Check {
     /// Human text for "expected ...".
@@ -37,8 +59,22 @@ impl Check {
             Check::Efficiency => "a fraction in (0, 1]".into(),
             Check::Range(lo, hi) => format!("a number in {lo}..={hi}"),
             Check::AtLeastOne => "a whole number >= 1".into(),
-            Check::NonEmpty => "a non-empty string".into(),
+            Check::NonEmpty => "a non-empty text".into(),
             Check::OneOf(options) => format!("one of {}", quote_list(options)),
+            Check::Name => format!("a name of 1 to {MAX_NAME_CHARS} characters, no control characters"),
+            Check::Label => format!("text of at most {MAX_NAME_CHARS} characters, no control characters"),
+            Check::Text => format!("text of at most {MAX_TEXT_CHARS} characters (line breaks and tabs are the only control characters allowed)"),
+            Check::Path => "a file path (relative to this file)".into(),
+        }
+    }
+
+    /// Length limit and allowed control characters of a text check.
+    fn text_rule(self) -> Option<(usize, &'static [char])> {
+        match self {
+            Check::Name | Check::Label => Some((MAX_NAME_CHARS, &[])),
+            Check::Text => Some((MAX_TEXT_CHARS, &['\n', '\t'])),
+            Check::Path => Some((MAX_PATH_CHARS, &[])),
+            _ => None,
         }
     }
 
@@ -47,7 +83,7 @@ impl Check {
             return false;
         }
         match self {
-            Check::Any | Check::NonEmpty | Check::OneOf(_) => true,
+            Check::Any | Check::NonEmpty | Check::OneOf(_) | Check::Name | Check::Label | Check::Text | Check::Path => true,
             Check::Positive => x > 0.0,
             Check::NonNegative => x >= 0.0,
             Check::Fraction => (0.0..=1.0).contains(&x),
@@ -83,6 +119,19 @@ impl Check {
             Check::NonEmpty => {
                 s.insert("minLength".into(), json!(1));
             }
+            Check::Name => {
+                s.insert("minLength".into(), json!(1));
+                s.insert("maxLength".into(), json!(MAX_NAME_CHARS));
+                s.insert("pattern".into(), json!(NO_CONTROL_PATTERN));
+            }
+            Check::Label | Check::Path => {
+                s.insert("maxLength".into(), json!(if self == Check::Path { MAX_PATH_CHARS } else { MAX_NAME_CHARS }));
+                s.insert("pattern".into(), json!(NO_CONTROL_PATTERN));
+            }
+            Check::Text => {
+                s.insert("maxLength".into(), json!(MAX_TEXT_CHARS));
+                s.insert("pattern".into(), json!("^[^\\u0000-\\u0008\\u000b-\\u001f\\u007f-\\u009f]*$"));
+            }
             Check::OneOf(options) => {
                 s.insert("enum".into(), json!(options));
             }
@@ -90,6 +139,9 @@ impl Check {
         }
     }
 }
+
+/// JSON Schema pattern: no C0, DEL or C1 control character.
+const NO_CONTROL_PATTERN: &str = "^[^\\u0000-\\u001f\\u007f-\\u009f]*$";
 
 pub fn quote_list(items: &[&str]) -> String {
     items.iter().map(|s| format!("`{s}`")).collect::<Vec<_>>().join(", ")
@@ -111,10 +163,20 @@ pub trait FieldType: Sized + Clone {
     fn placeholder() -> Self;
 }
 
+/// A value as quoted in a message: control characters made visible and
+/// long text cut, so a hostile value cannot flood or drive the terminal.
+pub fn quote_value(text: &str) -> String {
+    let mut cut: String = text.chars().take(QUOTE_CHARS).collect();
+    if cut.len() < text.len() {
+        cut.push_str(&format!("… ({} characters)", text.chars().count()));
+    }
+    vehron_core::text::terminal(&cut)
+}
+
 fn found(node: &Node) -> String {
     match &node.value {
-        Value::Str { text, quoted: true } => format!("the string \"{text}\""),
-        Value::Str { text, quoted: false } => format!("`{text}`"),
+        Value::Str { text, quoted: true } => format!("the string \"{}\"", quote_value(text)),
+        Value::Str { text, quoted: false } => format!("`{}`", quote_value(text)),
         Value::Number(x) => format!("{x}"),
         Value::Bool(b) => b.to_string(),
         other => Node { value: other.clone(), pos: node.pos }.type_name().to_string(),
@@ -217,6 +279,9 @@ impl FieldType for String {
         }
     }
     fn check(&self, check: Check) -> Result<(), String> {
+        if let Some((max_chars, allowed)) = check.text_rule() {
+            return check_text(self, check == Check::Name, max_chars, allowed);
+        }
         let ok = match check {
             Check::NonEmpty => !self.trim().is_empty(),
             Check::OneOf(options) => options.contains(&self.as_str()),
@@ -225,7 +290,7 @@ impl FieldType for String {
         if ok {
             Ok(())
         } else {
-            Err(format!("\"{self}\""))
+            Err(format!("\"{}\"", quote_value(self)))
         }
     }
     fn to_json(&self) -> Json {
@@ -234,6 +299,22 @@ impl FieldType for String {
     fn placeholder() -> Self {
         String::new()
     }
+}
+
+/// Length and control-character rule of a text field; `Err` says what was
+/// found without repeating a long or hostile value.
+fn check_text(s: &str, non_empty: bool, max_chars: usize, allowed: &[char]) -> Result<(), String> {
+    if non_empty && s.trim().is_empty() {
+        return Err(if s.is_empty() { "an empty text".into() } else { "only white space".into() });
+    }
+    let chars = s.chars().count();
+    if chars > max_chars {
+        return Err(format!("{chars} characters"));
+    }
+    if let Some((i, c)) = vehron_core::text::first_control(s, allowed) {
+        return Err(format!("the control character U+{:04X} at character {}", u32::from(c), i + 1));
+    }
+    Ok(())
 }
 
 impl<T: FieldType> FieldType for Option<T> {
@@ -327,6 +408,23 @@ pub struct FieldSpec {
 }
 
 impl FieldSpec {
+    /// What the field accepts, for the YAML reference: follows the type
+    /// (a bool or a map has no numeric check to describe).
+    pub fn allowed(&self) -> String {
+        let base = match &self.schema_type {
+            Json::Array(types) => types.first().and_then(Json::as_str).unwrap_or(""),
+            t => t.as_str().unwrap_or(""),
+        };
+        match (base, self.check) {
+            ("boolean", _) => "`true` or `false`".into(),
+            ("object", _) => "a mapping of name: number".into(),
+            ("array", _) => "a list of texts".into(),
+            ("string", Check::Any) => "text".into(),
+            ("integer", c) => c.describe().replacen("a number", "a whole number", 1),
+            (_, c) => c.describe(),
+        }
+    }
+
     pub fn json_schema(&self) -> Json {
         let mut s = serde_json::Map::new();
         s.insert("type".into(), self.schema_type.clone());

@@ -6,8 +6,8 @@ use crate::section;
 section! {
     /// `testcase:` — identity.
     pub struct Identity {
-        name: String = required, Check::NonEmpty, "", "Testcase name, shown in reports and folder names";
-        description: String = (""), Check::Any, "", "Free text copied into the case README";
+        name: String = required, Check::Name, "", "Testcase name, shown in reports and folder names";
+        description: String = (""), Check::Text, "", "Free text copied into the case README";
     }
 }
 
@@ -30,7 +30,7 @@ section! {
         distance_km: Option<f64> = (None), Check::Positive, "km", "Stop when this distance is reached (drive cycles repeat until then); required for parametric";
         grade_pct: f64 = (0.0), Check::Range(-50.0, 50.0), "%", "Constant road grade (a cycle's grade or elevation column replaces it)";
         target_speed_kmh: f64 = (0.0), Check::Range(0.0, 400.0), "km/h", "Constant speed of a parametric route";
-        drive_cycle_file: Option<String> = (None), Check::Any, "", "Speed trace CSV (time_s,speed_kmh[,grade_pct|elevation_m]); a packaged cycle name also works";
+        drive_cycle_file: Option<String> = (None), Check::Path, "", "Speed trace CSV (time_s,speed_kmh[,grade_pct|elevation_m]); a packaged cycle name also works";
         repeat: Option<u32> = (None), Check::AtLeastOne, "", "Run the cycle this many times (when no distance_km is given; default 1)";
         range_test: bool = (false), Check::Any, "", "Repeat the cycle until soc_min and report the range";
     }

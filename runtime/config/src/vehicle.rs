@@ -11,8 +11,8 @@ use crate::section;
 section! {
     /// `vehicle:` — body and driveline.
     pub struct Body {
-        name: String = required, Check::NonEmpty, "", "Vehicle name, shown in reports";
-        archetype: String = ("car"), Check::Any, "", "Free-text class, used in the case folder name";
+        name: String = required, Check::Name, "", "Vehicle name, shown in reports and plot titles";
+        archetype: String = ("car"), Check::Label, "", "Free-text class, used in the case folder name";
         powertrain: String = ("bev"), Check::OneOf(&["bev"]), "", "Only battery-electric is supported";
         mass_kg: f64 = required, Check::Positive, "kg", "Kerb mass";
         payload_kg: f64 = (0.0), Check::NonNegative, "kg", "Fixed payload added to the kerb mass";
@@ -32,10 +32,10 @@ section! {
     /// `battery:` — the traction pack and its model.
     pub struct Battery {
         model: String = ("rint"), Check::OneOf(BATTERY_MODELS), "", "Battery model: rint, ecm_2rc, or wasm (a WebAssembly component)";
-        wasm_file: Option<String> = (None), Check::Any, "", "Path to the .wasm component when model is wasm (relative to this file)";
+        wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
         params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number)";
-        external_module_path: Option<String> = (None), Check::Any, "", "VEHRON's external slot; only a .wasm path is accepted here";
-        external_class_name: Option<String> = (None), Check::Any, "", "VEHRON's external class name (unused for .wasm)";
+        external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
+        external_class_name: Option<String> = (None), Check::Label, "", "VEHRON's external class name (unused for .wasm)";
         capacity_kwh: f64 = required, Check::Positive, "kWh", "Usable energy at nominal voltage";
         nominal_voltage_v: f64 = required, Check::Positive, "V", "Nominal pack voltage; also the Rint open-circuit voltage";
         internal_resistance_ohm: f64 = required, Check::Positive, "ohm", "Pack internal resistance (R0 of the ECM by default)";
@@ -50,8 +50,8 @@ section! {
         c1_f: Option<f64> = (None), Check::Positive, "F", "ECM first RC capacitance (default 8000 F)";
         r2_ohm: Option<f64> = (None), Check::Positive, "ohm", "ECM second RC resistance (default 0.9 × R0)";
         c2_f: Option<f64> = (None), Check::Positive, "F", "ECM second RC capacitance (default 35000 F)";
-        ocv_empty_v: Option<f64> = (None), Check::Positive, "V", "ECM OCV curve end point at SoC 0 (default 0.90 × nominal)";
-        ocv_full_v: Option<f64> = (None), Check::Positive, "V", "ECM OCV curve end point at SoC 1 (default 1.08 × nominal); default AC CV target";
+        ocv_empty_v: Option<f64> = (None), Check::Positive, "V", "ECM OCV line at SoC 0 (default 0.90 × nominal); the tanh term puts the OCV at SoC 0 below it by ocv_shape_gain × (full − empty) × tanh 2";
+        ocv_full_v: Option<f64> = (None), Check::Positive, "V", "ECM OCV line at SoC 1 (default 1.08 × nominal; the OCV at SoC 1 lies above it by the same tanh term); default AC CV target";
         ocv_shape_gain: Option<f64> = (None), Check::NonNegative, "", "ECM OCV tanh shape gain (default 0.08)";
     }
 }
@@ -62,7 +62,7 @@ section! {
     /// `motor:` — traction motor envelope, efficiency, inverter and regen path.
     pub struct Motor {
         model: String = ("analytical"), Check::OneOf(MOTOR_MODELS), "", "analytical, or efficiency_map (bilinear lookup in map_file)";
-        map_file: Option<String> = (None), Check::Any, "", "Efficiency map CSV: speed_rpm,torque_nm,efficiency on a full grid";
+        map_file: Option<String> = (None), Check::Path, "", "Efficiency map CSV: speed_rpm,torque_nm,efficiency on a full grid";
         peak_power_kw: f64 = required, Check::Positive, "kW", "Peak motoring power P_pk";
         peak_torque_nm: f64 = required, Check::Positive, "N*m", "Peak motoring torque T_pk";
         max_speed_rpm: f64 = required, Check::Positive, "rpm", "Maximum motor speed";
@@ -84,7 +84,7 @@ section! {
     pub struct Tyre {
         model: String = ("rolling_resistance"), Check::OneOf(&["rolling_resistance"]), "", "Rolling-resistance model (the only one)";
         rolling_resistance_coeff: f64 = (0.010), Check::Positive, "", "Crr; rolling force is m g Crr cos(theta) (1 + 0.01 v)";
-        tyre_size: String = (""), Check::Any, "", "Informational tyre size";
+        tyre_size: String = (""), Check::Label, "", "Informational tyre size";
     }
 }
 
@@ -94,10 +94,10 @@ section! {
     /// `hvac:` — lumped cabin and its heating/cooling system.
     pub struct Hvac {
         model: String = ("cabin_load"), Check::OneOf(HVAC_MODELS), "", "cabin_load (native), or wasm";
-        wasm_file: Option<String> = (None), Check::Any, "", "Path to the .wasm component when model is wasm";
+        wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
         params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model";
-        external_module_path: Option<String> = (None), Check::Any, "", "VEHRON's external slot; only a .wasm path is accepted here";
-        external_class_name: Option<String> = (None), Check::Any, "", "VEHRON's external class name (unused for .wasm)";
+        external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
+        external_class_name: Option<String> = (None), Check::Label, "", "VEHRON's external class name (unused for .wasm)";
         rated_power_kw: f64 = (4.0), Check::Positive, "kW", "Thermal power limit of heating and cooling";
         cabin_volume_m3: f64 = (2.8), Check::Positive, "m3", "Cabin air volume";
         cop_cooling: f64 = (2.5), Check::Positive, "", "Cooling coefficient of performance";
@@ -111,7 +111,7 @@ section! {
         fresh_air_ach: f64 = (8.0), Check::Positive, "1/h", "Fresh-air changes per hour";
         occupant_sensible_w: f64 = (75.0), Check::Positive, "W", "Sensible heat per occupant";
         control_tau_s: f64 = (240.0), Check::Positive, "s", "Time constant of the cabin control law";
-        deadband_k: f64 = (0.25), Check::NonNegative, "K", "Heating only below set-point − band, cooling only above set-point + band; both inside";
+        deadband_k: f64 = (0.25), Check::NonNegative, "K", "Heating is allowed up to set-point + band and cooling down to set-point − band, so both act inside the band and the cabin settles on the set-point";
     }
 }
 

@@ -7,11 +7,13 @@
 //! - [`slots`]: the [`BatteryModel`] and [`HvacModel`] traits — the seam
 //!   where native models and WebAssembly components plug in.
 //! - [`ledger`]: [`EnergyLedger`], the run's energy books.
+//! - [`text`]: escaping of input text for terminals, Markdown and labels.
 
 pub mod bus;
 pub mod ledger;
 pub mod rate;
 pub mod slots;
+pub mod text;
 pub mod time;
 
 pub use bus::{Bus, ChargeState, ChargerMode, HvacMode};

@@ -2,6 +2,7 @@
 
 use crate::args::{ModelCommand, Slot};
 use crate::error::CliError;
+use crate::report::shown;
 use std::time::Instant;
 use vehron_core::{slots, BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup};
 use vehron_wasm_host::Host;
@@ -24,16 +25,16 @@ fn inspect(file: &std::path::Path) -> Result<(), CliError> {
     println!("sha256     {}", i.sha256);
     println!("size       {} bytes", i.size_bytes);
     println!("world      {}:{}@{} ({})", i.package, i.world, i.version, i.interface);
-    println!("model      {} {} — {}", i.info.name, i.info.version, i.info.description);
+    println!("model      {} {} — {}", shown(&i.info.name), shown(&i.info.version), shown(&i.info.description));
     println!("wasi       {}", if i.uses_wasi { "imports WASI (runs in the locked-down deterministic WASI context)" } else { "none" });
     println!("exports    {}", i.exports.join(", "));
     println!("imports    {}", if i.imports.is_empty() { "(none)".to_string() } else { i.imports.join(", ") });
     println!("parameters");
     for p in &i.info.params {
-        println!("  {:<24} {:>12} {:<6} {}", p.name, p.default_value, p.unit, p.description);
+        println!("  {:<24} {:>12} {:<6} {}", shown(&p.name), p.default_value, shown(&p.unit), shown(&p.description));
     }
     if !i.info.channels.is_empty() {
-        println!("channels   {}", i.info.channels.iter().map(|c| format!("{} [{}]", c.name, c.unit)).collect::<Vec<_>>().join(", "));
+        println!("channels   {}", i.info.channels.iter().map(|c| format!("{} [{}]", shown(&c.name), shown(&c.unit))).collect::<Vec<_>>().join(", "));
     }
     Ok(())
 }

@@ -56,7 +56,7 @@ pub fn execute(v: &VehicleConfig, t: &TestcaseConfig, parent: &Path, flags: &Out
     let quiet = flags.quiet;
     if !quiet {
         for w in v.warnings.iter().chain(&t.warnings) {
-            eprintln!("{w}");
+            report::say(w);
         }
         report::spec_sheet(v, t);
     }

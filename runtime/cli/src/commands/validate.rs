@@ -2,7 +2,7 @@
 
 use crate::args::ValidateArgs;
 use crate::error::CliError;
-use crate::packaged;
+use crate::{packaged, report};
 use vehron_config::Filesystem;
 
 pub fn validate(a: ValidateArgs) -> Result<(), CliError> {
@@ -27,12 +27,12 @@ pub fn validate(a: ValidateArgs) -> Result<(), CliError> {
         match outcome {
             Ok((what, warnings)) => {
                 for w in warnings {
-                    eprintln!("{w}");
+                    report::say(&w);
                 }
-                eprintln!("ok: {display}: {what}");
+                report::say(&format!("ok: {display}: {what}"));
             }
             Err(e) => {
-                eprintln!("{e}");
+                report::say(&e);
                 failed += 1;
             }
         }

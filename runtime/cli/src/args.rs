@@ -41,7 +41,10 @@ pub enum Command {
     /// Solve one vehicle parameter (β by default) for a target consumption.
     Calibrate(CalibrateArgs),
     /// Print shell completions.
-    Completions { shell: clap_complete::Shell },
+    Completions {
+        /// Shell to write completions for.
+        shell: clap_complete::Shell,
+    },
 }
 
 #[derive(Args, Debug)]
@@ -74,8 +77,10 @@ pub struct RunArgs {
     /// A case folder made by `vehron init`.
     #[arg(long, conflicts_with_all = ["vehicle", "testcase"])]
     pub case: Option<PathBuf>,
+    /// Vehicle YAML file (with --testcase).
     #[arg(long, requires = "testcase")]
     pub vehicle: Option<PathBuf>,
+    /// Testcase YAML file (with --vehicle).
     #[arg(long, requires = "vehicle")]
     pub testcase: Option<PathBuf>,
     /// Parent folder of the case package (default: ./output/cases, or the case's output/).
@@ -91,10 +96,13 @@ pub struct RunExampleArgs {
     pub vehicle_name: Option<String>,
     /// Packaged testcase name.
     pub testcase_name: Option<String>,
+    /// Packaged vehicle name, as a flag instead of the first argument.
     #[arg(long = "vehicle", conflicts_with = "vehicle_name")]
     pub vehicle_flag: Option<String>,
+    /// Packaged testcase name, as a flag instead of the second argument.
     #[arg(long = "testcase", conflicts_with = "testcase_name")]
     pub testcase_flag: Option<String>,
+    /// Parent folder of the case package (default: ./output/cases).
     #[arg(long)]
     pub output: Option<PathBuf>,
     #[command(flatten)]
@@ -110,28 +118,38 @@ pub struct ValidateArgs {
 
 #[derive(ValueEnum, Clone, Copy, Debug)]
 pub enum SchemaKind {
+    /// The vehicle file.
     Vehicle,
+    /// The testcase file.
     Testcase,
 }
 
 #[derive(Args, Debug)]
 pub struct SchemaArgs {
+    /// Which file's schema to print.
     pub kind: SchemaKind,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
 pub enum Slot {
+    /// The battery-model world.
     Battery,
+    /// The hvac-model world.
     Hvac,
 }
 
 #[derive(Subcommand, Debug)]
 pub enum ModelCommand {
     /// World, version, exports, imports, declared parameters and sha256.
-    Inspect { file: PathBuf },
+    Inspect {
+        /// The .wasm component.
+        file: PathBuf,
+    },
     /// Initialise with defaults, drive a standard load profile, check outputs.
     Check {
+        /// The .wasm component.
         file: PathBuf,
+        /// Which slot the component is for.
         #[arg(long)]
         slot: Slot,
     },
@@ -139,8 +157,10 @@ pub enum ModelCommand {
 
 #[derive(Args, Debug)]
 pub struct CalibrateArgs {
+    /// Vehicle YAML file to calibrate.
     #[arg(long)]
     pub vehicle: PathBuf,
+    /// Testcase YAML file the target consumption refers to.
     #[arg(long)]
     pub testcase: PathBuf,
     /// Target net consumption, kWh/100 km.
@@ -155,4 +175,46 @@ pub struct CalibrateArgs {
     /// Where to write the calibrated vehicle YAML (default: <vehicle>.calibrated.yaml).
     #[arg(long)]
     pub write: Option<PathBuf>,
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    /// Every sub-command and every argument (flags, options and
+    /// positionals; clap's own --help/--version excepted) says what it is
+    /// for in `--help`.
+    #[test]
+    fn every_command_and_argument_has_help() {
+        let mut missing = Vec::new();
+        walk(&super::Cli::command(), "vehron", &mut missing);
+        assert!(missing.is_empty(), "no help text for: {missing:#?}");
+    }
+
+    fn walk(cmd: &clap::Command, path: &str, missing: &mut Vec<String>) {
+        for arg in cmd.get_arguments() {
+            let id = arg.get_id().as_str();
+            if matches!(id, "help" | "version") {
+                continue;
+            }
+            if arg.get_help().is_none() && arg.get_long_help().is_none() {
+                missing.push(format!("{path} {id}"));
+            }
+            // Our value enums explain each value; the shells and a flag's
+            // true/false are self-explanatory.
+            let named_values = matches!(arg.get_action(), clap::ArgAction::Set | clap::ArgAction::Append) && id != "shell";
+            for value in arg.get_possible_values().into_iter().filter(|_| named_values) {
+                if !value.is_hide_set() && value.get_help().is_none() {
+                    missing.push(format!("{path} {id}={}", value.get_name()));
+                }
+            }
+        }
+        for sub in cmd.get_subcommands() {
+            let sub_path = format!("{path} {}", sub.get_name());
+            if sub.get_name() != "help" && sub.get_about().is_none() && sub.get_long_about().is_none() {
+                missing.push(sub_path.clone());
+            }
+            walk(sub, &sub_path, missing);
+        }
+    }
 }

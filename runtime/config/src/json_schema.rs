@@ -99,7 +99,8 @@ pub fn markdown_reference() -> String {
                     Some(v) => format!("`{v}`"),
                 };
                 let unit = if f.unit.is_empty() { String::new() } else { f.unit.replace('*', "·") };
-                out.push_str(&format!("| `{}` | {unit} | {default} | {} | {} |\n", f.name, f.check.describe(), f.doc));
+                // A `|` in a description would end the table cell.
+                out.push_str(&format!("| `{}` | {unit} | {default} | {} | {} |\n", f.name, f.allowed(), f.doc.replace('|', "\\|")));
             }
             out.push('\n');
         }

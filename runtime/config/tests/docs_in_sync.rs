@@ -37,3 +37,29 @@ fn readme_yaml_reference_is_current() {
     let expected = format!("{}{}{}", &readme[..a], markdown_reference(), &readme[b..]);
     check(&path, &expected);
 }
+
+/// The reference's "allowed" column follows the field's type: only
+/// numeric fields talk about numbers.
+#[test]
+fn allowed_column_follows_the_field_type() {
+    use vehron_config::{testcase::*, vehicle::*};
+    let sections = [Body::fields(), Battery::fields(), Motor::fields(), Tyre::fields(), Hvac::fields(), Charging::fields(), AuxLoads::fields(), Thermal::fields()].into_iter().chain([
+        Identity::fields(),
+        Environment::fields(),
+        Route::fields(),
+        Payload::fields(),
+        Simulation::fields(),
+        RateDivisors::fields(),
+        ChargingUse::fields(),
+    ]);
+    for f in sections.flatten() {
+        let types = f.schema_type.to_string();
+        let numeric = types.contains("number") || types.contains("integer");
+        let allowed = f.allowed();
+        let talks_numbers = allowed.replace("name: number", "").contains("number") || allowed.contains("fraction");
+        assert_eq!(numeric, talks_numbers, "{}: {types} described as `{allowed}`", f.name);
+        if types.contains("boolean") {
+            assert_eq!(allowed, "`true` or `false`", "{}", f.name);
+        }
+    }
+}

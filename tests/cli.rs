@@ -96,15 +96,51 @@ fn json_summary_goes_to_stdout() {
     assert!(o.stderr.is_empty(), "quiet means quiet: {}", stderr(&o));
 }
 
+/// Closed-form DC drive power of a constant, level, windless cruise
+/// (VEHRON's road load, reducer, analytical motor and inverter), from the
+/// figures in the fixture files.
+fn fixture_cruise_drive_power_w() -> f64 {
+    let (rho, g) = (1.225, 9.81);
+    let speed_ms = 110.0 / 3.6;
+    let mass_kg = 1720.0 + 40.0 + 3.0 * 80.0 + 25.0;
+    let force_n = 0.5 * rho * 0.27 * 2.31 * speed_ms * speed_ms + mass_kg * g * 0.0085 * (1.0 + 0.01 * speed_ms);
+    let (ratio, wheel_radius_m) = (3.2 * 2.9, 0.33);
+    let shaft_w = force_n * speed_ms / 0.965;
+    let motor_speed_rads = speed_ms / wheel_radius_m * ratio;
+    let motor_efficiency = 0.94 - 0.06 * (1.0 - shaft_w / motor_speed_rads / 310.0) - 0.03 * motor_speed_rads / (13500.0 * std::f64::consts::PI / 30.0);
+    shaft_w / motor_efficiency / 0.97
+}
+
 #[test]
-fn vehron_sample_files_run_unchanged() {
-    let ex = repo().join("../shared/reference/vehron-v0.2.2-examples");
+fn vehron_format_files_run_unchanged() {
+    let ex = repo().join("tests/fixtures/vehron_format");
     let tmp = tempfile::tempdir().unwrap();
-    let o = vehron(tmp.path(), &["run", "--vehicle", ex.join("bev_car_sedan.yaml").to_str().unwrap(), "--testcase", ex.join("flat_highway_100kmh.yaml").to_str().unwrap(), "--json"]);
+    let path = |f: &str| ex.join(f).to_str().unwrap().to_owned();
+    let o = vehron(tmp.path(), &["run", "--vehicle", &path("midsize_sedan.yaml"), "--testcase", &path("motorway_110kmh.yaml"), "--json", "--output", "out"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert!((s["energy_wh"].as_f64().unwrap() - 4835.34).abs() / 4835.34 < 0.005);
-    assert!(stderr(&o).contains("warning:"), "inert keys are named");
+    let e = &s["energy_breakdown_wh"];
+    let time_s = s["sim_time_s"].as_f64().unwrap();
+    let drive_wh = fixture_cruise_drive_power_w() * time_s / 3600.0;
+    let aux_wh = (60.0 + 120.0 + 45.0 + 90.0) * time_s / 3600.0;
+    assert!((e["drive"].as_f64().unwrap() - drive_wh).abs() / drive_wh < 1e-6, "drive {} Wh vs closed form {drive_wh} Wh", e["drive"]);
+    assert!((e["aux"].as_f64().unwrap() - aux_wh).abs() / aux_wh < 1e-6, "aux {} Wh vs {aux_wh} Wh", e["aux"]);
+    let net = s["energy_wh"].as_f64().unwrap();
+    assert!((net - (e["drive"].as_f64().unwrap() + e["aux"].as_f64().unwrap() + e["hvac"].as_f64().unwrap())).abs() < 1e-6, "VEHRON's net energy is drive + aux + hvac − regen");
+    let err = stderr(&o);
+    for key in ["battery.thermal_mass_kjk", "hvac.setpoint_c", "road_load", "metadata"] {
+        assert!(err.contains("warning:") && err.contains(key), "inert key {key} is named:\n{err}");
+    }
+
+    let o = vehron(tmp.path(), &["run", "--vehicle", &path("midsize_sedan.yaml"), "--testcase", &path("town_loop.yaml"), "--json", "--output", "out"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(s["distance_km"].as_f64().unwrap() >= 1.0 && s["regen_wh"].as_f64().unwrap() > 0.0, "{s}");
+    assert_eq!(case_dirs(&tmp.path().join("out")).len(), 2);
+
+    let o = vehron(tmp.path(), &["validate", &path("python_battery.yaml")]);
+    assert_input_error(&o, "is not a WebAssembly component");
+    assert!(stderr(&o).contains("python_battery.yaml:"), "the file is named: {}", stderr(&o));
 }
 
 fn assert_input_error(o: &Output, needle: &str) {

@@ -4,7 +4,8 @@
 #   bash scripts/vehron_compat.sh [FOLDER]
 # FOLDER defaults to ../shared/reference/vehron-v0.2.2-examples next to the
 # clone. Every vehicle and testcase must validate, every vehicle x testcase
-# pair must run, and the external (.py) battery must be refused with exit 2.
+# pair must run, the sedan at 100 km/h must give VEHRON's net energy to
+# 0.5 %, and the external (.py) battery must be refused with exit 2.
 # Outside CI a missing folder is skipped with a note; with CI=true it fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,8 +21,9 @@ if [ ! -d "$ex" ]; then
   exit 0
 fi
 
-cargo build --locked --release --bin vehron >&2
-bin="$root/target/release/vehron"
+# The debug binary: the test suite has just built it, and these runs are short.
+cargo build --locked --bin vehron >&2
+bin="$root/target/debug/vehron"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 status=0
@@ -41,6 +43,15 @@ for v in "${vehicles[@]}"; do
     fi
   done
 done
+# VEHRON 0.2.2's own figure for its sedan at 100 km/h (behaviour notes §10:
+# net 4835.34 Wh); ours must agree to 0.5 %.
+(cd "$work" && "$bin" run --vehicle "$ex/bev_car_sedan.yaml" --testcase "$ex/flat_highway_100kmh.yaml" --json --quiet --output cases) >"$work/sedan.json"
+net=$(sed -n 's/^  "energy_wh": \([-0-9.e+]*\),$/\1/p' "$work/sedan.json")
+if awk -v x="$net" 'BEGIN { d = (x - 4835.34) / 4835.34; exit !(x != "" && d < 0.005 && d > -0.005) }'; then
+  echo "agrees with VEHRON: sedan x flat_highway_100kmh net $net Wh (VEHRON 4835.34 Wh)"
+else
+  fail "sedan x flat_highway_100kmh net energy '$net' Wh is not within 0.5 % of VEHRON's 4835.34 Wh"
+fi
 set +e
 "$bin" validate "$ex/external_battery_vehicle.yaml" >"$work/out" 2>&1
 rc=$?

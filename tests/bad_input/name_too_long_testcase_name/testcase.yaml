@@ -1,0 +1,6 @@
+testcase:
+  name: xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx
+route:
+  mode: parametric
+  distance_km: 1
+  target_speed_kmh: 50

@@ -229,3 +229,18 @@ fn two_runs_started_together_never_collide() {
     }
     assert_eq!(std::fs::read(cases[0].join("summary.json")).unwrap(), std::fs::read(cases[1].join("summary.json")).unwrap());
 }
+
+#[test]
+fn run_help_explains_every_flag() {
+    let tmp = tempfile::tempdir().unwrap();
+    let o = vehron(tmp.path(), &["run", "--help"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let help = String::from_utf8_lossy(&o.stdout);
+    for flag in ["--case", "--vehicle", "--testcase", "--output", "--quiet", "--json"] {
+        let line = help.lines().find(|l| l.contains(&format!("{flag} ")) || l.trim_end().ends_with(flag)).unwrap_or_else(|| panic!("{flag} missing:\n{help}"));
+        let after = line.split_once(flag).map_or("", |(_, rest)| rest.trim_start());
+        // Skip the value placeholder (`<VEHICLE>`); what follows is the help.
+        let text = if after.starts_with('<') { after.split_once('>').map_or("", |(_, t)| t.trim()) } else { after.trim() };
+        assert!(!text.is_empty(), "{flag} has no help text: `{line}`\n{help}");
+    }
+}

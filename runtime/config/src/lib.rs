@@ -18,6 +18,7 @@ pub mod load_vehicle;
 pub mod motor_map;
 pub mod schema;
 pub mod testcase;
+pub mod text_rules;
 pub mod vehicle;
 pub mod yaml;
 

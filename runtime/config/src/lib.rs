@@ -22,6 +22,7 @@ pub mod motor_map;
 pub mod pair;
 pub mod schema;
 pub mod testcase;
+pub mod text_rules;
 pub mod vehicle;
 pub mod yaml;
 

@@ -3,6 +3,8 @@
 //! never disagree. Sections are declared once with [`section!`].
 
 use crate::diag::{did_you_mean, Diags};
+use crate::text_rules::{check_text, quote_value, NO_CONTROL_PATTERN};
+pub use crate::text_rules::{MAX_NAME_CHARS, MAX_PATH_CHARS, MAX_TEXT_CHARS};
 use crate::yaml::{Key, Node, Pos, Value};
 use serde_json::{json, Value as Json};
 
@@ -28,6 +30,18 @@ pub enum Check {
     Count(u32, u32),
     NonEmpty,
     OneOf(&'static [&'static str]),
+    /// A name shown in reports and used in folder names: 1 to
+    /// [`MAX_NAME_CHARS`] characters, no control characters.
+    Name,
+    /// Short free text that may be empty: at most [`MAX_NAME_CHARS`]
+    /// characters, no control characters.
+    Label,
+    /// Longer free text: at most [`MAX_TEXT_CHARS`] characters; line
+    /// breaks and tabs are the only control characters allowed.
+    Text,
+    /// A file path, relative to the file that names it: at most
+    /// [`MAX_PATH_CHARS`] characters, no control characters.
+    Path,
 }
 
 impl Check {
@@ -43,8 +57,22 @@ impl Check {
             Check::PositiveUpTo(hi) => format!("a number in (0, {}]", compact(hi)),
             Check::AtLeastOne => "a whole number >= 1".into(),
             Check::Count(lo, hi) => format!("a whole number in {lo}..={hi}"),
-            Check::NonEmpty => "a non-empty string".into(),
+            Check::NonEmpty => "a non-empty text".into(),
             Check::OneOf(options) => format!("one of {}", quote_list(options)),
+            Check::Name => format!("a name of 1 to {MAX_NAME_CHARS} characters, no control characters"),
+            Check::Label => format!("text of at most {MAX_NAME_CHARS} characters, no control characters"),
+            Check::Text => format!("text of at most {MAX_TEXT_CHARS} characters (line breaks and tabs are the only control characters allowed)"),
+            Check::Path => "a file path (relative to this file)".into(),
+        }
+    }
+
+    /// Length limit and allowed control characters of a text check.
+    fn text_rule(self) -> Option<(usize, &'static [char])> {
+        match self {
+            Check::Name | Check::Label => Some((MAX_NAME_CHARS, &[])),
+            Check::Text => Some((MAX_TEXT_CHARS, &['\n', '\t'])),
+            Check::Path => Some((MAX_PATH_CHARS, &[])),
+            _ => None,
         }
     }
 
@@ -53,7 +81,7 @@ impl Check {
             return false;
         }
         match self {
-            Check::Any | Check::NonEmpty | Check::OneOf(_) => true,
+            Check::Any | Check::NonEmpty | Check::OneOf(_) | Check::Name | Check::Label | Check::Text | Check::Path => true,
             Check::Positive => x > 0.0,
             Check::NonNegative => x >= 0.0,
             Check::Fraction => (0.0..=1.0).contains(&x),
@@ -98,6 +126,19 @@ impl Check {
             }
             Check::NonEmpty => {
                 s.insert("minLength".into(), json!(1));
+            }
+            Check::Name => {
+                s.insert("minLength".into(), json!(1));
+                s.insert("maxLength".into(), json!(MAX_NAME_CHARS));
+                s.insert("pattern".into(), json!(NO_CONTROL_PATTERN));
+            }
+            Check::Label | Check::Path => {
+                s.insert("maxLength".into(), json!(if self == Check::Path { MAX_PATH_CHARS } else { MAX_NAME_CHARS }));
+                s.insert("pattern".into(), json!(NO_CONTROL_PATTERN));
+            }
+            Check::Text => {
+                s.insert("maxLength".into(), json!(MAX_TEXT_CHARS));
+                s.insert("pattern".into(), json!("^[^\\u0000-\\u0008\\u000b-\\u001f\\u007f-\\u009f]*$"));
             }
             Check::OneOf(options) => {
                 s.insert("enum".into(), json!(options));
@@ -261,6 +302,9 @@ impl FieldType for String {
         }
     }
     fn check(&self, check: Check) -> Result<(), String> {
+        if let Some((max_chars, allowed)) = check.text_rule() {
+            return check_text(self, check == Check::Name, max_chars, allowed);
+        }
         let ok = match check {
             Check::NonEmpty => !self.trim().is_empty(),
             Check::OneOf(options) => options.contains(&self.as_str()),
@@ -377,6 +421,23 @@ pub struct FieldSpec {
 }
 
 impl FieldSpec {
+    /// What the field accepts, for the YAML reference: follows the type
+    /// (a bool or a map has no numeric check to describe).
+    pub fn allowed(&self) -> String {
+        let base = match &self.schema_type {
+            Json::Array(types) => types.first().and_then(Json::as_str).unwrap_or(""),
+            t => t.as_str().unwrap_or(""),
+        };
+        match (base, self.check) {
+            ("boolean", _) => "`true` or `false`".into(),
+            ("object", _) => "a mapping of name: number".into(),
+            ("array", _) => "a list of texts".into(),
+            ("string", Check::Any) => "text".into(),
+            ("integer", c) => c.describe().replacen("a number", "a whole number", 1),
+            (_, c) => c.describe(),
+        }
+    }
+
     pub fn json_schema(&self) -> Json {
         let mut s = serde_json::Map::new();
         s.insert("type".into(), self.schema_type.clone());

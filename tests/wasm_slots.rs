@@ -38,7 +38,7 @@ fn run(v: &VehicleConfig, t: &TestcaseConfig) -> RunResult {
     // compiled once (debug-built cranelift is slow), then deserialised.
     let cache = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("wasm-cache");
     let host = Host::new().unwrap().with_cache_dir(Some(cache));
-    Simulation::new(v, t, &Slots::with_host(host)).unwrap().run(&mut |_, _| {}).unwrap()
+    Simulation::new(v, t, &Slots::with_host(host)).unwrap().run(vehron_engine::Recorder::in_memory(), &mut |_, _| {}).unwrap()
 }
 
 fn agree(label: &str, a: &RunResult, b: &RunResult) {

@@ -6,3 +6,5 @@
 
 #[allow(dead_code)] // each module uses a different part of it
 mod common;
+mod package;
+mod recorder;

@@ -1,10 +1,14 @@
 //! The case plots, as PNG and SVG, drawn with plotters and the embedded
-//! DejaVu Sans (no system fonts needed). Series are min/max decimated to
-//! at most [`MAX_POINTS`] points so peaks survive and drawing stays fast.
+//! DejaVu Sans (no system fonts needed). Series come from the run's
+//! [`Envelope`]: about one min/max pair per pixel of width, so peaks
+//! survive, drawing stays fast and memory does not grow with the run.
+//! Plotters is only ever given finite values with a finite axis span
+//! (its tick search does not end on a non-finite range); a plot whose
+//! data had non-finite or clamped values says so in its caption.
 
+use crate::envelope::{Envelope, CHANNELS};
 use plotters::prelude::*;
 use std::sync::Once;
-use vehron_core::ZERO_C_K;
 use vehron_engine::RunResult;
 
 /// DejaVu Sans Book (see assets/DejaVuSans-LICENSE.txt).
@@ -12,7 +16,7 @@ static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 const FAMILY: &str = "sans-serif";
 
 /// Upper bound of points drawn per series.
-pub const MAX_POINTS: usize = 2000;
+pub const MAX_POINTS: usize = 2 * crate::envelope::BUCKETS + 2;
 
 fn register_font() {
     static ONCE: Once = Once::new();
@@ -23,139 +27,73 @@ fn register_font() {
     });
 }
 
+/// One drawn series: (time s, value) points, all finite.
+pub type Points = Vec<(f64, f64)>;
+
 /// Series extracted once from the run, shared by all plots.
 pub struct PlotData {
-    /// Time of the motion, power and plain (evenly decimated) series, s.
-    pub tm: Vec<f64>,
-    pub tp: Vec<f64>,
-    pub tq: Vec<f64>,
-    pub v_kmh: Vec<f64>,
-    pub a: Vec<f64>,
-    pub dist_km: Vec<f64>,
-    pub soc_pct: Vec<f64>,
-    pub p_drive: Vec<f64>,
-    pub p_regen: Vec<f64>,
-    pub p_hvac: Vec<f64>,
-    pub p_aux: Vec<f64>,
-    pub p_batt: Vec<f64>,
-    pub t_amb: Vec<f64>,
-    pub t_batt: Vec<f64>,
-    pub t_motor: Vec<f64>,
-    pub t_cool: Vec<f64>,
-    pub t_cabin: Vec<f64>,
+    /// Points of each channel, in [`CHANNELS`]' order.
+    pub series: Vec<Points>,
+    /// Per channel: values not drawn (non-finite) or clamped.
+    pub altered: Vec<u64>,
+    pub t_end_s: f64,
     pub energy: Vec<(&'static str, f64, RGBColor)>,
     pub title: String,
 }
 
-/// Indices kept by min/max decimation of `y`: in each bucket the first,
-/// the minimum and the maximum sample, in time order.
-fn keep_indices(n: usize, ys: &[&[f64]]) -> Vec<usize> {
-    if n <= MAX_POINTS {
-        return (0..n).collect();
-    }
-    let buckets = MAX_POINTS / 3;
-    let mut keep = Vec::with_capacity(MAX_POINTS + 2);
-    for b in 0..buckets {
-        let lo = b * n / buckets;
-        let hi = ((b + 1) * n / buckets).max(lo + 1);
-        let mut set = vec![lo];
-        for y in ys {
-            let (mut imin, mut imax) = (lo, lo);
-            for i in lo..hi {
-                if y[i] < y[imin] {
-                    imin = i;
-                }
-                if y[i] > y[imax] {
-                    imax = i;
-                }
-            }
-            set.push(imin);
-            set.push(imax);
-        }
-        set.sort_unstable();
-        set.dedup();
-        keep.extend(set);
-    }
-    if keep.last() != Some(&(n - 1)) {
-        keep.push(n - 1);
-    }
-    keep
-}
-
-fn pick(v: &[f64], idx: &[usize]) -> Vec<f64> {
-    idx.iter().map(|&i| v[i]).collect()
+fn channel(name: &str) -> usize {
+    CHANNELS.iter().position(|c| *c == name).expect("a plotted channel")
 }
 
 impl PlotData {
-    pub fn new(run: &RunResult, title: String) -> Self {
-        let col = |f: &dyn Fn(&vehron_engine::Row) -> f64| run.rows.iter().map(f).collect::<Vec<f64>>();
-        let t = col(&|r| r.tick as f64 * run.dt_s);
-        let v_kmh = col(&|r| r.bus.v_ms * 3.6);
-        let a = col(&|r| r.bus.a_ms2);
-        let soc = col(&|r| r.bus.soc * 100.0);
-        let pd = col(&|r| r.bus.p_drive_w / 1000.0);
-        let pr = col(&|r| r.bus.p_regen_w / 1000.0);
-        let ph = col(&|r| r.bus.p_hvac_w / 1000.0);
-        let pa = col(&|r| r.bus.p_aux_w / 1000.0);
-        let pb = col(&|r| r.bus.p_batt_w / 1000.0);
-        let n = t.len();
-        // One index set per plot family keeps the extremes of its series.
-        let idx_motion = keep_indices(n, &[&v_kmh, &a]);
-        let idx_power = keep_indices(n, &[&pd, &pr, &pb, &ph]);
-        let idx_plain = keep_indices(n, &[]);
-        let c = |f: &dyn Fn(&vehron_engine::Row) -> f64| idx_plain.iter().map(|&i| f(&run.rows[i])).collect::<Vec<f64>>();
-        let l = &run.ledger;
-        let wh = |j: f64| j / vehron_core::J_PER_WH;
-        let road = RGBColor(31, 119, 180);
-        let loss = RGBColor(255, 127, 14);
-        let dc = RGBColor(44, 160, 44);
-        let batt = RGBColor(214, 39, 40);
-        let mut energy = vec![
-            ("Aerodynamic drag", wh(l.aero_j), road),
-            ("Rolling resistance", wh(l.rolling_j), road),
-            ("Grade", wh(l.grade_j), road),
-            ("Inertia (net)", wh(l.inertia_j), road),
-            ("Kinetic energy in (accel.)", wh(l.inertia_accel_j), road),
-            ("Transmission loss", wh(l.transmission_loss_j), loss),
-            ("Motor loss", wh(l.motor_loss_j), loss),
-            ("Inverter loss", wh(l.inverter_loss_j), loss),
-            ("Friction braking", wh(l.friction_brake_j), loss),
-            ("Regen path loss", wh(l.regen_path_loss_j), loss),
-            ("Drive (DC)", wh(l.drive_j), dc),
-            ("Regen stored", -wh(l.regen_j), dc),
-            ("Auxiliaries", wh(l.aux_j), dc),
-            ("HVAC", wh(l.hvac_j), dc),
-            ("Battery internal loss", wh(l.battery_loss_j), batt),
-            ("Net from battery", wh(l.net_j()), batt),
-        ];
-        if l.charge_j > 0.0 {
-            energy.push(("Charge stored", -wh(l.charge_j), batt));
-        }
-        if l.unserved_j > 0.0 {
-            energy.push(("Unserved demand", wh(l.unserved_j), batt));
-        }
-        PlotData {
-            t_amb: c(&|r| r.bus.t_ambient_k - ZERO_C_K),
-            t_batt: c(&|r| r.bus.t_batt_k - ZERO_C_K),
-            t_motor: c(&|r| r.bus.t_motor_k - ZERO_C_K),
-            t_cool: c(&|r| r.bus.t_coolant_k - ZERO_C_K),
-            t_cabin: c(&|r| r.bus.t_cabin_k - ZERO_C_K),
-            dist_km: pick(&col(&|r| r.bus.distance_m / 1000.0), &idx_motion),
-            soc_pct: pick(&soc, &idx_plain),
-            v_kmh: pick(&v_kmh, &idx_motion),
-            a: pick(&a, &idx_motion),
-            p_drive: pick(&pd, &idx_power),
-            p_regen: pick(&pr, &idx_power),
-            p_hvac: pick(&ph, &idx_power),
-            p_aux: pick(&pa, &idx_power),
-            p_batt: pick(&pb, &idx_power),
-            tm: pick(&t, &idx_motion),
-            tp: pick(&t, &idx_power),
-            tq: pick(&t, &idx_plain),
-            energy,
-            title,
-        }
+    pub fn new(run: &RunResult, envelope: &Envelope, title: String) -> Self {
+        let series = (0..CHANNELS.len()).map(|c| envelope.points(c)).collect();
+        let altered = (0..CHANNELS.len()).map(|c| envelope.dropped(c)).map(|d| d.non_finite + d.clamped).collect();
+        PlotData { series, altered, t_end_s: envelope.t_end_s(), energy: energy_terms(run), title }
     }
+
+    fn get(&self, name: &str) -> &Points {
+        &self.series[channel(name)]
+    }
+
+    /// Values of the named channels that could not be drawn as they were.
+    fn altered_in(&self, names: &[&str]) -> u64 {
+        names.iter().map(|n| self.altered[channel(n)]).sum()
+    }
+}
+
+fn energy_terms(run: &RunResult) -> Vec<(&'static str, f64, RGBColor)> {
+    let l = &run.ledger;
+    let wh = |j: f64| j / vehron_core::J_PER_WH;
+    let road = RGBColor(31, 119, 180);
+    let loss = RGBColor(255, 127, 14);
+    let dc = RGBColor(44, 160, 44);
+    let batt = RGBColor(214, 39, 40);
+    let mut energy = vec![
+        ("Aerodynamic drag", wh(l.aero_j), road),
+        ("Rolling resistance", wh(l.rolling_j), road),
+        ("Grade", wh(l.grade_j), road),
+        ("Inertia (net)", wh(l.inertia_j), road),
+        ("Kinetic energy in (accel.)", wh(l.inertia_accel_j), road),
+        ("Transmission loss", wh(l.transmission_loss_j), loss),
+        ("Motor loss", wh(l.motor_loss_j), loss),
+        ("Inverter loss", wh(l.inverter_loss_j), loss),
+        ("Friction braking", wh(l.friction_brake_j), loss),
+        ("Regen path loss", wh(l.regen_path_loss_j), loss),
+        ("Drive (DC)", wh(l.drive_j), dc),
+        ("Regen stored", -wh(l.regen_j), dc),
+        ("Auxiliaries", wh(l.aux_j), dc),
+        ("HVAC", wh(l.hvac_j), dc),
+        ("Battery internal loss", wh(l.battery_loss_j), batt),
+        ("Net from battery", wh(l.net_j()), batt),
+    ];
+    if l.charge_j > 0.0 {
+        energy.push(("Charge stored", -wh(l.charge_j), batt));
+    }
+    if l.unserved_j > 0.0 {
+        energy.push(("Unserved demand", wh(l.unserved_j), batt));
+    }
+    energy
 }
 
 /// The plots of a case: file stem and pixel size.
@@ -196,24 +134,31 @@ where
     root.fill(&WHITE).map_err(err)?;
     let (title, body) = split_title(root, name, d);
     title.map_err(err)?;
+    let t_end = d.t_end_s;
+    let panel = |area: &Area<DB>, caption: &str, y_label: &str, zero: bool, names: &[(&str, &str)]| -> Res {
+        let chans: Vec<&str> = names.iter().map(|(c, _)| *c).collect();
+        let altered = d.altered_in(&chans);
+        let caption = if altered > 0 { format!("{caption} ({altered} non-finite or out-of-range values not drawn as they were)") } else { caption.to_string() };
+        let series: Vec<(&str, &Points)> = names.iter().map(|(c, label)| (*label, d.get(c))).collect();
+        line_panel(area, &caption, y_label, zero, t_end, &series)
+    };
     match name {
         "motion" => {
             let panels = body.split_evenly((3, 1));
-            line_panel(&panels[0], "Speed", "Speed [km/h]", false, &d.tm, &[("speed", &d.v_kmh)])?;
-            line_panel(&panels[1], "Acceleration", "Acceleration [m/s²]", false, &d.tm, &[("acceleration", &d.a)])?;
-            line_panel(&panels[2], "Distance", "Distance [km]", true, &d.tm, &[("distance", &d.dist_km)])
+            panel(&panels[0], "Speed", "Speed [km/h]", false, &[("v_kmh", "speed")])?;
+            panel(&panels[1], "Acceleration", "Acceleration [m/s²]", false, &[("a_ms2", "acceleration")])?;
+            panel(&panels[2], "Distance", "Distance [km]", true, &[("distance_km", "distance")])
         }
-        "soc" => line_panel(&body, "Battery state of charge", "SoC [%]", true, &d.tq, &[("SoC", &d.soc_pct)]),
-        "power" => line_panel(
+        "soc" => panel(&body, "Battery state of charge", "SoC [%]", true, &[("soc_pct", "SoC")]),
+        "power" => panel(
             &body,
             "Electrical power on the DC bus",
             "Power [kW]",
             true,
-            &d.tp,
-            &[("drive", &d.p_drive), ("regen (recovered)", &d.p_regen), ("HVAC", &d.p_hvac), ("auxiliaries", &d.p_aux), ("battery terminals", &d.p_batt)],
+            &[("p_drive_kw", "drive"), ("p_regen_kw", "regen (recovered)"), ("p_hvac_kw", "HVAC"), ("p_aux_kw", "auxiliaries"), ("p_batt_kw", "battery terminals")],
         ),
         "temperatures" => {
-            line_panel(&body, "Temperatures", "Temperature [°C]", true, &d.tq, &[("ambient", &d.t_amb), ("battery", &d.t_batt), ("motor", &d.t_motor), ("coolant", &d.t_cool), ("cabin", &d.t_cabin)])
+            panel(&body, "Temperatures", "Temperature [°C]", true, &[("t_ambient_c", "ambient"), ("t_batt_c", "battery"), ("t_motor_c", "motor"), ("t_coolant_c", "coolant"), ("t_cabin_c", "cabin")])
         }
         "energy_budget" => energy_bars(&body, &d.energy),
         other => Err(format!("unknown plot `{other}`")),
@@ -240,11 +185,11 @@ fn split_title<DB: DrawingBackend>(root: &Area<DB>, name: &str, d: &PlotData) ->
     (r, body)
 }
 
-fn range(ys: &[&[f64]], include_zero: bool) -> (f64, f64) {
+fn range(series: &[(&str, &Points)], include_zero: bool) -> (f64, f64) {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
-    for y in ys {
-        for &v in y.iter().filter(|v| v.is_finite()) {
+    for (_, pts) in series {
+        for &(_, v) in pts.iter().filter(|p| p.1.is_finite()) {
             lo = lo.min(v);
             hi = hi.max(v);
         }
@@ -257,18 +202,18 @@ fn range(ys: &[&[f64]], include_zero: bool) -> (f64, f64) {
         hi = hi.max(0.0);
     }
     let span = hi - lo;
-    let pad = if span > 0.0 { span * 0.06 } else { lo.abs().max(1.0) * 0.05 };
+    // A span too small to tell from rounding is drawn as a flat band.
+    let pad = if span > lo.abs().max(hi.abs()) * 1e-9 { span * 0.06 } else { lo.abs().max(1.0) * 0.05 };
     (lo - pad, hi + pad)
 }
 
-fn line_panel<DB: DrawingBackend>(area: &Area<DB>, caption: &str, y_label: &str, legend_or_zero: bool, t: &[f64], series: &[(&str, &Vec<f64>)]) -> Res
+fn line_panel<DB: DrawingBackend>(area: &Area<DB>, caption: &str, y_label: &str, legend_or_zero: bool, t_end: f64, series: &[(&str, &Points)]) -> Res
 where
     DB::ErrorType: 'static,
 {
-    let ys: Vec<&[f64]> = series.iter().map(|(_, v)| v.as_slice()).collect();
     let include_zero = series.len() > 1 && legend_or_zero;
-    let (y0, y1) = range(&ys, include_zero);
-    let t_end = t.last().copied().unwrap_or(1.0).max(1e-9);
+    let (y0, y1) = range(series, include_zero);
+    let t_end = if t_end.is_finite() { t_end.max(1e-9) } else { 1.0 };
     let mut chart =
         ChartBuilder::on(area).caption(caption, (FAMILY, 17)).margin(10).margin_right(24).x_label_area_size(42).y_label_area_size(72).build_cartesian_2d(0.0..t_end, y0..y1).map_err(err)?;
     chart
@@ -283,10 +228,10 @@ where
         .y_label_formatter(&|y| tick_label(*y))
         .draw()
         .map_err(err)?;
-    for (i, (label, y)) in series.iter().enumerate() {
+    for (i, (label, pts)) in series.iter().enumerate() {
         let color = PALETTE[i % PALETTE.len()];
         chart
-            .draw_series(LineSeries::new(t.iter().copied().zip(y.iter().copied()), color.stroke_width(2)))
+            .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
             .map_err(err)?
             .label(*label)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3)));
@@ -331,6 +276,10 @@ fn energy_bars<DB: DrawingBackend>(area: &Area<DB>, terms: &[(&'static str, f64,
 where
     DB::ErrorType: 'static,
 {
+    // The bars get the same guard as the lines: finite, bounded values.
+    let bounded = |v: f64| if v.is_finite() { v.clamp(-crate::envelope::CLAMP_ABS, crate::envelope::CLAMP_ABS) } else { 0.0 };
+    let terms: Vec<(&str, f64, RGBColor)> = terms.iter().map(|&(name, v, c)| (name, bounded(v), c)).collect();
+    let terms = terms.as_slice();
     let n = terms.len() as i32;
     let lo = terms.iter().map(|t| t.1).fold(0.0f64, f64::min);
     let hi = terms.iter().map(|t| t.1).fold(0.0f64, f64::max);
@@ -381,4 +330,48 @@ where
     });
     chart.draw_series(labels).map_err(err)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Plot data whose every channel holds NaN, ±inf and ±1e300 among
+    /// ordinary values, and non-finite energy terms.
+    fn hostile_data() -> PlotData {
+        let mut e = Envelope::new();
+        let bad = [1.0, f64::NAN, f64::INFINITY, -f64::INFINITY, 1e300, -1e300, 1e155, 3.0];
+        for i in 0..5000 {
+            let y = bad[i % bad.len()];
+            e.push(i as f64 * 0.1, &[y; 14]);
+        }
+        let series = (0..CHANNELS.len()).map(|c| e.points(c)).collect();
+        let altered = (0..CHANNELS.len()).map(|c| e.dropped(c).non_finite + e.dropped(c).clamped).collect();
+        let black = RGBColor(0, 0, 0);
+        let energy = vec![("nan", f64::NAN, black), ("inf", f64::INFINITY, black), ("huge", -1e300, black), ("ok", 12.0, black)];
+        PlotData { series, altered, t_end_s: e.t_end_s(), energy, title: "hostile".into() }
+    }
+
+    #[test]
+    fn non_finite_data_renders_quickly() {
+        let (tx, rx) = std::sync::mpsc::channel();
+        let dir = tempfile::tempdir().unwrap();
+        let png_dir = dir.path().to_path_buf();
+        std::thread::spawn(move || {
+            let data = hostile_data();
+            for (name, size) in PLOTS {
+                let svg = render_svg(&data, name, size);
+                let png = render_png(&data, name, size, &png_dir.join(format!("{name}.png")));
+                let _ = tx.send((name, svg.map(|s| s.len()), png));
+            }
+        });
+        for _ in PLOTS {
+            // generous: a plot renders in well under a second; a hang never ends
+            let (name, svg, png) = rx.recv_timeout(std::time::Duration::from_secs(60)).expect("a plot hung on non-finite data");
+            assert!(svg.is_ok_and(|n| n > 0), "{name}");
+            assert!(png.is_ok(), "{name}: {png:?}");
+        }
+        let svg = render_svg(&hostile_data(), "power", (1100, 600)).unwrap();
+        assert!(svg.contains("not drawn as they were"), "the plot says its data was altered");
+    }
 }

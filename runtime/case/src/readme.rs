@@ -126,8 +126,8 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     let _ = writeln!(s, "- `manifest.json`: size and SHA-256 of every file\n");
 
     let _ = writeln!(s, "## Run it again\n");
-    let _ = writeln!(s, "From this folder:\n");
-    let _ = writeln!(s, "```sh\nvehron run --vehicle vehicle.yaml --testcase testcase.yaml\n```");
+    let _ = writeln!(s, "From this folder (the new package goes beside this one, never inside it):\n");
+    let _ = writeln!(s, "```sh\nvehron run --vehicle vehicle.yaml --testcase testcase.yaml --output ..\n```");
     let has_refs = crate::input_files(inputs).iter().any(|(d, _)| d.starts_with("inputs/"));
     if has_refs {
         let _ = writeln!(

@@ -28,11 +28,6 @@ fn num(x: f64) -> Value {
     json!(x)
 }
 
-/// Master steps each recorded row stands for.
-fn stride(run: &RunResult) -> f64 {
-    run.record_stride.max(1) as f64
-}
-
 /// The energy terms in Wh, in the order of the breakdown.
 pub fn energy_terms_wh(l: &EnergyLedger) -> Vec<(&'static str, f64)> {
     let wh = |j: f64| j / vehron_core::J_PER_WH;
@@ -74,9 +69,6 @@ pub fn summary_json(inputs: &CaseInputs, run: &RunResult) -> Value {
     let last = run.last();
     let l = &run.ledger;
     let soc_final = last.soc;
-    let charge_rows = run.rows.iter().filter(|r| r.bus.i_batt_a < 0.0).count() as f64;
-    let idle_rows = run.rows.iter().filter(|r| r.bus.v_ms.abs() < 0.1).count() as f64;
-    let s = stride(run);
 
     let mut m = Map::new();
     m.insert("vehicle_name".into(), json!(v.body.name));
@@ -91,10 +83,11 @@ pub fn summary_json(inputs: &CaseInputs, run: &RunResult) -> Value {
     m.insert("soc_drop".into(), num(run.soc_initial - soc_final));
     m.insert("energy_wh".into(), num(l.net_j() / vehron_core::J_PER_WH));
     m.insert("regen_wh".into(), num(l.regen_j / vehron_core::J_PER_WH));
-    // With decimated rows each row stands for `record_stride` steps.
-    let charge_steps = if run.record_stride <= 1 { charge_rows as u64 } else { (charge_rows * s) as u64 };
-    m.insert("charge_steps".into(), json!(charge_steps));
-    m.insert("idle_time_s".into(), num(idle_rows * s * run.dt_s));
+    // Counted on every master step by the engine, whatever was recorded:
+    // steps in which the charger delivered power, and standstill time as a
+    // whole number of steps.
+    m.insert("charge_steps".into(), json!(run.charge_steps));
+    m.insert("idle_time_s".into(), num(run.idle_time_s()));
     m.insert("ambient_temp_c".into(), num(last.t_ambient_k - ZERO_C_K));
     m.insert("battery_temp_c".into(), num(last.t_batt_k - ZERO_C_K));
     m.insert("motor_temp_c".into(), num(last.t_motor_k - ZERO_C_K));

@@ -1,13 +1,21 @@
 //! `timeseries.csv`: VEHRON's 49 columns in its order, then ours (units in
 //! the names), then the models' extra channels.
 //!
-//! Rows are formatted straight into byte buffers with `ryu`; long runs are
-//! split into chunks formatted on several threads and written in order, so
-//! the output is identical whatever the thread count.
+//! Rows are formatted straight into byte buffers with `ryu`. A run's rows
+//! are streamed ([`TimeseriesWriter`]: formatted and written on a second
+//! thread while the run goes on, in bounded memory); rows kept in memory
+//! are split into chunks formatted on several threads ([`write_timeseries`]).
+//! Each row's text depends only on the row, so the bytes are identical
+//! whichever way they were written.
 
+use crate::envelope::{self, Envelope};
+use crate::{io_err, CaseError};
+use sha2::{Digest, Sha256};
 use std::io::{self, Write};
+use std::path::PathBuf;
+use std::sync::mpsc::{sync_channel, Receiver, SyncSender};
 use vehron_core::{Bus, ZERO_C_K};
-use vehron_engine::{Row, RunResult};
+use vehron_engine::{Row, RowSink, RunResult};
 
 /// VEHRON 0.2.2's columns, in its order.
 pub const VEHRON_COLUMNS: [&str; 49] = [
@@ -83,7 +91,12 @@ pub const EXTRA_COLUMNS: [&str; 15] = [
 
 /// Every column name of the file, in order.
 pub fn header(run: &RunResult) -> Vec<String> {
-    VEHRON_COLUMNS.iter().chain(EXTRA_COLUMNS.iter()).map(|s| s.to_string()).chain(run.extra_columns.iter().cloned()).collect()
+    header_for(&run.extra_columns)
+}
+
+/// Every column name of a file whose models add `extra_columns`.
+pub fn header_for(extra_columns: &[String]) -> Vec<String> {
+    VEHRON_COLUMNS.iter().chain(EXTRA_COLUMNS.iter()).map(|s| s.to_string()).chain(extra_columns.iter().cloned()).collect()
 }
 
 /// Rows per chunk when formatting on several threads.
@@ -145,7 +158,11 @@ pub fn write_timeseries(run: &RunResult, out: &mut impl Write) -> io::Result<()>
 }
 
 fn write_header(run: &RunResult, buf: &mut Vec<u8>) {
-    for (i, name) in header(run).iter().enumerate() {
+    write_header_for(&run.extra_columns, buf);
+}
+
+fn write_header_for(extra_columns: &[String], buf: &mut Vec<u8>) {
+    for (i, name) in header_for(extra_columns).iter().enumerate() {
         if i > 0 {
             buf.push(b',');
         }
@@ -319,4 +336,108 @@ fn write_row(buf: &mut Vec<u8>, cache: &mut [Cached], dt: f64, row: &Row, extra:
     if let Some(last) = c.buf.last_mut() {
         *last = b'\n';
     }
+}
+
+/// Rows handed to the writing thread at a time, and chunks in flight:
+/// together they bound the memory of a streamed run (a few MB).
+const STREAM_CHUNK_ROWS: usize = 2048;
+const CHUNKS_IN_FLIGHT: usize = 2;
+
+struct Chunk {
+    rows: Vec<Row>,
+    extra: Vec<f64>,
+}
+
+/// What streaming the time series produced: the file's size and hash for
+/// the manifest, and the plots' envelope.
+pub struct Streamed {
+    pub size_bytes: u64,
+    pub sha256: String,
+    pub envelope: Envelope,
+}
+
+/// Writes `timeseries.csv` as the run goes: the run's thread collects rows
+/// into chunks, a second thread formats and writes them, hashes the bytes
+/// and folds the rows into the plots' [`Envelope`].
+pub struct TimeseriesWriter {
+    chunk: Chunk,
+    n_extra: usize,
+    tx: Option<SyncSender<Chunk>>,
+    worker: Option<std::thread::JoinHandle<Result<Streamed, CaseError>>>,
+}
+
+impl TimeseriesWriter {
+    /// Starts writing to `file` (already created at `path`).
+    pub(crate) fn start(file: std::fs::File, path: PathBuf, extra_columns: &[String], dt_s: f64) -> Self {
+        let n_extra = extra_columns.len();
+        let mut head = Vec::with_capacity(1024);
+        write_header_for(extra_columns, &mut head);
+        let (tx, rx) = sync_channel::<Chunk>(CHUNKS_IN_FLIGHT);
+        let worker = std::thread::spawn(move || write_chunks(file, path, head, rx, dt_s, n_extra));
+        Self { chunk: Self::empty_chunk(n_extra), n_extra, tx: Some(tx), worker: Some(worker) }
+    }
+
+    fn empty_chunk(n_extra: usize) -> Chunk {
+        Chunk { rows: Vec::with_capacity(STREAM_CHUNK_ROWS), extra: Vec::with_capacity(STREAM_CHUNK_ROWS * n_extra) }
+    }
+
+    fn send(&mut self) -> bool {
+        let full = std::mem::replace(&mut self.chunk, Self::empty_chunk(self.n_extra));
+        // A send fails only when the writer stopped on an error.
+        self.tx.as_ref().is_some_and(|tx| tx.send(full).is_ok())
+    }
+
+    /// Writes what is left and waits for the file to be complete.
+    pub fn finish(mut self) -> Result<Streamed, CaseError> {
+        if !self.chunk.rows.is_empty() {
+            self.send();
+        }
+        drop(self.tx.take());
+        let worker = self.worker.take().expect("finish runs once");
+        worker.join().unwrap_or_else(|_| Err(CaseError { path: PathBuf::from("timeseries.csv"), action: "write", reason: "the writing thread panicked".into() }))
+    }
+}
+
+impl RowSink for TimeseriesWriter {
+    fn row(&mut self, row: &Row, extra: &[f64]) -> bool {
+        self.chunk.rows.push(*row);
+        self.chunk.extra.extend_from_slice(extra);
+        self.chunk.rows.len() < STREAM_CHUNK_ROWS || self.send()
+    }
+}
+
+impl Drop for TimeseriesWriter {
+    fn drop(&mut self) {
+        drop(self.tx.take());
+        if let Some(w) = self.worker.take() {
+            let _ = w.join();
+        }
+    }
+}
+
+fn write_chunks(mut file: std::fs::File, path: PathBuf, head: Vec<u8>, rx: Receiver<Chunk>, dt_s: f64, n_extra: usize) -> Result<Streamed, CaseError> {
+    let mut hash = Sha256::new();
+    let mut size = 0u64;
+    let mut out = |bytes: &[u8]| -> Result<(), CaseError> {
+        file.write_all(bytes).map_err(|e| io_err(&path, "write", e))?;
+        hash.update(bytes);
+        size += bytes.len() as u64;
+        Ok(())
+    };
+    out(&head)?;
+    let mut envelope = Envelope::new();
+    let mut cache = vec![NO_CACHE; 64 + n_extra];
+    let mut buf = Vec::with_capacity(STREAM_CHUNK_ROWS * (900 + 20 * n_extra));
+    for chunk in rx {
+        buf.clear();
+        for (i, row) in chunk.rows.iter().enumerate() {
+            let extra = if n_extra == 0 { &[][..] } else { chunk.extra.get(i * n_extra..(i + 1) * n_extra).unwrap_or(&[]) };
+            write_row(&mut buf, &mut cache, dt_s, row, extra, n_extra);
+            envelope.push(row.tick as f64 * dt_s, &envelope::channels(row));
+        }
+        out(&buf)?;
+    }
+    let digest = hash.finalize();
+    let sha256 = digest.iter().map(|b| format!("{b:02x}")).collect();
+    Ok(Streamed { size_bytes: size, sha256, envelope })
 }

@@ -241,14 +241,19 @@ fn a_guest_s_captured_output_is_kept_in_the_package() {
 }
 
 #[test]
-fn partial_folders_of_dead_runs_are_swept() {
+fn partial_folders_of_dead_runs_are_swept_and_others_kept() {
     let (v, t) = common::load("Cruise 90", 5.0, 0.1);
     let run = common::simulate(&v, &t);
     let tmp = tempfile::tempdir().unwrap();
-    // pid 4194304 is above Linux's pid_max, so it is never alive
-    let stale = tmp.path().join(".case_bev_car_x.partial-4194304");
+    // Ours, abandoned: our marker naming this folder's run id, unlocked.
+    let stale = tmp.path().join(".case_bev_car_x.partial-18f-4194304-0");
     std::fs::create_dir_all(stale.join("plots")).unwrap();
+    std::fs::write(stale.join(".vehron-partial"), "vehron-rs partial case package\nprogram: vehron 0.1.0\nrun: 18f-4194304-0\n").unwrap();
+    // Not ours: the old pid-named form, without a marker.
+    let foreign = tmp.path().join(".case_bev_car_x.partial-4194304");
+    std::fs::create_dir_all(&foreign).unwrap();
     let inputs = CaseInputs { vehicle: &v, testcase: &t, program_version: "test" };
     write_case(tmp.path(), &inputs, &run, &WriteOptions { no_plots: true, ..Default::default() }).unwrap();
     assert!(!stale.exists());
+    assert!(foreign.exists());
 }

@@ -100,7 +100,7 @@ fn main() {
                 .map(|_| {
                     let sim = Simulation::new(v, &t, &slots).unwrap();
                     let start = Instant::now();
-                    let r = sim.run(&mut |_, _| {}).unwrap();
+                    let r = sim.run(vehron_engine::Recorder::in_memory(), &mut |_, _| {}).unwrap();
                     let s = start.elapsed().as_secs_f64();
                     steps = r.steps;
                     std::hint::black_box(&r);

@@ -16,7 +16,7 @@ fn main() {
     let mut steps = 0;
     for _ in 0..51 {
         let start = Instant::now();
-        let r = Simulation::new(&v, &t, &NativeSlots).unwrap().run(&mut |_, _| {}).unwrap();
+        let r = Simulation::new(&v, &t, &NativeSlots).unwrap().run(vehron_engine::Recorder::in_memory(), &mut |_, _| {}).unwrap();
         times.push(start.elapsed().as_secs_f64());
         steps = r.steps;
         std::hint::black_box(&r);

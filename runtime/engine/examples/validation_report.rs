@@ -118,7 +118,7 @@ struct Budget {
 fn run(yaml: &str, display: &str, base: &Path, t: &TestcaseConfig) -> Budget {
     let fs = Filesystem { packaged: None };
     let v = parse_vehicle(yaml.as_bytes(), display, base, &fs).expect("vehicle loads");
-    let r = Simulation::new(&v, t, &NativeSlots).unwrap().run(&mut |_, _| {}).unwrap();
+    let r = Simulation::new(&v, t, &NativeSlots).unwrap().run(vehron_engine::Recorder::in_memory(), &mut |_, _| {}).unwrap();
     let m = v.body.mass_kg + v.body.payload_kg + t.payload_kg();
     let cda = v.body.drag_coefficient * v.body.frontal_area_m2;
     let crr = v.tyre.rolling_resistance_coeff;

@@ -159,7 +159,7 @@ fn format_value(v: f64) -> String {
 pub fn consumption(vehicle_yaml: &str, vehicle_display: &str, base_dir: &Path, testcase: &TestcaseConfig, files: &dyn FileSource) -> Result<f64, CalibrateError> {
     let v = parse_vehicle(vehicle_yaml.as_bytes(), vehicle_display, base_dir, files).map_err(|e| CalibrateError::Config(e.to_string()))?;
     let sim = Simulation::new(&v, testcase, &NativeSlots).map_err(CalibrateError::Run)?;
-    let r = sim.run(&mut |_, _| {}).map_err(|e| CalibrateError::Run(e.to_string()))?;
+    let r = sim.run(crate::Recorder::none(), &mut |_, _| {}).map_err(|e| CalibrateError::Run(e.to_string()))?;
     Ok(r.kwh_per_100km())
 }
 

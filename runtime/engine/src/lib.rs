@@ -10,5 +10,5 @@ pub mod route;
 pub mod sim;
 
 pub use plan::{NativeSlots, Plan, SlotFactory};
-pub use record::{Cumulative, ModuleRecord, Row, RunResult, StopReason};
+pub use record::{ticks_to_s, Cumulative, ModuleRecord, Recorder, Row, RowSink, RunResult, StopReason, IN_MEMORY_ROW_CAP};
 pub use sim::{RunError, Simulation};

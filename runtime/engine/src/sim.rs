@@ -11,10 +11,10 @@
 //!    closes the module integrates the window mean over the window's
 //!    length, so its state is current at the row's time. Partial windows
 //!    are flushed when the run ends, so nothing goes unintegrated;
-//! 12. books, row, stop checks.
+//! 12. books, row (to the [`Recorder`]), stop checks.
 
 use crate::plan::{Plan, SlotFactory};
-use crate::record::{Cumulative, ModuleRecord, Row, RunResult, StopReason};
+use crate::record::{Cumulative, ModuleRecord, Recorder, Row, RunResult, StopReason, IDLE_SPEED_MS};
 use vehron_config::{TestcaseConfig, VehicleConfig};
 use vehron_core::*;
 
@@ -137,28 +137,49 @@ impl Simulation {
         RunError { slot, model, tick, time_s: tick as f64 * self.plan.dt_s, error }
     }
 
-    /// Runs to a stop condition. `progress` is called about 200 times.
-    pub fn run(mut self, progress: &mut dyn FnMut(f64, &Bus)) -> Result<RunResult, RunError> {
+    /// Column names of the models' extra channels, in row order.
+    pub fn extra_columns(&self) -> Vec<String> {
+        let mut cols: Vec<String> = self.battery.info().channels.iter().map(|c| c.column("battery")).collect();
+        cols.extend(self.hvac.info().channels.iter().map(|c| c.column("hvac")));
+        cols
+    }
+
+    /// Master steps the run can take at most (its duration guard, or the
+    /// end of a drive cycle).
+    pub fn max_steps(&self) -> u64 {
+        self.plan.cycle_ticks.unwrap_or(self.plan.max_ticks).min(self.plan.max_ticks)
+    }
+
+    /// Rows the run can record at most: one per `record_stride` steps
+    /// plus the final one. Known before the run, so an oversized time
+    /// series can be refused up front.
+    pub fn max_rows(&self) -> u64 {
+        self.max_steps() / self.plan.record_stride + 1
+    }
+
+    /// Runs to a stop condition, handing each recorded row to `recorder`.
+    /// `progress` is called about 200 times.
+    pub fn run(mut self, mut recorder: Recorder<'_>, progress: &mut dyn FnMut(f64, &Bus)) -> Result<RunResult, RunError> {
         let dt = self.plan.dt_s;
         let initial = self.bus;
         let soc_initial = self.bus.soc;
-        let expected = self.plan.cycle_ticks.unwrap_or(self.plan.max_ticks).min(self.plan.max_ticks);
+        let expected = self.max_steps();
         let stride = self.plan.record_stride;
-        let mut rows = Vec::with_capacity((expected / stride + 2).min(4_000_000) as usize);
-        let n_extra = self.extra.len();
-        let mut extra = Vec::with_capacity(rows.capacity() * n_extra);
+        recorder.expect_rows(self.max_rows(), self.extra.len());
         let report_every = (expected / 200).max(1);
+        let (mut charge_steps, mut idle_steps) = (0u64, 0u64);
         let mut tick = 0u64;
         let stop = loop {
             self.step(tick)?;
             tick += 1;
+            charge_steps += u64::from(self.bus.p_external_charge_w > 0.0);
+            idle_steps += u64::from(self.bus.v_ms.abs() < IDLE_SPEED_MS);
             let stop = self.stop_reason(tick);
             if tick.is_multiple_of(stride) || stop.is_some() {
                 if stop.is_some() {
                     self.flush(tick)?;
                 }
-                rows.push(Row { tick, bus: self.bus, energy: self.cum });
-                extra.extend_from_slice(&self.extra);
+                recorder.record(Row { tick, bus: self.bus, energy: self.cum }, &self.extra);
             }
             if tick.is_multiple_of(report_every) {
                 progress(tick as f64 / expected as f64, &self.bus);
@@ -172,21 +193,28 @@ impl Simulation {
             ModuleRecord { slot: "hvac", info: self.hvac.info().clone(), rate_divisor: self.plan.rates.hvac.get(), output: self.hvac.captured_output() },
         ];
         modules.extend(builtin_modules(&self.plan));
-        let mut extra_columns: Vec<String> = self.battery.info().channels.iter().map(|c| c.column("battery")).collect();
-        extra_columns.extend(self.hvac.info().channels.iter().map(|c| c.column("hvac")));
-        let warnings = run_warnings(&self.ledger);
+        let extra_columns = self.extra_columns();
+        let mut warnings = run_warnings(&self.ledger);
+        let (rows, extra, rows_truncated) = recorder.into_parts();
+        if rows_truncated {
+            warnings.push(format!("only the first {} rows of the time series were kept in memory", rows.len()));
+        }
         Ok(RunResult {
             dt_s: dt,
             rows,
+            rows_truncated,
             extra_columns,
             extra,
             ledger: self.ledger,
             stop,
             initial,
+            last: self.bus,
             soc_initial,
             modules,
             warnings,
             steps: tick,
+            charge_steps,
+            idle_steps,
             cycle_passes: self.plan.route.pass_s().map(|p| tick as f64 * dt / p),
             record_stride: stride,
         })

@@ -31,7 +31,7 @@ fn testcase(name: &str) -> TestcaseConfig {
 }
 
 fn run(v: &VehicleConfig, t: &TestcaseConfig) -> RunResult {
-    Simulation::new(v, t, &NativeSlots).unwrap().run(&mut |_, _| {}).unwrap()
+    Simulation::new(v, t, &NativeSlots).unwrap().run(vehron_engine::Recorder::in_memory(), &mut |_, _| {}).unwrap()
 }
 
 fn books_close(label: &str, r: &RunResult) {

@@ -13,7 +13,7 @@ fn run(vehicle: &str, testcase: &str) -> RunResult {
     let fs = Filesystem { packaged: None };
     let v = load_vehicle(&examples().join(vehicle), &fs).unwrap();
     let t = load_testcase(&examples().join(testcase), &fs).unwrap();
-    Simulation::new(&v, &t, &NativeSlots).unwrap().run(&mut |_, _| {}).unwrap()
+    Simulation::new(&v, &t, &NativeSlots).unwrap().run(vehron_engine::Recorder::in_memory(), &mut |_, _| {}).unwrap()
 }
 
 fn close(name: &str, ours: f64, theirs: f64, rel: f64) {

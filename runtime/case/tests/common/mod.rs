@@ -63,5 +63,5 @@ pub fn load(name: &str, duration_s: f64, dt: f64) -> (VehicleConfig, TestcaseCon
 }
 
 pub fn simulate(v: &VehicleConfig, t: &TestcaseConfig) -> RunResult {
-    Simulation::new(v, t, &NativeSlots).expect("simulation builds").run(&mut |_, _| {}).expect("run succeeds")
+    Simulation::new(v, t, &NativeSlots).expect("simulation builds").run(vehron_engine::Recorder::in_memory(), &mut |_, _| {}).expect("run succeeds")
 }

@@ -51,8 +51,12 @@ pub fn load_example(vname: &str, tname: &str) -> Result<(VehicleConfig, Testcase
     Ok((v, t))
 }
 
-/// Runs a loaded pair and writes the case package under `parent`.
+/// Runs a loaded pair and writes the case package under `parent`: the
+/// package folder is claimed before the run, the time series streams into
+/// it, and it is completed and renamed into place after the run. The
+/// package path is the last line on stdout (unless `--json`).
 pub fn execute(v: &VehicleConfig, t: &TestcaseConfig, parent: &Path, flags: &OutputFlags) -> Result<(), CliError> {
+    refuse_nested_output(parent)?;
     let quiet = flags.quiet;
     if !quiet {
         for w in v.warnings.iter().chain(&t.warnings) {
@@ -62,14 +66,22 @@ pub fn execute(v: &VehicleConfig, t: &TestcaseConfig, parent: &Path, flags: &Out
     }
     let factory = slots::Slots::new();
     let sim = vehron_engine::Simulation::new(v, t, &factory).map_err(|e| CliError::input(e, None))?;
+    let extra_columns = sim.extra_columns();
+    vehron_case::check_timeseries(t, sim.max_rows(), extra_columns.len()).map_err(|d| CliError::input(d.to_string(), None))?;
+    let inputs = vehron_case::CaseInputs { vehicle: v, testcase: t, program_version: env!("CARGO_PKG_VERSION") };
+    let out_err = |e: vehron_case::CaseError| CliError::output(e.to_string());
+    std::fs::create_dir_all(parent).map_err(|e| CliError::output(format!("cannot create output folder {}: {}", parent.display(), vehron_config::io_reason(&e))))?;
+    // Declared before the writer, so on an early return the writer stops
+    // first and then the unfinished package folder is removed.
+    let pending = vehron_case::PendingCase::create(parent, &vehron_case::case_name(&inputs)).map_err(out_err)?;
+    let mut writer = pending.timeseries_writer(&extra_columns, sim.plan().dt_s).map_err(out_err)?;
     let mut progress = report::Progress::new(quiet);
-    let result = sim.run(&mut |f, bus| progress.update(f, bus));
+    let result = sim.run(vehron_engine::Recorder::streamed(&mut writer), &mut |f, bus| progress.update(f, bus));
     progress.finish();
     let run = result.map_err(|e| CliError::run(format!("{e}\n  no case package was written")))?;
-    let inputs = vehron_case::CaseInputs { vehicle: v, testcase: t, program_version: env!("CARGO_PKG_VERSION") };
+    let streamed = writer.finish().map_err(out_err)?;
     let opts = vehron_case::WriteOptions { created: Some(slots::now_rfc3339()), ..Default::default() };
-    std::fs::create_dir_all(parent).map_err(|e| CliError::output(format!("cannot create output folder {}: {}", parent.display(), vehron_config::io_reason(&e))))?;
-    let dir = vehron_case::write_case(parent, &inputs, &run, &opts).map_err(|e| CliError::output(e.to_string()))?;
+    let dir = pending.finish(&inputs, &run, Some(streamed), &opts).map_err(out_err)?;
     if flags.json {
         let s = vehron_case::summary_json(&inputs, &run);
         println!("{}", serde_json::to_string_pretty(&s).expect("summary serialises"));
@@ -77,5 +89,19 @@ pub fn execute(v: &VehicleConfig, t: &TestcaseConfig, parent: &Path, flags: &Out
     if !quiet {
         report::headline(&run, &dir);
     }
+    if !flags.json {
+        // For scripts: `dir=$(vehron run ...)`.
+        println!("{}", dir.display());
+    }
     Ok(())
+}
+
+/// A package written inside another would hold files the outer
+/// manifest does not cover.
+fn refuse_nested_output(parent: &Path) -> Result<(), CliError> {
+    let Some(outer) = vehron_case::enclosing_package(parent) else { return Ok(()) };
+    Err(CliError::input(
+        format!("the output folder {} is inside the case package {}", parent.display(), outer.display()),
+        Some(format!("write new packages beside it, not into it: pass --output {}", outer.parent().map_or_else(|| ".".into(), |p| p.display().to_string()))),
+    ))
 }

@@ -56,7 +56,7 @@ fn a_live_runs_partial_folder_survives_a_concurrent_run() {
     // Another live run (here: this test process, in effect another PID
     // namespace for the binary) holds the lock on its marker. The pid in
     // its run id does not exist here, which fooled the old sweep.
-    let live = plant_partial(&out, "case_bev_car_midc", "18f00d-4000000-0");
+    let live = plant_partial(&out, "case_bev_car_midc", "4000000");
     let lock = File::open(live.join(".vehron-partial")).unwrap();
     lock.lock().unwrap();
     quick_run(tmp.path(), "out").assert_ok();
@@ -70,7 +70,7 @@ fn a_package_folder_deleted_mid_write_fails_and_is_not_recreated() {
     common::write(tmp.path(), "v.yaml", &common::resource("vehicles/case_d_city_hatchback_52kwh.yaml"));
     // Long enough (300 000 steps) to be caught while it writes.
     common::write(tmp.path(), "t.yaml", "testcase:\n  name: Long cruise\nroute:\n  mode: parametric\n  target_speed_kmh: 60\n  distance_km: 1000\nsimulation:\n  dt_s: 0.01\n  max_duration_s: 3000\n");
-    let mut child = common::command(tmp.path(), &["run", "--vehicle", "v.yaml", "--testcase", "t.yaml", "--quiet", "--output", "out"]).spawn().unwrap();
+    let mut child = common::command(tmp.path(), &["run", "--vehicle", "v.yaml", "--testcase", "t.yaml", "--quiet", "--output", "out"]).stderr(std::process::Stdio::piped()).spawn().unwrap();
     let out = tmp.path().join("out");
     let start = Instant::now();
     let mut deleted = None;
@@ -84,9 +84,11 @@ fn a_package_folder_deleted_mid_write_fails_and_is_not_recreated() {
         }
         std::thread::sleep(Duration::from_millis(2));
     }
-    let status = child.wait().unwrap();
+    let done = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&done.stderr);
     let deleted = deleted.expect("the run's partial folder was seen");
-    assert_eq!(status.code(), Some(3), "a run whose folder vanished must fail with exit 3");
+    assert_eq!(done.status.code(), Some(3), "a run whose folder vanished must fail with exit 3:\n{stderr}");
+    assert!(stderr.contains("removed or replaced while the run was writing it"), "{stderr}");
     assert!(!deleted.exists(), "the vanished folder was recreated");
     assert!(visible_dirs(&out).is_empty(), "a half package was published: {:?}", visible_dirs(&out));
 }

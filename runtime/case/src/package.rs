@@ -133,8 +133,8 @@ impl PendingCase {
     pub fn write(&mut self, rel: &str, bytes: &[u8]) -> Result<(), CaseError> {
         let path = self.root.join(rel);
         self.ensure_parent(&path)?;
-        let mut f = File::create_new(&path).map_err(|e| io_err(&path, "create", e))?;
-        f.write_all(bytes).map_err(|e| io_err(&path, "write", e))?;
+        let mut f = File::create_new(&path).map_err(|e| self.fail(&path, "create", e))?;
+        f.write_all(bytes).map_err(|e| self.fail(&path, "write", e))?;
         self.files.push((rel.to_string(), bytes.len() as u64, crate::summary::sha256_hex(bytes)));
         Ok(())
     }
@@ -143,7 +143,7 @@ impl PendingCase {
     pub(crate) fn create_file(&self, rel: &str) -> Result<(File, PathBuf), CaseError> {
         let path = self.root.join(rel);
         self.ensure_parent(&path)?;
-        let f = File::create_new(&path).map_err(|e| io_err(&path, "create", e))?;
+        let f = File::create_new(&path).map_err(|e| self.fail(&path, "create", e))?;
         Ok((f, path))
     }
 
@@ -153,15 +153,28 @@ impl PendingCase {
         match std::fs::create_dir(&dir) {
             Ok(()) => Ok(dir),
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && dir.is_dir() => Ok(dir),
-            Err(e) => Err(io_err(&dir, "create", e)),
+            Err(e) => Err(self.fail(&dir, "create", e)),
         }
     }
 
     fn ensure_parent(&self, path: &Path) -> Result<(), CaseError> {
         match path.parent() {
-            Some(dir) if dir != self.root && !dir.is_dir() => std::fs::create_dir(dir).map_err(|e| io_err(dir, "create", e)),
+            Some(dir) if dir != self.root && !dir.is_dir() => std::fs::create_dir(dir).map_err(|e| self.fail(dir, "create", e)),
             _ => Ok(()),
         }
+    }
+
+    /// The error of a failed write, saying so when the cause is that the
+    /// package folder itself is gone.
+    fn fail(&self, path: &Path, action: &'static str, e: std::io::Error) -> CaseError {
+        if !self.root.is_dir() {
+            return self.vanished();
+        }
+        io_err(path, action, e)
+    }
+
+    fn vanished(&self) -> CaseError {
+        CaseError { path: self.root.clone(), action: "finish", reason: "the partial package folder was removed or replaced while the run was writing it; nothing was published".into() }
     }
 
     /// Records a file written by someone else (PNG from plotters).
@@ -208,7 +221,7 @@ impl PendingCase {
 
     /// The marker in the folder is still the file this run holds locked.
     fn check_still_ours(&self) -> Result<(), CaseError> {
-        let gone = || CaseError { path: self.root.clone(), action: "finish", reason: "the partial package folder was removed or replaced while the run was writing it".into() };
+        let gone = || self.vanished();
         let on_disk = std::fs::symlink_metadata(self.root.join(PARTIAL_MARKER)).map_err(|_| gone())?;
         let held = self.marker.metadata().map_err(|_| gone())?;
         if !same_file(&on_disk, &held) {

@@ -113,7 +113,7 @@ pub fn render_svg(data: &PlotData, name: &str, size: (u32, u32)) -> Result<Strin
     let mut s = String::with_capacity(256 * 1024);
     {
         let root = SVGBackend::with_string(&mut s, size).into_drawing_area();
-        draw(data, name, &root)?;
+        draw(data, name, &root, Joins::Polyline)?;
         root.present().map_err(err)?;
     }
     Ok(s)
@@ -123,11 +123,21 @@ pub fn render_svg(data: &PlotData, name: &str, size: (u32, u32)) -> Result<Strin
 pub fn render_png(data: &PlotData, name: &str, size: (u32, u32), path: &std::path::Path) -> Res {
     register_font();
     let root = BitMapBackend::new(path, size).into_drawing_area();
-    draw(data, name, &root)?;
+    draw(data, name, &root, Joins::Segments)?;
     root.present().map_err(err)
 }
 
-fn draw<DB: DrawingBackend>(d: &PlotData, name: &str, root: &DrawingArea<DB, plotters::coord::Shift>) -> Res
+/// How a thick line is drawn. The bitmap backend joins the segments of a
+/// polyline with unlimited miters, so the sharp turns of a min/max
+/// envelope shoot spikes across the plot; drawn as separate segments they
+/// cannot. SVG viewers limit miters themselves, and one polyline is small.
+#[derive(Clone, Copy)]
+enum Joins {
+    Polyline,
+    Segments,
+}
+
+fn draw<DB: DrawingBackend>(d: &PlotData, name: &str, root: &DrawingArea<DB, plotters::coord::Shift>, joins: Joins) -> Res
 where
     DB::ErrorType: 'static,
 {
@@ -140,7 +150,7 @@ where
         let altered = d.altered_in(&chans);
         let caption = if altered > 0 { format!("{caption} ({altered} non-finite or out-of-range values not drawn as they were)") } else { caption.to_string() };
         let series: Vec<(&str, &Points)> = names.iter().map(|(c, label)| (*label, d.get(c))).collect();
-        line_panel(area, &caption, y_label, zero, t_end, &series)
+        line_panel(area, &caption, y_label, zero, (t_end, joins), &series)
     };
     match name {
         "motion" => {
@@ -207,7 +217,7 @@ fn range(series: &[(&str, &Points)], include_zero: bool) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-fn line_panel<DB: DrawingBackend>(area: &Area<DB>, caption: &str, y_label: &str, legend_or_zero: bool, t_end: f64, series: &[(&str, &Points)]) -> Res
+fn line_panel<DB: DrawingBackend>(area: &Area<DB>, caption: &str, y_label: &str, legend_or_zero: bool, (t_end, joins): (f64, Joins), series: &[(&str, &Points)]) -> Res
 where
     DB::ErrorType: 'static,
 {
@@ -230,11 +240,12 @@ where
         .map_err(err)?;
     for (i, (label, pts)) in series.iter().enumerate() {
         let color = PALETTE[i % PALETTE.len()];
-        chart
-            .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
-            .map_err(err)?
-            .label(*label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3)));
+        let style = color.stroke_width(2);
+        let drawn = match joins {
+            Joins::Polyline => chart.draw_series(LineSeries::new(pts.iter().copied(), style)),
+            Joins::Segments => chart.draw_series(pts.windows(2).map(|w| PathElement::new(vec![w[0], w[1]], style))),
+        };
+        drawn.map_err(err)?.label(*label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3)));
     }
     if series.len() > 1 {
         chart

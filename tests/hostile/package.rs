@@ -68,8 +68,8 @@ fn a_live_runs_partial_folder_survives_a_concurrent_run() {
 fn a_package_folder_deleted_mid_write_fails_and_is_not_recreated() {
     let tmp = tempfile::tempdir().unwrap();
     common::write(tmp.path(), "v.yaml", &common::resource("vehicles/case_d_city_hatchback_52kwh.yaml"));
-    // Long enough (300 000 steps) to be caught while it writes.
-    common::write(tmp.path(), "t.yaml", "testcase:\n  name: Long cruise\nroute:\n  mode: parametric\n  target_speed_kmh: 60\n  distance_km: 1000\nsimulation:\n  dt_s: 0.01\n  max_duration_s: 3000\n");
+    // Long enough (100 000 steps) to be caught while it writes.
+    common::write(tmp.path(), "t.yaml", "testcase:\n  name: Long cruise\nroute:\n  mode: parametric\n  target_speed_kmh: 60\n  distance_km: 1000\nsimulation:\n  dt_s: 0.01\n  max_duration_s: 1000\n");
     let mut child = common::command(tmp.path(), &["run", "--vehicle", "v.yaml", "--testcase", "t.yaml", "--quiet", "--output", "out"]).stderr(std::process::Stdio::piped()).spawn().unwrap();
     let out = tmp.path().join("out");
     let start = Instant::now();

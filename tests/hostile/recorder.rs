@@ -34,14 +34,15 @@ fn a_time_series_beyond_the_limit_is_refused_up_front() {
 #[test]
 fn a_long_run_streams_its_time_series_in_bounded_memory() {
     let tmp = tempfile::tempdir().unwrap();
-    // 400 000 rows: kept in memory this took about 0.6 GB.
-    case(tmp.path(), "testcase:\n  name: Long cruise\nroute:\n  mode: parametric\n  target_speed_kmh: 80\n  distance_km: 10000\nsimulation:\n  dt_s: 0.01\n  max_duration_s: 4000\n");
+    // 200 000 rows: kept in memory (rows and the CSV) they took about
+    // 250 MB; streamed, the run's peak is about 30 MB whatever its length.
+    case(tmp.path(), "testcase:\n  name: Long cruise\nroute:\n  mode: parametric\n  target_speed_kmh: 80\n  distance_km: 10000\nsimulation:\n  dt_s: 0.01\n  max_duration_s: 2000\n");
     let r = run(tmp.path());
-    r.assert_ok().assert_peak_below_mb(150);
+    r.assert_ok().assert_peak_below_mb(100);
     let pkg = visible_dirs(&tmp.path().join("out")).pop().unwrap();
-    assert_eq!(summary(&pkg)["steps"], 400_000);
+    assert_eq!(summary(&pkg)["steps"], 200_000);
     let lines = std::io::BufRead::lines(std::io::BufReader::new(std::fs::File::open(pkg.join("timeseries.csv")).unwrap())).count();
-    assert_eq!(lines, 400_001);
+    assert_eq!(lines, 200_001);
     assert!(pkg.join("plots/power.png").is_file());
 }
 

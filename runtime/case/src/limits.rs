@@ -49,12 +49,8 @@ pub fn check_timeseries(t: &TestcaseConfig, max_rows: u64, n_extra: usize) -> Re
         t.simulation.dt_s,
         t.max_duration_s()
     );
-    let steps_ok = MAX_TIMESERIES_ROWS.saturating_sub(1);
-    let hint = format!(
-        "use a larger simulation.dt_s (0.1 s is the default) or a shorter simulation.max_duration_s: dt_s × {steps_ok} steps must cover the run (at dt_s {} s, at most {} s)",
-        t.simulation.dt_s,
-        (t.simulation.dt_s * steps_ok as f64).round()
-    );
+    let longest_s = (t.simulation.dt_s * MAX_TIMESERIES_ROWS.saturating_sub(1) as f64).round();
+    let hint = format!("use a larger simulation.dt_s (0.1 s is the default) or a shorter simulation.max_duration_s: at dt_s {} s a run may last at most {longest_s} s", t.simulation.dt_s);
     Err(Diagnostic { severity: Severity::Error, file: display, pos, yaml_path: path.to_string(), message, hint: Some(hint) })
 }
 

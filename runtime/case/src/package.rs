@@ -246,7 +246,14 @@ impl Drop for PendingCase {
 fn lock_marker(dir: &Path, run_id: &str) -> Result<File, CaseError> {
     let path = dir.join(PARTIAL_MARKER);
     let mut f = File::options().read(true).write(true).create_new(true).open(&path).map_err(|e| io_err(&path, "create", e))?;
-    f.try_lock().map_err(|e| CaseError { path: path.clone(), action: "lock", reason: e.to_string() })?;
+    match f.try_lock() {
+        Ok(()) => {}
+        Err(std::fs::TryLockError::WouldBlock) => return Err(CaseError { path, action: "lock", reason: "another process holds the lock of a brand-new file".into() }),
+        // A file system without locks: the run goes on unlocked. A sweep
+        // cannot take the lock there either, so it never removes the
+        // folder (debris of a killed run stays; a live run is safe).
+        Err(std::fs::TryLockError::Error(_)) => {}
+    }
     f.write_all(marker_text(run_id).as_bytes()).map_err(|e| io_err(&path, "write", e))?;
     Ok(f)
 }

@@ -34,8 +34,8 @@ fn a_time_series_beyond_the_limit_is_refused_up_front() {
 #[test]
 fn a_long_run_streams_its_time_series_in_bounded_memory() {
     let tmp = tempfile::tempdir().unwrap();
-    // 200 000 rows: kept in memory (rows and the CSV) they took about
-    // 250 MB; streamed, the run's peak is about 30 MB whatever its length.
+    // 200 000 rows: kept in memory (rows and the CSV) they peaked at about
+    // 380 MB; streamed, the run's peak is 20-30 MB whatever its length.
     case(tmp.path(), "testcase:\n  name: Long cruise\nroute:\n  mode: parametric\n  target_speed_kmh: 80\n  distance_km: 10000\nsimulation:\n  dt_s: 0.01\n  max_duration_s: 2000\n");
     let r = run(tmp.path());
     r.assert_ok().assert_peak_below_mb(100);

@@ -9,3 +9,5 @@ mod common;
 mod files;
 mod physics;
 mod names;
+mod package;
+mod recorder;

@@ -23,7 +23,7 @@ fn load(vehicle: &str, testcase: &str) -> (VehicleConfig, TestcaseConfig) {
 }
 
 fn run(v: &VehicleConfig, t: &TestcaseConfig) -> RunResult {
-    Simulation::new(v, t, &NativeSlots).unwrap().run(&mut |_, _| {}).unwrap()
+    Simulation::new(v, t, &NativeSlots).unwrap().run(vehron_engine::Recorder::in_memory(), &mut |_, _| {}).unwrap()
 }
 
 fn close(name: &str, ours: f64, expected: f64, rel: f64) {

@@ -1,15 +1,23 @@
 //! Adapter for guests built against `vehron:models@0.1.x`
 //! (`wit/since_v0.1.0`). One module per supported WIT version, Zed-style:
-//! a later `since_v0_2_0.rs` would add its own bindings and conversions, and
-//! `lib.rs` picks the adapter from the version the component exports.
+//! a later `since_v0_2_0.rs` would add its own bindings and conversions
+//! and a [`crate::slot::WitAdapter`] variant; the rest of the host stays
+//! as it is.
 //!
 //! The two worlds are generated separately because each `bindgen!` emits
 //! one world struct.
 
 use vehron_core::slots as core;
+use wasmtime::component::InstancePre;
+use wasmtime::Store;
 
-/// Interface names this adapter implements (the exact 0.1.0 names; wasmtime
-/// matches semver-compatible 0.1.x exports against them).
+use crate::instance::State;
+use crate::slot::{Battery, Guest, GuestPre, Hvac};
+
+/// The exact WIT version the bindings are generated from (wasmtime
+/// matches semver-compatible 0.1.x exports against it).
+pub const VERSION: &str = "0.1.0";
+/// Interface names this adapter implements.
 pub const BATTERY_INTERFACE: &str = "vehron:models/battery@0.1.0";
 pub const HVAC_INTERFACE: &str = "vehron:models/hvac@0.1.0";
 pub const TYPES_INTERFACE: &str = "vehron:models/types@0.1.0";
@@ -31,9 +39,11 @@ pub mod hvac_world {
 pub use battery_world::exports::vehron::models::battery as wit_battery;
 pub use hvac_world::exports::vehron::models::hvac as wit_hvac;
 
-macro_rules! info_conv {
-    ($name:ident, $m:path) => {
-        pub fn $name(i: $m) -> core::ModelInfo {
+/// `describe`'s record and `init`'s parameters, the same in both worlds
+/// but generated once per world.
+macro_rules! types_conv {
+    ($info:ident, $params:ident, $world:ident) => {
+        fn $info(i: $world::vehron::models::types::ModelInfo) -> core::ModelInfo {
             core::ModelInfo {
                 name: i.name,
                 version: i.version,
@@ -45,19 +55,63 @@ macro_rules! info_conv {
                 param_values: Vec::new(),
             }
         }
+
+        fn $params(p: &[(String, f64)]) -> Vec<$world::vehron::models::types::Param> {
+            p.iter().map(|(n, v)| $world::vehron::models::types::Param { name: n.clone(), value: *v }).collect()
+        }
     };
 }
 
-info_conv!(battery_info, battery_world::vehron::models::types::ModelInfo);
-info_conv!(hvac_info, hvac_world::vehron::models::types::ModelInfo);
+types_conv!(battery_info, battery_params, battery_world);
+types_conv!(hvac_info, hvac_params, hvac_world);
 
-pub fn battery_params(p: &[(String, f64)]) -> Vec<battery_world::vehron::models::types::Param> {
-    p.iter().map(|(n, v)| battery_world::vehron::models::types::Param { name: n.clone(), value: *v }).collect()
+/// The `GuestPre` / `Guest` pair of one world.
+macro_rules! world_adapter {
+    ($kind:ty, $bind:ident, $pre:ty, $bindings:ty, $getter:ident, $info:ident, $params:ident, $setup:ident, $input:ident, $output:ident) => {
+        pub(crate) fn $bind(pre: InstancePre<State>) -> wasmtime::Result<Box<dyn GuestPre<$kind>>> {
+            Ok(Box::new(<$pre>::new(pre)?))
+        }
+
+        impl GuestPre<$kind> for $pre {
+            fn instantiate(&self, store: &mut Store<State>) -> wasmtime::Result<Box<dyn Guest<$kind>>> {
+                Ok(Box::new(<$pre>::instantiate(self, store)?))
+            }
+        }
+
+        impl Guest<$kind> for $bindings {
+            fn describe(&self, store: &mut Store<State>) -> wasmtime::Result<core::ModelInfo> {
+                self.$getter().call_describe(store).map($info)
+            }
+
+            fn init(&self, store: &mut Store<State>, setup: &<$kind as crate::slot::SlotKind>::Setup, params: &[(String, f64)]) -> wasmtime::Result<Result<(), String>> {
+                self.$getter().call_init(store, $setup(setup), &$params(params))
+            }
+
+            #[inline]
+            fn step(&self, store: &mut Store<State>, input: &<$kind as crate::slot::SlotKind>::Input) -> wasmtime::Result<Result<<$kind as crate::slot::SlotKind>::Output, String>> {
+                Ok(self.$getter().call_step(store, $input(input))?.map($output))
+            }
+
+            fn channels(&self, store: &mut Store<State>) -> wasmtime::Result<Vec<f64>> {
+                self.$getter().call_channels(store)
+            }
+        }
+    };
 }
 
-pub fn hvac_params(p: &[(String, f64)]) -> Vec<hvac_world::vehron::models::types::Param> {
-    p.iter().map(|(n, v)| hvac_world::vehron::models::types::Param { name: n.clone(), value: *v }).collect()
-}
+world_adapter!(
+    Battery,
+    bind_battery,
+    battery_world::BatteryModelPre<State>,
+    battery_world::BatteryModel,
+    vehron_models_battery,
+    battery_info,
+    battery_params,
+    battery_setup,
+    battery_input,
+    battery_output
+);
+world_adapter!(Hvac, bind_hvac, hvac_world::HvacModelPre<State>, hvac_world::HvacModel, vehron_models_hvac, hvac_info, hvac_params, hvac_setup, hvac_input, hvac_output);
 
 #[inline]
 pub fn battery_setup(s: &core::BatterySetup) -> wit_battery::BatterySetup {

@@ -1,0 +1,60 @@
+//! `vehron model inspect`: what a component is, without a slot.
+
+use vehron_core::slots::ModelInfo;
+
+use crate::error::{Ctx, LoadError, LoadErrorKind};
+use crate::instance::Instance;
+use crate::load::{check_channels, finish_info};
+use crate::slot::KINDS;
+use crate::{sha256_hex, Host};
+
+/// What `vehron model inspect` prints.
+#[derive(Debug, Clone)]
+pub struct Inspection {
+    pub path: String,
+    pub sha256: String,
+    pub size_bytes: u64,
+    /// `vehron:models`.
+    pub package: String,
+    /// e.g. `0.1.0`.
+    pub version: String,
+    /// `battery-model` or `hvac-model`.
+    pub world: String,
+    /// The exported interface, e.g. `vehron:models/battery@0.1.0`.
+    pub interface: String,
+    pub exports: Vec<String>,
+    pub imports: Vec<String>,
+    /// Imports WASI (gets the deterministic sandboxed WASI).
+    pub uses_wasi: bool,
+    /// `describe()`, with `source` filled and `param_values` the defaults.
+    pub info: ModelInfo,
+}
+
+impl Host {
+    /// What a component is, without a slot: world, exports, imports, hash,
+    /// and its `describe()` (instantiated with no init).
+    pub fn inspect(&self, bytes: &[u8], display_path: &str) -> Result<Inspection, LoadError> {
+        let sha = sha256_hex(bytes);
+        let ctx = Ctx { path: display_path, sha: &sha };
+        let pre = self.prepare(bytes, &ctx, None)?;
+        let kind = KINDS.iter().find(|k| k.interface == pre.export.interface).ok_or_else(|| ctx.err(LoadErrorKind::WrongWorld, format!("exports {}, which no slot takes", pre.export.full)))?;
+        let mut inst = Instance::new(&self.engine, pre.needs_wasi, self.budget);
+        let mut info = (kind.describe)(pre.adapter, pre.pre.clone(), &mut inst, &ctx)?;
+        check_channels(&info, &ctx)?;
+        finish_info(&mut info, bytes, display_path, &sha, &pre.export, kind.world, &[]);
+        self.remember(&pre.component, &sha, pre.code);
+        Ok(Inspection {
+            path: display_path.to_string(),
+            sha256: sha,
+            size_bytes: bytes.len() as u64,
+            package: pre.export.package.clone(),
+            version: pre.export.version.clone(),
+            world: kind.world.to_string(),
+            interface: pre.export.full.clone(),
+            exports: pre.exports,
+            imports: pre.imports,
+            uses_wasi: pre.needs_wasi,
+            info,
+        })
+    }
+}

@@ -17,6 +17,9 @@ Quick start:
 #[derive(Parser, Debug)]
 #[command(name = "vehron", version, about = "Battery-electric vehicle energy and thermal simulation", after_help = AFTER_HELP)]
 pub struct Cli {
+    /// Neither read nor write the compiled-code cache of WebAssembly models.
+    #[arg(long, global = true)]
+    pub no_cache: bool,
     #[command(subcommand)]
     pub command: Command,
 }
@@ -40,6 +43,9 @@ pub enum Command {
     Model(ModelCommand),
     /// Solve one vehicle parameter (β by default) for a target consumption.
     Calibrate(CalibrateArgs),
+    /// Show or clear the compiled-code cache of WebAssembly models.
+    #[command(subcommand)]
+    Cache(CacheCommand),
     /// Print shell completions.
     Completions { shell: clap_complete::Shell },
 }
@@ -128,13 +134,25 @@ pub enum Slot {
 #[derive(Subcommand, Debug)]
 pub enum ModelCommand {
     /// World, version, exports, imports, declared parameters and sha256.
-    Inspect { file: PathBuf },
+    Inspect {
+        /// A component file, or a packaged model by name (`ecm_2rc_battery`; `vehron list-examples` lists them).
+        file: PathBuf,
+    },
     /// Initialise with defaults, drive a standard load profile, check outputs.
     Check {
+        /// A component file, or a packaged model by name.
         file: PathBuf,
         #[arg(long)]
         slot: Slot,
     },
+}
+
+#[derive(Subcommand, Debug)]
+pub enum CacheCommand {
+    /// Where the cache is, how many entries, how much space.
+    Info,
+    /// Delete every compiled entry.
+    Clear,
 }
 
 #[derive(Args, Debug)]

@@ -2,10 +2,37 @@
 //! components through `vehron-wasm-host` when the vehicle says `wasm`.
 
 use std::cell::OnceCell;
+use std::sync::atomic::{AtomicBool, Ordering};
 use vehron_config::{BatteryChoice, HvacChoice, VehicleConfig};
 use vehron_core::{BatteryModel, BatterySetup, HvacModel, HvacSetup};
 use vehron_engine::plan::{native_battery, native_hvac, SlotFactory};
 use vehron_wasm_host::Host;
+
+/// Set by `--no-cache`: every host of this process runs without the
+/// compiled-code cache.
+static NO_CACHE: AtomicBool = AtomicBool::new(false);
+
+pub fn disable_cache() {
+    NO_CACHE.store(true, Ordering::Relaxed);
+}
+
+/// The compiled-code cache this process uses (`None` under `--no-cache`).
+pub fn cache_dir() -> Option<std::path::PathBuf> {
+    if NO_CACHE.load(Ordering::Relaxed) {
+        return None;
+    }
+    vehron_wasm_host::default_cache_dir()
+}
+
+/// A WebAssembly host with this process's cache choice. A cache folder
+/// that is not private to this user is not used, and that is said once.
+pub fn new_host() -> Result<Host, String> {
+    let host = Host::new()?.with_cache_dir(cache_dir());
+    if let Some(why) = host.cache_refusal() {
+        eprintln!("warning: {why}; running without the compiled-code cache");
+    }
+    Ok(host)
+}
 
 #[derive(Default)]
 pub struct Slots {
@@ -28,7 +55,7 @@ impl Slots {
     /// The wasmtime host, created on first use (a native-only run never
     /// starts an engine).
     fn host(&self) -> Result<&Host, String> {
-        self.host.get_or_init(|| Host::new().map(|h| h.with_cache_dir(vehron_wasm_host::default_cache_dir()))).as_ref().map_err(|e| format!("cannot start the WebAssembly host: {e}"))
+        self.host.get_or_init(new_host).as_ref().map_err(|e| format!("cannot start the WebAssembly host: {e}"))
     }
 }
 

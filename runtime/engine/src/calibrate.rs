@@ -7,6 +7,7 @@
 //! block named by `yaml_path` (`section.key`) has its value replaced, so
 //! comments and layout of the file survive in [`Calibration::patched_yaml`].
 
+use crate::plan::SlotFactory;
 use crate::{NativeSlots, Simulation};
 use std::path::Path;
 use vehron_config::{parse_vehicle, FileSource, TestcaseConfig};
@@ -155,16 +156,24 @@ fn format_value(v: f64) -> String {
     }
 }
 
-/// One run of the vehicle text against the testcase: kWh/100 km.
+/// One run of the vehicle text against the testcase: kWh/100 km (native
+/// models only; see [`consumption_with`]).
 pub fn consumption(vehicle_yaml: &str, vehicle_display: &str, base_dir: &Path, testcase: &TestcaseConfig, files: &dyn FileSource) -> Result<f64, CalibrateError> {
+    consumption_with(vehicle_yaml, vehicle_display, base_dir, testcase, files, &NativeSlots)
+}
+
+/// One run with the slots built by `slots` (the binary passes its own
+/// factory, so WebAssembly models calibrate like they run).
+pub fn consumption_with(vehicle_yaml: &str, vehicle_display: &str, base_dir: &Path, testcase: &TestcaseConfig, files: &dyn FileSource, slots: &dyn SlotFactory) -> Result<f64, CalibrateError> {
     let v = parse_vehicle(vehicle_yaml.as_bytes(), vehicle_display, base_dir, files).map_err(|e| CalibrateError::Config(e.to_string()))?;
-    let sim = Simulation::new(&v, testcase, &NativeSlots).map_err(CalibrateError::Run)?;
+    let sim = Simulation::new(&v, testcase, slots).map_err(CalibrateError::Run)?;
     let r = sim.run(&mut |_, _| {}).map_err(|e| CalibrateError::Run(e.to_string()))?;
     Ok(r.kwh_per_100km())
 }
 
 /// Solves kWh/100 km(value at `yaml_path`) = `target_kwh_per_100km` within
-/// `bounds`, to `|achieved − target| ≤ tol_rel · target`.
+/// `bounds`, to `|achieved − target| ≤ tol_rel · target`, with native
+/// models only (see [`calibrate_with`]).
 #[allow(clippy::too_many_arguments)]
 pub fn calibrate(
     vehicle_yaml: &str,
@@ -177,6 +186,23 @@ pub fn calibrate(
     bounds: (f64, f64),
     tol_rel: f64,
 ) -> Result<Calibration, CalibrateError> {
+    calibrate_with(vehicle_yaml, vehicle_display, base_dir, testcase, files, yaml_path, target_kwh_per_100km, bounds, tol_rel, &NativeSlots)
+}
+
+/// [`calibrate`] with every run's slots built by `slots`.
+#[allow(clippy::too_many_arguments)]
+pub fn calibrate_with(
+    vehicle_yaml: &str,
+    vehicle_display: &str,
+    base_dir: &Path,
+    testcase: &TestcaseConfig,
+    files: &dyn FileSource,
+    yaml_path: &str,
+    target_kwh_per_100km: f64,
+    bounds: (f64, f64),
+    tol_rel: f64,
+    slots: &dyn SlotFactory,
+) -> Result<Calibration, CalibrateError> {
     let (lo, hi) = bounds;
     if !(lo.is_finite() && hi.is_finite() && lo < hi) {
         return Err(CalibrateError::BadBounds(lo, hi));
@@ -187,7 +213,7 @@ pub fn calibrate(
     let mut eval = |x: f64| -> Result<f64, CalibrateError> {
         runs += 1;
         let text = patch_value(vehicle_yaml, yaml_path, x)?;
-        consumption(&text, vehicle_display, base_dir, testcase, files)
+        consumption_with(&text, vehicle_display, base_dir, testcase, files, slots)
     };
     let k_lo = eval(lo)?;
     let k_hi = eval(hi)?;

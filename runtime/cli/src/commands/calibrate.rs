@@ -20,7 +20,10 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), CliError> {
         _ => return Err(CliError::input(format!("give --bounds LO HI for `{}`", a.param), Some("only the blend factor has default bounds (0..1)".into()))),
     };
     let base = a.vehicle.parent().unwrap_or(Path::new("."));
-    let c = vehron_engine::calibrate::calibrate(&text, &display, base, &t, &fs, &a.param, a.target, bounds, 1e-4).map_err(|e| CliError::input(e.to_string(), None))?;
+    // The binary's own slots, so a WebAssembly model calibrates as it runs
+    // (one host, its code compiled once for all the runs).
+    let slots = crate::slots::Slots::new();
+    let c = vehron_engine::calibrate::calibrate_with(&text, &display, base, &t, &fs, &a.param, a.target, bounds, 1e-4, &slots).map_err(|e| CliError::input(e.to_string(), None))?;
     let out = a.write.clone().unwrap_or_else(|| a.vehicle.with_extension("calibrated.yaml"));
     std::fs::write(&out, &c.patched_yaml).map_err(|e| CliError::output(format!("cannot write {}: {}", out.display(), vehron_config::io_reason(&e))))?;
     eprintln!("{} = {:.6} gives {:.4} kWh/100 km (target {}, residual {:+.2e}, {} runs)", a.param, c.value, c.achieved_kwh_per_100km, a.target, c.residual, c.iterations);

@@ -1,5 +1,6 @@
 //! One module per sub-command.
 
+mod cache;
 mod calibrate;
 mod init;
 mod list;
@@ -12,6 +13,9 @@ use crate::args::{Cli, Command};
 use crate::error::CliError;
 
 pub fn dispatch(cli: Cli) -> Result<(), CliError> {
+    if cli.no_cache {
+        crate::slots::disable_cache();
+    }
     match cli.command {
         Command::Init(a) => init::init(a),
         Command::Run(a) => run::run(a),
@@ -21,6 +25,7 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
         Command::Schema(a) => schema::schema(a),
         Command::Model(m) => model::model(m),
         Command::Calibrate(a) => calibrate::calibrate(a),
+        Command::Cache(c) => cache::cache(c),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             clap_complete::generate(shell, &mut cmd, "vehron", &mut std::io::stdout());

@@ -2,9 +2,10 @@
 
 use crate::args::{ModelCommand, Slot};
 use crate::error::CliError;
+use crate::{packaged, slots};
+use std::path::Path;
 use std::time::Instant;
-use vehron_core::{slots, BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup};
-use vehron_wasm_host::Host;
+use vehron_core::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup};
 
 pub fn model(m: ModelCommand) -> Result<(), CliError> {
     match m {
@@ -13,13 +14,37 @@ pub fn model(m: ModelCommand) -> Result<(), CliError> {
     }
 }
 
-fn read(file: &std::path::Path) -> Result<Vec<u8>, CliError> {
-    std::fs::read(file).map_err(|e| CliError::input(format!("{}: cannot read: {}", file.display(), vehron_config::io_reason(&e)), None))
+/// The component's bytes and the name to show: the file when it exists,
+/// else a packaged model named by its file name (`ecm_2rc_battery`, with
+/// or without `.wasm`, or the repository path `resources/models/NAME`).
+fn read(file: &Path) -> Result<(Vec<u8>, String), CliError> {
+    let display = file.display().to_string();
+    if let Some(m) = std::fs::metadata(file).ok().filter(|m| m.len() > vehron_wasm_host::MAX_COMPONENT_BYTES as u64) {
+        return Err(CliError::input(format!("{display}: is {} bytes, over the {} MiB cap on model components", m.len(), vehron_wasm_host::MAX_COMPONENT_BYTES >> 20), None));
+    }
+    match std::fs::read(file) {
+        Ok(bytes) => Ok((bytes, display)),
+        Err(e) => packaged_model(file).ok_or_else(|| {
+            let models = packaged::of_kind("models").map(|(n, _)| n).filter(|n| n.ends_with(".wasm")).collect::<Vec<_>>().join(", ");
+            CliError::input(format!("{display}: cannot read: {}", vehron_config::io_reason(&e)), Some(format!("give a component file, or a packaged model by name: {models}")))
+        }),
+    }
 }
 
-fn inspect(file: &std::path::Path) -> Result<(), CliError> {
-    let bytes = read(file)?;
-    let i = vehron_wasm_host::inspect(&bytes, &file.display().to_string()).map_err(|e| CliError::input(e.to_string(), None))?;
+fn packaged_model(file: &Path) -> Option<(Vec<u8>, String)> {
+    let parent = file.parent().map(Path::to_path_buf).unwrap_or_default();
+    if !(parent.as_os_str().is_empty() || parent.ends_with("resources/models")) {
+        return None;
+    }
+    let name = file.file_name()?.to_str()?;
+    let name = if name.ends_with(".wasm") { name.to_string() } else { format!("{name}.wasm") };
+    packaged::lookup("wasm", &name).map(|(n, b)| (b.to_vec(), format!("packaged:{n}")))
+}
+
+fn inspect(file: &Path) -> Result<(), CliError> {
+    let (bytes, display) = read(file)?;
+    let host = slots::new_host().map_err(CliError::run)?;
+    let i = host.inspect(&bytes, &display).map_err(|e| CliError::input(e.to_string(), None))?;
     println!("file       {}", i.path);
     println!("sha256     {}", i.sha256);
     println!("size       {} bytes", i.size_bytes);
@@ -54,10 +79,9 @@ fn battery_setup() -> BatterySetup {
     }
 }
 
-fn check(file: &std::path::Path, slot: Slot) -> Result<(), CliError> {
-    let bytes = read(file)?;
-    let display = file.display().to_string();
-    let host = Host::new().map_err(CliError::run)?.with_cache_dir(vehron_wasm_host::default_cache_dir());
+fn check(file: &Path, slot: Slot) -> Result<(), CliError> {
+    let (bytes, display) = read(file)?;
+    let host = slots::new_host().map_err(CliError::run)?;
     let fail = |step: usize, e: vehron_core::SlotError| CliError::run(format!("{display}: step {step} of the standard profile: {e}"));
     let t0 = Instant::now();
     let (steps, load_ms) = match slot {
@@ -70,7 +94,7 @@ fn check(file: &std::path::Path, slot: Slot) -> Result<(), CliError> {
             for k in 0..4000 {
                 let input = BatteryInput { dt_s: 0.5, power_demand_w: profile[(k / 100) % 4], ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
                 let o = b.step(&input).map_err(|e| fail(k, e))?;
-                slots::check_battery_output(&o).map_err(|e| fail(k, e))?;
+                vehron_core::slots::check_battery_output(&o).map_err(|e| fail(k, e))?;
                 b.channels(&mut extra).map_err(|e| fail(k, e))?;
             }
             (4000, load)
@@ -93,7 +117,7 @@ fn check(file: &std::path::Path, slot: Slot) -> Result<(), CliError> {
                     setpoint_k: 295.15,
                 };
                 let o = h.step(&input).map_err(|e| fail(k, e))?;
-                slots::check_hvac_output(&o).map_err(|e| fail(k, e))?;
+                vehron_core::slots::check_hvac_output(&o).map_err(|e| fail(k, e))?;
                 h.channels(&mut extra).map_err(|e| fail(k, e))?;
                 cabin = o.cabin_temp_k;
             }

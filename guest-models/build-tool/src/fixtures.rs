@@ -30,6 +30,9 @@ enum Recipe {
     Hvac,
     /// The well-behaved battery's core module, never componentised.
     CoreModule,
+    /// A C battery built by `fixtures/<dir>/build.sh CORE.wasm` (clang-16,
+    /// wasi-libc), componentised with the WASI reactor adapter.
+    CBattery { dir: &'static str },
     /// A text file.
     Text(&'static str),
 }
@@ -120,6 +123,26 @@ const FIXTURES: &[Fixture] = &[
             wit_version: None,
         },
         expect: "imports WASI; describe's description and init's Err report what it could reach (file, clocks, random, env)",
+    },
+    Fixture {
+        file: "battery_stack_overflow.wasm",
+        recipe: battery("stack-overflow"),
+        expect: "step recurses until its stack in linear memory runs out: reported as a stack overflow",
+    },
+    Fixture {
+        file: "battery_channels_repeated.wasm",
+        recipe: battery("channels-repeated"),
+        expect: "describe declares the channel `v` twice: refused at load",
+    },
+    Fixture {
+        file: "battery_channel_with_comma.wasm",
+        recipe: battery("channel-with-comma"),
+        expect: "describe declares a channel named `a,b`: refused at load",
+    },
+    Fixture {
+        file: "battery_c_sleeper.wasm",
+        recipe: Recipe::CBattery { dir: "c-sleeper" },
+        expect: "C guest: nanosleep(1000 s) in init, sleep(1000) in every step through WASI: must not block the host",
     },
     Fixture {
         file: "hvac_wrong_slot.wasm",
@@ -238,6 +261,7 @@ fn make(layout: &Layout, recipe: &Recipe) -> Result<Vec<u8>> {
             )?)
         }
         Recipe::Text(text) => Ok(text.as_bytes().to_vec()),
+        Recipe::CBattery { dir } => c_battery(layout, dir),
     }
 }
 
@@ -271,4 +295,32 @@ pub fn versioned_wit(layout: &Layout, version: &str) -> Result<PathBuf> {
         );
     }
     Ok(dest)
+}
+
+/// Builds a C battery fixture with its `build.sh` and componentises it
+/// with the WASI reactor adapter.
+fn c_battery(layout: &Layout, dir: &str) -> Result<Vec<u8>> {
+    let install = "apt-get update && apt-get install -y clang-16 lld-16 wasi-libc libclang-rt-16-dev-wasm32";
+    crate::toolchain::require_tool("clang-16", &format!("fixture {dir}"), install)?;
+    let src = layout.repo.join("guest-models/fixtures").join(dir);
+    let core = layout.target.join("vehron-core").join(format!("fixture-{dir}.core.wasm"));
+    let _ = std::fs::remove_file(&core);
+    let status = std::process::Command::new("bash")
+        .arg(src.join("build.sh"))
+        .arg(&core)
+        .current_dir(&src)
+        .stdout(std::io::stderr())
+        .status()
+        .with_context(|| format!("could not run {}/build.sh", src.display()))?;
+    if !status.success() {
+        bail!("{}/build.sh failed ({status})", src.display());
+    }
+    let wit = WitWorld {
+        dir: &layout.wit,
+        world: "battery-model",
+    };
+    let component =
+        componentize::componentize(&std::fs::read(&core)?, Some(&wit), Adapter::WasiReactor)?;
+    componentize::verify(&component, &wit, Adapter::WasiReactor)?;
+    Ok(component)
 }

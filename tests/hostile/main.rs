@@ -6,3 +6,4 @@
 
 #[allow(dead_code)] // each module uses a different part of it
 mod common;
+mod wasm;

@@ -6,7 +6,7 @@ mod common;
 use common::*;
 
 use vehron_core::slots::{BatteryModel, SlotError};
-use vehron_wasm_host::{Host, LoadError, LoadErrorKind, WasmBattery};
+use vehron_wasm_host::{Budget, Host, LoadError, LoadErrorKind, WasmBattery, MAX_COMPONENT_BYTES};
 
 fn load(host: &Host, name: &str) -> Result<WasmBattery, LoadError> {
     let (b, p) = fixture(name);
@@ -211,4 +211,59 @@ fn all_hostile_fixtures_on_one_host() {
         assert!(b.step(&battery_input(5000.0)).is_err(), "{f}");
     }
     assert_host_still_works(&host);
+}
+
+#[test]
+fn stack_overflow_in_linear_memory_is_called_so() {
+    let host = host();
+    let mut b = load(&host, "battery_stack_overflow.wasm").unwrap();
+    let m = trap_msg(b.step(&battery_input(1000.0)));
+    assert!(m.starts_with("stack overflow"), "{m}");
+    assert_host_still_works(&host);
+}
+
+#[test]
+fn epoch_deadline_stops_a_guest_that_fuel_would_not() {
+    // Fuel raised out of reach, so only the wall-clock deadline can end
+    // the infinite loop: this reaches the epoch path on its own.
+    let budget = Budget { step_fuel: u64::MAX / 2, call_deadline: std::time::Duration::from_millis(200), ..Budget::default() };
+    let host = host().with_budget(budget);
+    let mut b = load(&host, "battery_infinite_loop.wasm").unwrap();
+    let m = trap_msg(b.step(&battery_input(1000.0)));
+    assert_eq!(m, "wall-clock deadline of 200 ms exceeded");
+    assert!(b.is_dead());
+}
+
+#[test]
+fn bad_channel_names_are_refused_at_load() {
+    let host = host();
+    for (f, needle) in [("battery_channels_repeated.wasm", "channel \"v\" twice"), ("battery_channel_with_comma.wasm", "channel \"a,b\" containing ','")] {
+        let e = load_err(&host, f);
+        assert_eq!(e.kind, LoadErrorKind::BadChannels, "{e}");
+        assert!(e.to_string().contains(needle), "{e}");
+    }
+}
+
+#[test]
+fn sleeping_c_guest_advances_its_virtual_clock_only() {
+    let host = host();
+    let t = std::time::Instant::now();
+    let mut b = load(&host, "battery_c_sleeper.wasm").expect("nanosleep(1000 s) in init returns, the clock moved 1000 s");
+    let mut ch = [0.0];
+    for _ in 0..3 {
+        b.step(&battery_input(1000.0)).unwrap();
+    }
+    b.channels(&mut ch).unwrap();
+    assert!(ch[0] >= 3000.0, "{ch:?}");
+    assert!(t.elapsed().as_secs() < 60, "{:?}", t.elapsed());
+}
+
+#[test]
+fn oversized_bytes_are_refused_before_compiling() {
+    let host = uncached_host();
+    let mut bytes = b"\0asm\x0d\0\x01\0".to_vec();
+    bytes.resize(MAX_COMPONENT_BYTES + 1, 0);
+    let e = host.load_battery(&bytes, "big.wasm", &battery_setup(), &[]).err().unwrap();
+    assert_eq!(e.kind, LoadErrorKind::TooLarge, "{e}");
+    assert!(e.to_string().contains("over the 16 MiB cap"), "{e}");
 }

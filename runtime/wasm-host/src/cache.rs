@@ -274,3 +274,92 @@ fn no_follow(opts: &mut OpenOptions, mode: u32) {
 
 #[cfg(not(unix))]
 fn no_follow(_: &mut OpenOptions, _: u32) {}
+
+#[cfg(all(test, unix))]
+mod tests {
+    use super::*;
+    use std::os::unix::fs::PermissionsExt;
+
+    fn engine_and_component() -> (Engine, Component) {
+        let engine = Engine::default();
+        let bytes = wat::parse_str("(component)").unwrap();
+        let c = Component::from_binary(&engine, &bytes).unwrap();
+        (engine, c)
+    }
+
+    fn open(dir: &Path) -> CodeCache {
+        CodeCache::open(&dir.join("wasm"), "settings").unwrap()
+    }
+
+    #[test]
+    fn new_folders_are_private_and_shared_ones_refused() {
+        let t = tempfile::tempdir().unwrap();
+        let c = open(t.path());
+        assert_eq!(std::fs::metadata(&c.dir).unwrap().permissions().mode() & 0o777, 0o700);
+        std::fs::set_permissions(&c.dir, std::fs::Permissions::from_mode(0o770)).unwrap();
+        let e = CodeCache::open(&c.dir, "settings").unwrap_err();
+        assert!(e.contains("is writable by others (mode 770)"), "{e}");
+    }
+
+    #[test]
+    fn an_entry_copied_over_another_is_dropped() {
+        let t = tempfile::tempdir().unwrap();
+        let (engine, component) = engine_and_component();
+        let c = open(t.path());
+        assert!(c.store(&component, "aaaa"));
+        assert!(c.load(&engine, "aaaa").is_some());
+        std::fs::copy(c.entry_path("aaaa"), c.entry_path("bbbb")).unwrap();
+        assert!(c.load(&engine, "bbbb").is_none());
+        assert!(!c.entry_path("bbbb").exists(), "the bad entry is removed");
+        // Same component, other engine settings: not this host's code.
+        let other = CodeCache { dir: c.dir.clone(), settings_hash: "other".into() };
+        std::fs::copy(c.entry_path("aaaa"), other.entry_path("aaaa")).unwrap();
+        assert!(other.load(&engine, "aaaa").is_none());
+    }
+
+    #[test]
+    fn an_edited_payload_is_dropped() {
+        let t = tempfile::tempdir().unwrap();
+        let (engine, component) = engine_and_component();
+        let c = open(t.path());
+        assert!(c.store(&component, "aaaa"));
+        let p = c.entry_path("aaaa");
+        let mut bytes = std::fs::read(&p).unwrap();
+        *bytes.last_mut().unwrap() ^= 1;
+        std::fs::write(&p, bytes).unwrap();
+        assert!(c.load(&engine, "aaaa").is_none());
+    }
+
+    #[test]
+    fn temp_files_never_follow_a_planted_symlink() {
+        let t = tempfile::tempdir().unwrap();
+        let (_, component) = engine_and_component();
+        let c = open(t.path());
+        let victim = t.path().join("victim");
+        std::fs::write(&victim, "precious").unwrap();
+        // Plant links on every temp name the next writes could pick.
+        let next = TEMP_COUNTER.load(Ordering::Relaxed);
+        for n in next..next + 64 {
+            std::os::unix::fs::symlink(&victim, c.dir.join(format!("{TEMP_PREFIX}{}-{n}", std::process::id()))).unwrap();
+        }
+        let _ = c.store(&component, "aaaa");
+        assert_eq!(std::fs::read_to_string(&victim).unwrap(), "precious");
+    }
+
+    #[test]
+    fn eviction_drops_the_oldest_first() {
+        let t = tempfile::tempdir().unwrap();
+        let c = open(t.path());
+        for (i, name) in ["old", "mid", "new"].iter().enumerate() {
+            let p = c.dir.join(format!("{name}.{ENTRY_EXT}"));
+            std::fs::write(&p, vec![0u8; 100]).unwrap();
+            let f = File::options().write(true).open(&p).unwrap();
+            f.set_modified(std::time::UNIX_EPOCH + std::time::Duration::from_secs(1_000 + i as u64)).unwrap();
+        }
+        evict_to(&c.dir, 250);
+        let left: Vec<String> = entries(&c.dir).iter().map(|e| e.0.file_stem().unwrap().to_string_lossy().into_owned()).collect();
+        assert_eq!(left, ["mid", "new"]);
+        assert_eq!(clear_cache(&c.dir).unwrap(), (2, 200));
+        assert_eq!(cache_info(&c.dir).entries, 0);
+    }
+}

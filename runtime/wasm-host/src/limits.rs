@@ -17,10 +17,11 @@ use crate::error::MemoryLimitExceeded;
 
 /// Largest component file the host compiles: 16 MiB (the config loader
 /// refuses larger `.wasm` files while reading; this covers callers that
-/// pass bytes directly). The shipped models are under 1 MiB.
+/// pass bytes directly). The largest shipped model (Go) is 1.9 MB.
 pub const MAX_COMPONENT_BYTES: usize = 16 << 20;
 /// Largest total code-section size over all core modules: 8 MiB. The Go
-/// guest, the biggest shipped kind, has about 0.6 MiB.
+/// guest, the biggest shipped kind, has 1.2 MiB (1 340 functions, the
+/// largest 12 KiB).
 pub const MAX_CODE_BYTES: u64 = 8 << 20;
 /// Most function bodies over all core modules.
 pub const MAX_FUNCTIONS: u64 = 100_000;

@@ -157,3 +157,16 @@ fn ns_per_call() {
     let ns = t.elapsed().as_nanos() as f64 / n as f64;
     println!("ECM step: {ns:.0} ns/call ({acc})");
 }
+
+#[test]
+fn shipped_models_are_well_inside_the_code_caps() {
+    for name in ["ecm_2rc_battery.wasm", "heat_pump_hvac.wasm", "rint_c_battery.wasm", "thermostat_go_hvac.wasm"] {
+        let (b, _) = guest(name);
+        let size = vehron_wasm_host::measure_code(&b).expect("parses");
+        eprintln!("{name}: {} bytes, {size:?}", b.len());
+        assert!(b.len() * 4 < vehron_wasm_host::MAX_COMPONENT_BYTES, "{name}");
+        assert!(size.code_bytes * 4 < vehron_wasm_host::MAX_CODE_BYTES, "{name}: {size:?}");
+        assert!(size.functions * 4 < vehron_wasm_host::MAX_FUNCTIONS, "{name}: {size:?}");
+        assert!(size.largest_function_bytes * 4 < vehron_wasm_host::MAX_FUNCTION_BODY_BYTES, "{name}: {size:?}");
+    }
+}

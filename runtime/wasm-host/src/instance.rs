@@ -21,8 +21,9 @@ const DEAD: &str = "instance is unusable after an earlier trap";
 /// a fault there is a shadow stack that ran below address 0 and wrapped.
 const WRAPPED_STACK_ADDRESS: u64 = 0xFF00_0000;
 /// This many frames of one function on top of a bad memory access mean
-/// the guest recursed until its stack ran out.
-const RECURSION_FRAMES: usize = 16;
+/// the guest recursed until its stack ran out (wasmtime keeps the top 20
+/// frames of a backtrace).
+const RECURSION_FRAMES: usize = 12;
 
 /// What a store holds: WASI (for guests that import it), resources, limits.
 pub(crate) struct State {
@@ -154,7 +155,7 @@ impl Instance {
             }
             Trap::StackOverflow => "stack overflow".to_string(),
             Trap::MemoryOutOfBounds => match (recursion(e), fault_address(e)) {
-                (Some((name, depth)), _) => format!("stack overflow: {name} recursed {depth} frames deep until the guest's stack in linear memory ran out"),
+                (Some(name), _) => format!("stack overflow: {name} recursed until the guest's stack in linear memory ran out"),
                 (None, Some(a)) if a >= WRAPPED_STACK_ADDRESS => "stack overflow (the guest's stack in linear memory ran past address 0)".to_string(),
                 _ => "out-of-bounds memory access".to_string(),
             },
@@ -172,12 +173,12 @@ impl Instance {
 /// runs out the trap is a bad memory access, not wasm's `StackOverflow`
 /// (which only covers the engine's call stack); the backtrace tells them
 /// apart.
-fn recursion(e: &wasmtime::Error) -> Option<(String, usize)> {
+fn recursion(e: &wasmtime::Error) -> Option<String> {
     let bt = e.downcast_ref::<wasmtime::WasmBacktrace>()?;
     let names: Vec<String> = bt.to_string().lines().filter_map(frame_name).collect();
     // The faulting frame may be a helper (memset...) called by the recursion.
     let (start, depth) = (0..names.len().min(4)).map(|i| (i, names[i..].iter().take_while(|n| **n == names[i]).count())).max_by_key(|(_, d)| *d)?;
-    (depth >= RECURSION_FRAMES).then(|| (names[start].clone(), depth))
+    (depth >= RECURSION_FRAMES).then(|| names[start].clone())
 }
 
 /// The guest address of a memory fault, from the context wasmtime attaches

@@ -9,6 +9,8 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 const DEADLINE: Duration = Duration::from_secs(180);
+/// A sleeping guest must not make a run wait: far below one real sleep(1000).
+const SLEEP_DEADLINE: Duration = Duration::from_secs(60);
 
 fn fixture(name: &str) -> PathBuf {
     let p = repo().join("guest-models/out/fixtures").join(name);
@@ -30,9 +32,13 @@ fn case(dir: &Path, wasm: &Path) {
 }
 
 fn run_case(dir: &Path, out: &str, extra: &[&str]) -> Run {
+    run_case_within(dir, out, extra, DEADLINE)
+}
+
+fn run_case_within(dir: &Path, out: &str, extra: &[&str], deadline: Duration) -> Run {
     let mut args = vec!["run", "--vehicle", "vehicle.yaml", "--testcase", "testcase.yaml", "--output", out, "--quiet"];
     args.extend_from_slice(extra);
-    vehron(dir, &args, DEADLINE)
+    vehron(dir, &args, deadline)
 }
 
 fn cache_dir(dir: &Path) -> PathBuf {
@@ -56,9 +62,8 @@ fn timeseries(out: &Path) -> String {
 fn sleeping_c_guest_does_not_block_the_host() {
     let t = tempfile::tempdir().unwrap();
     case(t.path(), &fixture("battery_c_sleeper.wasm"));
-    let r = run_case(t.path(), "out", &[]);
+    let r = run_case_within(t.path(), "out", &[], SLEEP_DEADLINE);
     r.assert_ok();
-    assert!(r.wall < Duration::from_secs(120), "took {:?}", r.wall);
     let csv = timeseries(&t.path().join("out"));
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     let col = header.iter().position(|h| h.starts_with("battery.virtual_clock")).unwrap_or_else(|| panic!("no virtual_clock_s column in {header:?}"));
@@ -71,8 +76,8 @@ fn sleeping_c_guest_does_not_block_the_host() {
 fn sleeping_guest_runs_are_deterministic() {
     let t = tempfile::tempdir().unwrap();
     case(t.path(), &fixture("battery_c_sleeper.wasm"));
-    run_case(t.path(), "a", &[]).assert_ok();
-    run_case(t.path(), "b", &[]).assert_ok();
+    run_case_within(t.path(), "a", &[], SLEEP_DEADLINE).assert_ok();
+    run_case_within(t.path(), "b", &[], SLEEP_DEADLINE).assert_ok();
     assert_eq!(timeseries(&t.path().join("a")), timeseries(&t.path().join("b")));
 }
 

@@ -131,6 +131,13 @@ fn ready_now(table: &mut ResourceTable) -> wasmtime::Result<Resource<DynPollable
 /// WASI preview 2 (synchronous), with sleeping made virtual.
 pub(crate) fn add_to_linker(linker: &mut Linker<State>) -> wasmtime::Result<()> {
     wasmtime_wasi::p2::add_to_linker_sync(linker)?;
+    // Defining over an existing name fails without shadowing: proof that
+    // the name below is the one wasmtime-wasi uses (after an upgrade that
+    // renames it, the host refuses to start instead of letting sleeps block).
+    let probe = linker.instance(MONOTONIC_CLOCK_INTERFACE)?.func_wrap("subscribe-duration", |_: StoreContextMut<'_, State>, (_,): (u64,)| Ok((0u32,)));
+    if probe.is_ok() {
+        wasmtime::bail!("{MONOTONIC_CLOCK_INTERFACE} is not defined by wasmtime-wasi; update the sleep overrides to its monotonic-clock interface");
+    }
     linker.allow_shadowing(true);
     let mut clock = linker.instance(MONOTONIC_CLOCK_INTERFACE)?;
     clock.func_wrap("subscribe-duration", |mut store: StoreContextMut<'_, State>, (duration_ns,): (u64,)| {

@@ -11,3 +11,4 @@ mod physics;
 mod names;
 mod package;
 mod recorder;
+mod wasm;

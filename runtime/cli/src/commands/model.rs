@@ -3,9 +3,10 @@
 use crate::args::{ModelCommand, Slot};
 use crate::error::CliError;
 use crate::report::shown;
+use crate::{packaged, slots};
+use std::path::Path;
 use std::time::Instant;
-use vehron_core::{slots, BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup};
-use vehron_wasm_host::Host;
+use vehron_core::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup};
 
 pub fn model(m: ModelCommand) -> Result<(), CliError> {
     match m {
@@ -14,14 +15,35 @@ pub fn model(m: ModelCommand) -> Result<(), CliError> {
     }
 }
 
-fn read(file: &std::path::Path) -> Result<Vec<u8>, CliError> {
-    // Bounded: a device, FIFO or sparse giant is refused before it is read.
-    vehron_config::read_bounded(file, vehron_config::InputKind::Wasm).map_err(|e| CliError::input(format!("{}: {}", file.display(), e.message), e.hint))
+/// The component's bytes and the name to show: the file when it exists
+/// (read bounded: a device, FIFO or sparse giant is refused before it is
+/// read), else a packaged model named by its file name (`ecm_2rc_battery`,
+/// with or without `.wasm`, or the repository path `resources/models/NAME`).
+fn read(file: &Path) -> Result<(Vec<u8>, String), CliError> {
+    let display = file.display().to_string();
+    if std::fs::symlink_metadata(file).is_err() {
+        return packaged_model(file).ok_or_else(|| {
+            let models = packaged::of_kind("models").map(|(n, _)| n).filter(|n| n.ends_with(".wasm")).collect::<Vec<_>>().join(", ");
+            CliError::input(format!("{display}: cannot read: no such file"), Some(format!("give a component file, or a packaged model by name: {models}")))
+        });
+    }
+    vehron_config::read_bounded(file, vehron_config::InputKind::Wasm).map(|b| (b, display.clone())).map_err(|e| CliError::input(format!("{display}: {}", e.message), e.hint))
 }
 
-fn inspect(file: &std::path::Path) -> Result<(), CliError> {
-    let bytes = read(file)?;
-    let i = vehron_wasm_host::inspect(&bytes, &file.display().to_string()).map_err(|e| CliError::input(e.to_string(), None))?;
+fn packaged_model(file: &Path) -> Option<(Vec<u8>, String)> {
+    let parent = file.parent().map(Path::to_path_buf).unwrap_or_default();
+    if !(parent.as_os_str().is_empty() || parent.ends_with("resources/models")) {
+        return None;
+    }
+    let name = file.file_name()?.to_str()?;
+    let name = if name.ends_with(".wasm") { name.to_string() } else { format!("{name}.wasm") };
+    packaged::lookup("wasm", &name).map(|(n, b)| (b.to_vec(), format!("packaged:{n}")))
+}
+
+fn inspect(file: &Path) -> Result<(), CliError> {
+    let (bytes, display) = read(file)?;
+    let host = slots::new_host().map_err(CliError::run)?;
+    let i = host.inspect(&bytes, &display).map_err(|e| CliError::input(e.to_string(), None))?;
     println!("file       {}", i.path);
     println!("sha256     {}", i.sha256);
     println!("size       {} bytes", i.size_bytes);
@@ -56,10 +78,9 @@ fn battery_setup() -> BatterySetup {
     }
 }
 
-fn check(file: &std::path::Path, slot: Slot) -> Result<(), CliError> {
-    let bytes = read(file)?;
-    let display = file.display().to_string();
-    let host = Host::new().map_err(CliError::run)?.with_cache_dir(vehron_wasm_host::default_cache_dir());
+fn check(file: &Path, slot: Slot) -> Result<(), CliError> {
+    let (bytes, display) = read(file)?;
+    let host = slots::new_host().map_err(CliError::run)?;
     let fail = |step: usize, e: vehron_core::SlotError| CliError::run(format!("{display}: step {step} of the standard profile: {e}"));
     let t0 = Instant::now();
     let (steps, load_ms) = match slot {
@@ -72,7 +93,7 @@ fn check(file: &std::path::Path, slot: Slot) -> Result<(), CliError> {
             for k in 0..4000 {
                 let input = BatteryInput { dt_s: 0.5, power_demand_w: profile[(k / 100) % 4], ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
                 let o = b.step(&input).map_err(|e| fail(k, e))?;
-                slots::check_battery_output(&o).map_err(|e| fail(k, e))?;
+                vehron_core::slots::check_battery_output(&o).map_err(|e| fail(k, e))?;
                 b.channels(&mut extra).map_err(|e| fail(k, e))?;
             }
             (4000, load)
@@ -95,7 +116,7 @@ fn check(file: &std::path::Path, slot: Slot) -> Result<(), CliError> {
                     setpoint_k: 295.15,
                 };
                 let o = h.step(&input).map_err(|e| fail(k, e))?;
-                slots::check_hvac_output(&o).map_err(|e| fail(k, e))?;
+                vehron_core::slots::check_hvac_output(&o).map_err(|e| fail(k, e))?;
                 h.channels(&mut extra).map_err(|e| fail(k, e))?;
                 cabin = o.cabin_temp_k;
             }

@@ -67,7 +67,7 @@ fn run(fault: Fault) -> Result<RunResult, RunError> {
     let fs = Filesystem { packaged: None };
     let v = parse_vehicle(CAR.as_bytes(), "car.yaml", Path::new(""), &fs).unwrap();
     let t = parse_testcase(TRIP.as_bytes(), "t.yaml", Path::new(""), &fs).unwrap();
-    Simulation::new(&v, &t, &FaultySlots(fault)).unwrap().run(&mut |_, _| {})
+    Simulation::new(&v, &t, &FaultySlots(fault)).unwrap().run(vehron_engine::Recorder::in_memory(), &mut |_, _| {})
 }
 
 #[test]
@@ -102,6 +102,6 @@ fn an_honest_pack_runs_to_the_end() {
     let fs = Filesystem { packaged: None };
     let v = parse_vehicle(CAR.as_bytes(), "car.yaml", Path::new(""), &fs).unwrap();
     let t = parse_testcase(TRIP.as_bytes(), "t.yaml", Path::new(""), &fs).unwrap();
-    let r = Simulation::new(&v, &t, &Honest).unwrap().run(&mut |_, _| {}).unwrap();
+    let r = Simulation::new(&v, &t, &Honest).unwrap().run(vehron_engine::Recorder::in_memory(), &mut |_, _| {}).unwrap();
     assert_eq!(r.stop, StopReason::DistanceReached);
 }

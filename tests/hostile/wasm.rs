@@ -22,11 +22,16 @@ fn shipped(name: &str) -> PathBuf {
     repo().join("resources/models").join(name)
 }
 
-/// A short parametric case whose battery is the component at `wasm`.
+/// A short parametric case whose battery is (a copy of) the component at
+/// `wasm`, beside the vehicle file as a shared case would carry it, so the
+/// case lies under its default root.
 fn case(dir: &Path, wasm: &Path) {
+    let local = format!("models/{}", wasm.file_name().expect("a file").to_string_lossy());
+    std::fs::create_dir_all(dir.join("models")).expect("create models/");
+    std::fs::copy(wasm, dir.join(&local)).expect("copy the component");
     let vehicle = std::fs::read_to_string(repo().join("tests/bad_input/wasm_infinite_loop/vehicle.yaml"))
         .expect("the template vehicle")
-        .replace("../../../guest-models/out/fixtures/battery_infinite_loop.wasm", &wasm.display().to_string());
+        .replace("../../../guest-models/out/fixtures/battery_infinite_loop.wasm", &local);
     write(dir, "vehicle.yaml", &vehicle);
     std::fs::copy(repo().join("tests/bad_input/wasm_infinite_loop/testcase.yaml"), dir.join("testcase.yaml")).expect("copy testcase");
 }
@@ -172,7 +177,7 @@ fn oversized_component_file_is_refused_naming_the_cap() {
     let mut bytes = component_with_code(1, 16);
     bytes.resize(17 << 20, 0);
     std::fs::write(t.path().join("huge.wasm"), bytes).unwrap();
-    vehron(t.path(), &["model", "inspect", "huge.wasm"], DEADLINE).assert_refused().assert_stderr_contains("16 MiB cap");
+    vehron(t.path(), &["model", "inspect", "huge.wasm"], DEADLINE).assert_refused().assert_stderr_contains("limited to 16777216 bytes (16 MiB)");
 }
 
 #[test]

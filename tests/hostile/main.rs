@@ -7,8 +7,8 @@
 #[allow(dead_code)] // each module uses a different part of it
 mod common;
 mod files;
-mod physics;
 mod names;
 mod package;
+mod physics;
 mod recorder;
 mod wasm;

@@ -15,9 +15,9 @@
 //! rasterisation is a pure function of the run: writing the same run twice
 //! gives byte-identical summary, time series, README and SVG plots.
 
-pub mod naming;
 pub mod envelope;
 pub mod limits;
+pub mod naming;
 pub mod package;
 pub mod plots;
 pub mod readme;
@@ -30,8 +30,8 @@ use std::path::{Path, PathBuf};
 use vehron_config::{TestcaseConfig, VehicleConfig};
 use vehron_engine::RunResult;
 
-pub use naming::{case_name, slug};
 pub use limits::{check_timeseries, MAX_TIMESERIES_ROWS};
+pub use naming::{case_name, slug};
 pub use package::{enclosing_package, PendingCase};
 pub use summary::{energy_terms_wh, summary_json};
 pub use timeseries::{write_timeseries, Streamed, TimeseriesWriter, EXTRA_COLUMNS, VEHRON_COLUMNS};

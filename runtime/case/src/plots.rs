@@ -50,7 +50,10 @@ impl PlotData {
         let series = (0..CHANNELS.len()).map(|c| envelope.points(c)).collect();
         let altered = (0..CHANNELS.len()).map(|c| envelope.dropped(c)).map(|d| d.non_finite + d.clamped).collect();
         PlotData {
-            series, altered, t_end_s: envelope.t_end_s(), energy: energy_terms(run),
+            series,
+            altered,
+            t_end_s: envelope.t_end_s(),
+            energy: energy_terms(run),
             // No font draws a control character and XML 1.0 forbids most;
             // plotters escapes `<`, `&` and quotes itself.
             title: vehron_core::text::label(&title),

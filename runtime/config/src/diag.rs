@@ -18,43 +18,13 @@ pub fn excerpt(text: &str) -> String {
 
 /// [`excerpt`] with another length, for paths (which may be long).
 pub fn excerpt_n(text: &str, max_chars: usize) -> String {
-    let mut out = String::new();
-    for (i, c) in text.chars().enumerate() {
-        if i == max_chars {
-            out.push('…');
-            break;
-        }
-        push_escaped(&mut out, c);
-    }
-    out
-}
-
-/// Characters a terminal would act on or not show: C0/C1 controls,
-/// zero-width and bidirectional formatting marks, the BOM.
-fn is_unprintable(c: char) -> bool {
-    c.is_control() || matches!(c, '\u{200b}'..='\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}' | '\u{feff}')
-}
-
-fn push_escaped(out: &mut String, c: char) {
-    match c {
-        '\0' => out.push_str("\\0"),
-        '\t' => out.push_str("\\t"),
-        '\r' => out.push_str("\\r"),
-        '\n' => out.push_str("\\n"),
-        c if is_unprintable(c) => out.push_str(&format!("\\u{{{:x}}}", c as u32)),
-        c => out.push(c),
-    }
+    vehron_core::text::excerpt(text, max_chars)
 }
 
 /// `text` with every unprintable character escaped, whatever its length:
 /// the last guard before a message reaches a terminal.
-fn escaped(text: &str) -> std::borrow::Cow<'_, str> {
-    if !text.chars().any(is_unprintable) {
-        return text.into();
-    }
-    let mut out = String::with_capacity(text.len());
-    text.chars().for_each(|c| push_escaped(&mut out, c));
-    out.into()
+fn escaped(text: &str) -> String {
+    vehron_core::text::terminal(text)
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

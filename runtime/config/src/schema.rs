@@ -3,7 +3,7 @@
 //! never disagree. Sections are declared once with [`section!`].
 
 use crate::diag::{did_you_mean, Diags};
-use crate::text_rules::{check_text, quote_value, NO_CONTROL_PATTERN};
+use crate::text_rules::{check_text, NO_CONTROL_PATTERN};
 pub use crate::text_rules::{MAX_NAME_CHARS, MAX_PATH_CHARS, MAX_TEXT_CHARS};
 use crate::yaml::{Key, Node, Pos, Value};
 use serde_json::{json, Value as Json};

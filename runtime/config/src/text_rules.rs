@@ -1,6 +1,6 @@
 //! The rules for text fields (names, labels, descriptions, paths): their
-//! limits, and how a wrong value is quoted back without flooding or
-//! driving the terminal. Used by [`crate::schema`]'s string checks.
+//! limits and the characters they refuse. Used by [`crate::schema`]'s
+//! string checks; a wrong value is quoted back with [`crate::diag::excerpt`].
 
 /// Longest name or label, in characters: room for a readable title; a
 /// folder name derived from it is bounded separately.
@@ -9,21 +9,9 @@ pub const MAX_NAME_CHARS: usize = 120;
 pub const MAX_TEXT_CHARS: usize = 4000;
 /// Longest referenced path, in characters (PATH_MAX on Linux is 4096 bytes).
 pub const MAX_PATH_CHARS: usize = 1024;
-/// How much of a wrong value an error message quotes.
-const QUOTE_CHARS: usize = 60;
 
 /// JSON Schema pattern: no C0, DEL or C1 control character.
 pub(crate) const NO_CONTROL_PATTERN: &str = "^[^\\u0000-\\u001f\\u007f-\\u009f]*$";
-
-/// A value as quoted in a message: control characters made visible and
-/// long text cut, so a hostile value cannot flood or drive the terminal.
-pub fn quote_value(text: &str) -> String {
-    let mut cut: String = text.chars().take(QUOTE_CHARS).collect();
-    if cut.len() < text.len() {
-        cut.push_str(&format!("… ({} characters)", text.chars().count()));
-    }
-    vehron_core::text::terminal(&cut)
-}
 
 /// Length and control-character rule of a text field; `Err` says what was
 /// found without repeating a long or hostile value.

@@ -18,8 +18,42 @@ pub fn first_control(s: &str, allowed: &[char]) -> Option<(usize, char)> {
     s.chars().enumerate().find(|&(_, c)| is_control(c) && !allowed.contains(&c))
 }
 
+/// Characters a terminal acts on or does not show: the controls above,
+/// zero-width and bidirectional formatting marks (which reorder or hide
+/// text), and the byte-order mark.
+pub fn is_unprintable(c: char) -> bool {
+    is_control(c) || matches!(c, '\u{200b}'..='\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}' | '\u{feff}')
+}
+
 fn push_visible(out: &mut String, c: char) {
-    let _ = write!(out, "\\u{{{:x}}}", u32::from(c));
+    match c {
+        '\0' => out.push_str("\\0"),
+        '\t' => out.push_str("\\t"),
+        '\r' => out.push_str("\\r"),
+        '\n' => out.push_str("\\n"),
+        c => {
+            let _ = write!(out, "\\u{{{:x}}}", u32::from(c));
+        }
+    }
+}
+
+/// At most `max_chars` characters of `text` for a message, unprintable
+/// ones made visible, `…` when cut: enough to recognise a value, too
+/// little to flood a terminal or leak a file through an error.
+pub fn excerpt(text: &str, max_chars: usize) -> String {
+    let mut out = String::new();
+    for (i, c) in text.chars().enumerate() {
+        if i == max_chars {
+            out.push('…');
+            break;
+        }
+        if is_unprintable(c) {
+            push_visible(&mut out, c);
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// For one line on a terminal: every control character (including line
@@ -35,12 +69,13 @@ pub fn terminal_lines(s: &str) -> String {
 }
 
 fn terminal_keeping(s: &str, keep: &[char]) -> String {
-    if first_control(s, keep).is_none() {
+    let hidden = |c: char| is_unprintable(c) && !keep.contains(&c);
+    if !s.chars().any(hidden) {
         return s.to_owned();
     }
     let mut out = String::with_capacity(s.len() + 8);
     for c in s.chars() {
-        if is_control(c) && !keep.contains(&c) {
+        if hidden(c) {
             push_visible(&mut out, c);
         } else {
             out.push(c);
@@ -86,8 +121,8 @@ mod tests {
 
     #[test]
     fn terminal_shows_escape_sequences_instead_of_sending_them() {
-        assert_eq!(terminal("a\u{1b}]0;x\u{7}b\u{9b}c\nd"), "a\\u{1b}]0;x\\u{7}b\\u{9b}c\\u{a}d");
-        assert_eq!(terminal_lines("line\u{1b}[2J\n  hint\tx\u{0}"), "line\\u{1b}[2J\n  hint\tx\\u{0}");
+        assert_eq!(terminal("a\u{1b}]0;x\u{7}b\u{9b}c\nd"), "a\\u{1b}]0;x\\u{7}b\\u{9b}c\\nd");
+        assert_eq!(terminal_lines("line\u{1b}[2J\n  hint\tx\u{0}"), "line\\u{1b}[2J\n  hint\tx\\0");
         assert_eq!(terminal("plain — ünïcode"), "plain — ünïcode");
     }
 

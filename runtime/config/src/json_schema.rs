@@ -17,22 +17,65 @@ fn leak(s: &str) -> &'static str {
     Box::leak(s.to_owned().into_boxed_str())
 }
 
-pub fn vehicle_schema() -> Json {
-    let mut props = serde_json::Map::new();
-    type Section<'a> = (&'a str, &'a str, Vec<FieldSpec>, &'a [(&'a str, &'a str)]);
-    let sections: Vec<Section> = vec![
-        ("vehicle", "Body and driveline", Body::fields(), &[]),
-        ("battery", "Traction battery and its model", Battery::fields(), &[]),
-        ("motor", "Motor envelope, efficiency, inverter and regen path", Motor::fields(), &[]),
-        ("tyre", "Rolling resistance", Tyre::fields(), &[]),
-        ("hvac", "Cabin and HVAC", Hvac::fields(), HVAC_INERT),
-        ("charging", "Charger capability", Charging::fields(), &[]),
-        ("aux_loads", "Constant auxiliary loads", AuxLoads::fields(), &[]),
-        ("thermal", "Thermal trend constants", Thermal::fields(), THERMAL_INERT),
-    ];
-    for (name, desc, fields, inert) in sections {
-        props.insert(name.into(), object_schema(desc, &fields, inert_props(inert)));
+/// One section of a config file as the generated documents see it.
+pub struct SectionDecl {
+    /// YAML path of the section (`simulation.rate_divisors` is nested).
+    pub name: &'static str,
+    /// Its title in the JSON Schema.
+    pub title: &'static str,
+    pub fields: fn() -> Vec<FieldSpec>,
+    /// Keys VEHRON files carry there that load with a warning.
+    pub inert: &'static [(&'static str, &'static str)],
+}
+
+const fn decl(name: &'static str, title: &'static str, fields: fn() -> Vec<FieldSpec>, inert: &'static [(&'static str, &'static str)]) -> SectionDecl {
+    SectionDecl { name, title, fields, inert }
+}
+
+/// The vehicle file's sections, in file order: the one list the schema,
+/// the README reference and their tests walk.
+pub const VEHICLE_FILE: &[SectionDecl] = &[
+    decl("vehicle", "Body and driveline", Body::fields, &[]),
+    decl("battery", "Traction battery and its model", Battery::fields, &[]),
+    decl("motor", "Motor envelope, efficiency, inverter and regen path", Motor::fields, &[]),
+    decl("tyre", "Rolling resistance", Tyre::fields, &[]),
+    decl("hvac", "Cabin and HVAC", Hvac::fields, HVAC_INERT),
+    decl("charging", "Charger capability", Charging::fields, &[]),
+    decl("aux_loads", "Constant auxiliary loads", AuxLoads::fields, &[]),
+    decl("thermal", "Thermal trend constants", Thermal::fields, THERMAL_INERT),
+];
+
+/// The testcase file's sections, in file order (`simulation.rate_divisors`
+/// nests inside `simulation`).
+pub const TESTCASE_FILE: &[SectionDecl] = &[
+    decl("testcase", "Identity", Identity::fields, &[]),
+    decl("environment", "Ambient conditions", Environment::fields, &[]),
+    decl("route", "Route or drive cycle", Route::fields, &[]),
+    decl("payload", "Passengers and cargo", Payload::fields, &[]),
+    decl("simulation", "Clock and limits", Simulation::fields, &[]),
+    decl("simulation.rate_divisors", "Master steps between module steps", RateDivisors::fields, &[]),
+    decl("charging", "Plug-in window", ChargingUse::fields, &[]),
+];
+
+/// The JSON Schema properties of a file's sections, nested ones inside
+/// their parent.
+fn section_props(file: &[SectionDecl]) -> serde_json::Map<String, Json> {
+    // Children are built before their parent takes them in.
+    let mut built: std::collections::HashMap<&str, Json> = std::collections::HashMap::new();
+    for s in file.iter().rev() {
+        let mut extra = inert_props(s.inert);
+        for c in file {
+            if let Some(child) = c.name.strip_prefix(s.name).and_then(|r| r.strip_prefix('.')) {
+                extra.extend(built.remove(c.name).map(|schema| (child, schema)));
+            }
+        }
+        built.insert(s.name, object_schema(s.title, &(s.fields)(), extra));
     }
+    file.iter().filter_map(|s| built.remove(s.name).map(|schema| (s.name.to_string(), schema))).collect()
+}
+
+pub fn vehicle_schema() -> Json {
+    let mut props = section_props(VEHICLE_FILE);
     for (k, why) in SECTION_INERT {
         props.insert((*k).into(), json!({"description": format!("Accepted for VEHRON files; has no effect: {why}")}));
     }
@@ -40,14 +83,7 @@ pub fn vehicle_schema() -> Json {
 }
 
 pub fn testcase_schema() -> Json {
-    let mut props = serde_json::Map::new();
-    props.insert("testcase".into(), object_schema("Identity", &Identity::fields(), vec![]));
-    props.insert("environment".into(), object_schema("Ambient conditions", &Environment::fields(), vec![]));
-    props.insert("route".into(), object_schema("Route or drive cycle", &Route::fields(), vec![]));
-    props.insert("payload".into(), object_schema("Passengers and cargo", &Payload::fields(), vec![]));
-    let rates = object_schema("Master steps between module steps", &RateDivisors::fields(), vec![]);
-    props.insert("simulation".into(), object_schema("Clock and limits", &Simulation::fields(), vec![("rate_divisors", rates)]));
-    props.insert("charging".into(), object_schema("Plug-in window", &ChargingUse::fields(), vec![]));
+    let mut props = section_props(TESTCASE_FILE);
     for (k, why) in OUTPUTS_INERT {
         props.insert((*k).into(), json!({"description": format!("Accepted for VEHRON files; has no effect: {why}")}));
     }
@@ -69,28 +105,10 @@ fn root(title: &str, props: serde_json::Map<String, Json>, required: &[&str]) ->
 /// declarations; embedded in README.md and kept in sync by a test.
 pub fn markdown_reference() -> String {
     let mut out = String::new();
-    let vehicle: Vec<(&str, Vec<FieldSpec>)> = vec![
-        ("vehicle", Body::fields()),
-        ("battery", Battery::fields()),
-        ("motor", Motor::fields()),
-        ("tyre", Tyre::fields()),
-        ("hvac", Hvac::fields()),
-        ("charging", Charging::fields()),
-        ("aux_loads", AuxLoads::fields()),
-        ("thermal", Thermal::fields()),
-    ];
-    let testcase: Vec<(&str, Vec<FieldSpec>)> = vec![
-        ("testcase", Identity::fields()),
-        ("environment", Environment::fields()),
-        ("route", Route::fields()),
-        ("payload", Payload::fields()),
-        ("simulation", Simulation::fields()),
-        ("simulation.rate_divisors", RateDivisors::fields()),
-        ("charging", ChargingUse::fields()),
-    ];
-    for (file, sections) in [("Vehicle file", vehicle), ("Testcase file", testcase)] {
+    for (file, sections) in [("Vehicle file", VEHICLE_FILE), ("Testcase file", TESTCASE_FILE)] {
         out.push_str(&format!("### {file}\n\n"));
-        for (name, fields) in sections {
+        for s in sections {
+            let (name, fields) = (s.name, (s.fields)());
             out.push_str(&format!("`{name}:`\n\n| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n"));
             for f in fields {
                 let default = match &f.default {

@@ -5,27 +5,14 @@
 use serde_json::Value as Json;
 use std::path::Path;
 use vehron_config::schema::{compact, Check, FieldSpec};
-use vehron_config::testcase::*;
-use vehron_config::vehicle::*;
 use vehron_config::*;
 
 fn numeric_fields() -> Vec<(&'static str, FieldSpec)> {
-    let sections: Vec<(&str, Vec<FieldSpec>)> = vec![
-        ("vehicle", Body::fields()),
-        ("battery", Battery::fields()),
-        ("motor", Motor::fields()),
-        ("tyre", Tyre::fields()),
-        ("hvac", Hvac::fields()),
-        ("charging", Charging::fields()),
-        ("aux_loads", AuxLoads::fields()),
-        ("thermal", Thermal::fields()),
-        ("environment", Environment::fields()),
-        ("route", Route::fields()),
-        ("payload", Payload::fields()),
-        ("simulation", Simulation::fields()),
-        ("simulation.rate_divisors", RateDivisors::fields()),
-        ("charging (testcase)", ChargingUse::fields()),
-    ];
+    let sections = vehron_config::json_schema::VEHICLE_FILE
+        .iter()
+        .map(|s| (s.name, s))
+        .chain(vehron_config::json_schema::TESTCASE_FILE.iter().map(|s| (if s.name == "charging" { "charging (testcase)" } else { s.name }, s)));
+    let sections: Vec<(&str, Vec<FieldSpec>)> = sections.map(|(name, s)| (name, (s.fields)())).collect();
     let is_number = |t: &Json| t.to_string().contains("number") || t.to_string().contains("integer");
     sections.into_iter().flat_map(|(s, fields)| fields.into_iter().filter(|f| is_number(&f.schema_type)).map(move |f| (s, f))).collect()
 }

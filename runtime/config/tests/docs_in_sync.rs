@@ -42,16 +42,7 @@ fn readme_yaml_reference_is_current() {
 /// numeric fields talk about numbers.
 #[test]
 fn allowed_column_follows_the_field_type() {
-    use vehron_config::{testcase::*, vehicle::*};
-    let sections = [Body::fields(), Battery::fields(), Motor::fields(), Tyre::fields(), Hvac::fields(), Charging::fields(), AuxLoads::fields(), Thermal::fields()].into_iter().chain([
-        Identity::fields(),
-        Environment::fields(),
-        Route::fields(),
-        Payload::fields(),
-        Simulation::fields(),
-        RateDivisors::fields(),
-        ChargingUse::fields(),
-    ]);
+    let sections = VEHICLE_FILE.iter().chain(TESTCASE_FILE).map(|s| (s.fields)());
     for f in sections.flatten() {
         let types = f.schema_type.to_string();
         let numeric = types.contains("number") || types.contains("integer");

@@ -183,6 +183,9 @@ fn main() {
             .arg(root().join("tests/fixtures/bench_wltc.yaml"))
             .args(["--quiet", "--output"])
             .arg(&work)
+            // The bench testcase names a packaged cycle by its repository path.
+            .arg("--root")
+            .arg(root())
             .output()
             .unwrap();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

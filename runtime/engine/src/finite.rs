@@ -139,18 +139,11 @@ pub(crate) fn run_error(bad: NonFinite, tick: u64, plan: &Plan, battery: &ModelI
     let info = match bad.slot {
         "battery" => battery.clone(),
         "hvac" => hvac.clone(),
-        slot => crate::sim::builtin_modules(plan).into_iter().find(|m| m.slot == slot).map_or_else(|| native(slot), |m| m.info),
+        slot => crate::sim::builtin_modules(plan).into_iter().find(|m| m.slot == slot).map_or_else(|| crate::sim::native_info(slot), |m| m.info),
     };
-    let model = match &info.source {
-        Some(src) => format!("`{}` {} ({})", info.name, info.version, src.path),
-        None => format!("`{}` {}", info.name, info.version),
-    };
+    let model = crate::sim::model_label(&info);
     let error = SlotError::BadOutput(format!("{} became {}, expected a finite number; the run stops before it reaches an output", bad.channel, bad.value));
     RunError { slot: bad.slot, model, tick, time_s: tick as f64 * plan.dt_s, error }
-}
-
-fn native(name: &str) -> ModelInfo {
-    ModelInfo { name: name.into(), version: env!("CARGO_PKG_VERSION").into(), kind: "native".into(), ..ModelInfo::default() }
 }
 
 #[cfg(test)]

@@ -129,12 +129,7 @@ impl Simulation {
 
     fn err(&self, slot: &'static str, tick: u64, error: SlotError) -> RunError {
         let info = if slot == "battery" { self.battery.info() } else { self.hvac.info() };
-        // A component is named by its file too, so the message says which input failed.
-        let model = match &info.source {
-            Some(src) => format!("`{}` {} ({})", info.name, info.version, src.path),
-            None => format!("`{}` {}", info.name, info.version),
-        };
-        RunError { slot, model, tick, time_s: tick as f64 * self.plan.dt_s, error }
+        RunError { slot, model: model_label(info), tick, time_s: tick as f64 * self.plan.dt_s, error }
     }
 
     /// Column names of the models' extra channels, in row order.
@@ -463,24 +458,37 @@ fn cumulative(l: &EnergyLedger) -> Cumulative {
     Cumulative { drive_wh: l.drive_j / J_PER_WH, regen_wh: l.regen_j / J_PER_WH, hvac_wh: l.hvac_j / J_PER_WH, aux_wh: l.aux_j / J_PER_WH, net_wh: l.net_j() / J_PER_WH }
 }
 
+/// How a run error names a model: a component by its file too, so the
+/// message says which input failed.
+pub(crate) fn model_label(info: &ModelInfo) -> String {
+    match &info.source {
+        Some(src) => format!("`{}` {} ({})", info.name, info.version, src.path),
+        None => format!("`{}` {}", info.name, info.version),
+    }
+}
+
+/// A model built into this program.
+pub(crate) fn native_info(name: &str) -> ModelInfo {
+    ModelInfo { name: name.into(), version: env!("CARGO_PKG_VERSION").into(), kind: "native".into(), ..ModelInfo::default() }
+}
+
 pub(crate) fn builtin_modules(p: &Plan) -> Vec<ModuleRecord> {
     let record = |slot, info, rate_divisor| ModuleRecord { slot, info, rate_divisor, output: None };
-    let native = |name: &str| ModelInfo { name: name.into(), version: env!("CARGO_PKG_VERSION").into(), kind: "native".into(), ..ModelInfo::default() };
     let motor = if p.motor.map.is_some() { "efficiency_map" } else { "analytical" };
     let mut v = vec![
-        record("dynamics", native("longitudinal"), 1),
-        record("reducer", native("fixed_ratio"), 1),
-        record("motor", native(motor), 1),
-        record("inverter", native("fixed_efficiency"), 1),
-        record("regen", native("blended"), 1),
-        record("aux_loads", native("dc_loads"), p.rates.aux.get()),
+        record("dynamics", native_info("longitudinal"), 1),
+        record("reducer", native_info("fixed_ratio"), 1),
+        record("motor", native_info(motor), 1),
+        record("inverter", native_info("fixed_efficiency"), 1),
+        record("regen", native_info("blended"), 1),
+        record("aux_loads", native_info("dc_loads"), p.rates.aux.get()),
     ];
     if p.charger.is_some() {
-        v.push(record("charger", native("ac_basic"), 1));
+        v.push(record("charger", native_info("ac_basic"), 1));
     }
-    v.push(record("battery_thermal", native("first_order"), p.rates.thermal.get()));
-    v.push(record("motor_thermal", native("first_order"), p.rates.thermal.get()));
-    v.push(record("coolant_loop", native("first_order"), p.rates.coolant.get()));
+    v.push(record("battery_thermal", native_info("first_order"), p.rates.thermal.get()));
+    v.push(record("motor_thermal", native_info("first_order"), p.rates.thermal.get()));
+    v.push(record("coolant_loop", native_info("first_order"), p.rates.coolant.get()));
     v
 }
 

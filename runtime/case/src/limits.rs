@@ -8,7 +8,7 @@
 //! mistake in `simulation.dt_s` or `max_duration_s` and is refused up
 //! front with exit 2.
 
-use vehron_config::yaml::{self, Node, Pos, Value};
+use vehron_config::yaml::{Node, Pos, Value};
 use vehron_config::{Diagnostic, Severity, TestcaseConfig};
 
 /// Most rows a case package's `timeseries.csv` may have.
@@ -32,7 +32,7 @@ pub fn check_timeseries(t: &TestcaseConfig, max_rows: u64, n_extra: usize) -> Re
     }
     let file = t.inputs.iter().find(|f| f.role == "testcase");
     let (display, tree) = match file {
-        Some(f) => (f.display.clone(), yaml::parse(&String::from_utf8_lossy(&f.bytes), yaml::Limits::default()).ok()),
+        Some(f) => (f.display.clone(), vehron_config::reparse(f)),
         None => ("testcase".to_string(), None),
     };
     let dt_pos = tree.as_ref().and_then(|n| find(n, &["simulation", "dt_s"]));
@@ -54,14 +54,8 @@ pub fn check_timeseries(t: &TestcaseConfig, max_rows: u64, n_extra: usize) -> Re
     Err(Diagnostic { severity: Severity::Error, file: display, pos, yaml_path: path.to_string(), message, hint: Some(hint) })
 }
 
-/// Position of the value at `path` (keys of nested mappings).
+/// Position of the value at `path`, or of its key when it has no value.
 fn find(node: &Node, path: &[&str]) -> Option<Pos> {
-    let Some((first, rest)) = path.split_first() else { return Some(node.pos) };
-    let Value::Map(entries) = &node.value else { return None };
-    let (key, child) = entries.iter().find(|(k, _)| k.name == *first)?;
-    if rest.is_empty() {
-        // a key without a value has no useful position of its own
-        return Some(if matches!(child.value, Value::Null) { key.pos } else { child.pos });
-    }
-    find(child, rest)
+    let (key_pos, value) = vehron_config::entry(node, path)?;
+    Some(if matches!(value.value, Value::Null) { key_pos } else { value.pos })
 }

@@ -93,6 +93,26 @@ pub(crate) fn key_pos(node: Option<&Node>, key: &str) -> Option<Pos> {
     }
 }
 
+/// The YAML tree of a loaded config file, parsed again. Problems found
+/// after loading (a vehicle and testcase together, a run's size) still
+/// name a line this way, so loading keeps no position tables.
+pub fn reparse(file: &InputFile) -> Option<Node> {
+    yaml::parse(std::str::from_utf8(&file.bytes).ok()?, Limits::default()).ok()
+}
+
+/// The key and value at `path` (keys of nested mappings) under `root`.
+pub fn entry<'a>(root: &'a Node, path: &[&str]) -> Option<(Pos, &'a Node)> {
+    let (last, parents) = path.split_last()?;
+    let mut node = root;
+    for name in parents {
+        node = section_node(node, name)?;
+    }
+    match &node.value {
+        Value::Map(entries) => entries.iter().find(|(k, _)| k.name == *last).map(|(k, v)| (k.pos, v)),
+        _ => None,
+    }
+}
+
 /// A file a YAML key names, resolved and read: pushed onto `inputs`
 /// (its index returned), with a warning when a compatibility lookup found
 /// it, or an error at the key when it cannot be used.

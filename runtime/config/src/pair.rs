@@ -7,7 +7,7 @@
 
 use crate::diag::{ConfigError, Diags};
 use crate::load_vehicle::VehicleConfig;
-use crate::yaml::{self, Limits, Node, Pos};
+use crate::yaml::{Node, Pos};
 
 /// Collects located errors against a loaded vehicle's file.
 pub struct PairCheck<'v> {
@@ -37,13 +37,9 @@ impl<'v> PairCheck<'v> {
 
     fn locate(&mut self, section: &str, key: &str) -> Option<Pos> {
         let vehicle = self.vehicle;
-        let root = self.root.get_or_insert_with(|| {
-            let bytes = &vehicle.inputs.iter().find(|f| f.role == "vehicle")?.bytes;
-            yaml::parse(std::str::from_utf8(bytes).ok()?, Limits::default()).ok()
-        });
+        let root = self.root.get_or_insert_with(|| crate::reparse(vehicle.inputs.iter().find(|f| f.role == "vehicle")?));
         let root = root.as_ref()?;
-        let node = crate::section_node(root, section);
-        crate::key_pos(node, key).or_else(|| crate::key_pos(Some(root), section))
+        crate::entry(root, &[section, key]).or_else(|| crate::entry(root, &[section])).map(|(key_pos, _)| key_pos)
     }
 }
 

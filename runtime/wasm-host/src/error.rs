@@ -8,8 +8,6 @@ use crate::limits::MEMORY_LIMIT;
 /// Why a component could not be loaded.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LoadErrorKind {
-    /// Could not read the file (only from [`crate::Host::load_battery_file`] etc.).
-    Io,
     /// Not a WebAssembly file at all.
     NotWasm,
     /// A core module, not a component.

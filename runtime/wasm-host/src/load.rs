@@ -3,7 +3,6 @@
 //! compile (or take the cached code); instantiate, `describe`, `init`.
 //! Every check runs before the guest executes a single instruction.
 
-use std::path::Path;
 use std::time::{Duration, Instant};
 
 use vehron_core::slots::{ModelInfo, ModelSource};
@@ -212,15 +211,6 @@ fn check_magic(bytes: &[u8], ctx: &Ctx<'_>) -> Result<(), LoadError> {
         [_, _, 1, 0] => Ok(()),
         _ => Err(ctx.err(LoadErrorKind::Invalid, format!("is a WebAssembly binary of unknown version/layer {:?}", &bytes[4..8]))),
     }
-}
-
-pub(crate) fn read(path: &Path) -> Result<Vec<u8>, LoadError> {
-    let io = |m: String| LoadError { kind: LoadErrorKind::Io, path: path.display().to_string(), sha256: None, message: m };
-    let len = std::fs::metadata(path).map_err(|e| io(format!("cannot read: {e}")))?.len();
-    if len > limits::MAX_COMPONENT_BYTES as u64 {
-        return Err(LoadError { kind: LoadErrorKind::TooLarge, ..io(format!("is {len} bytes, over the {} MiB cap on model components; refused before reading", limits::MAX_COMPONENT_BYTES >> 20)) });
-    }
-    std::fs::read(path).map_err(|e| io(format!("cannot read: {e}")))
 }
 
 pub(crate) fn finish_info(info: &mut ModelInfo, bytes: &[u8], path: &str, sha: &str, export: &ExportName, world: &str, params: &[(String, f64)]) {

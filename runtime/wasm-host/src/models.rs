@@ -1,13 +1,10 @@
 //! The two slot types the engine sees, thin wrappers over the generic
 //! [`Loaded`] path.
 
-use std::path::Path;
-
 use vehron_core::slots::{BatteryInput, BatteryModel, BatteryOutput, BatterySetup, HvacInput, HvacModel, HvacOutput, HvacSetup, ModelInfo, SlotError};
 
 use crate::error::LoadError;
 use crate::instance::output_text;
-use crate::load::read;
 use crate::slot::{Battery, Hvac, Loaded};
 use crate::{CapturedOutput, Host, LoadStats};
 
@@ -110,15 +107,5 @@ impl Host {
     /// Loads an HVAC component from bytes.
     pub fn load_hvac(&self, bytes: &[u8], display_path: &str, setup: &HvacSetup, params: &[(String, f64)]) -> Result<WasmHvac, LoadError> {
         Ok(WasmHvac { model: self.load_slot::<Hvac>(bytes, display_path, setup, params)? })
-    }
-
-    /// Reads a file (at most [`crate::MAX_COMPONENT_BYTES`]) and loads it as a battery.
-    pub fn load_battery_file(&self, path: &Path, setup: &BatterySetup, params: &[(String, f64)]) -> Result<WasmBattery, LoadError> {
-        self.load_battery(&read(path)?, &path.display().to_string(), setup, params)
-    }
-
-    /// Reads a file (at most [`crate::MAX_COMPONENT_BYTES`]) and loads it as an HVAC.
-    pub fn load_hvac_file(&self, path: &Path, setup: &HvacSetup, params: &[(String, f64)]) -> Result<WasmHvac, LoadError> {
-        self.load_hvac(&read(path)?, &path.display().to_string(), setup, params)
     }
 }

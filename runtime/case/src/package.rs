@@ -131,9 +131,7 @@ impl PendingCase {
     /// missing, inside the package only: a vanished package is an error,
     /// never recreated).
     pub fn write(&mut self, rel: &str, bytes: &[u8]) -> Result<(), CaseError> {
-        let path = self.root.join(rel);
-        self.ensure_parent(&path)?;
-        let mut f = File::create_new(&path).map_err(|e| self.fail(&path, "create", e))?;
+        let (mut f, path) = self.create_file(rel)?;
         f.write_all(bytes).map_err(|e| self.fail(&path, "write", e))?;
         self.files.push((rel.to_string(), bytes.len() as u64, crate::summary::sha256_hex(bytes)));
         Ok(())

@@ -6,6 +6,7 @@
 
 use crate::error::CliError;
 use std::path::{Path, PathBuf};
+use vehron_config::files::canonical_folder;
 use vehron_config::Root;
 
 /// The root for `named` files: `explicit` when given (it must hold them
@@ -31,13 +32,6 @@ pub fn for_files(explicit: Option<&Path>, named: &[&Path]) -> Result<Root, CliEr
         }
     }
     Ok(root)
-}
-
-/// The folder a named file is in, canonical. The file itself is not
-/// resolved: a symlinked vehicle file does not widen the root.
-fn canonical_folder(p: &Path) -> Option<PathBuf> {
-    let parent = p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::canonicalize(parent).ok()
 }
 
 fn common_ancestor(folders: &[PathBuf]) -> Option<PathBuf> {

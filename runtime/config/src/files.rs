@@ -184,10 +184,17 @@ impl FileSource for RootedFilesystem<'_> {
     }
 
     fn record(&self, named: &Path) -> String {
-        let parent = named.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-        let canonical = std::fs::canonicalize(parent).ok().zip(named.file_name()).map(|(d, n)| d.join(n));
+        let canonical = canonical_folder(named).zip(named.file_name()).map(|(d, n)| d.join(n));
         canonical.and_then(|c| self.root.relative(&c)).unwrap_or_else(|| named.display().to_string())
     }
+}
+
+/// The folder a named file is in, canonical. The file itself is not
+/// resolved: a symlinked vehicle file neither widens the root nor
+/// changes the path recorded for it.
+pub fn canonical_folder(named: &Path) -> Option<PathBuf> {
+    let parent = named.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::canonicalize(parent).ok()
 }
 
 /// One place a referenced file may be: the path to open and how to show it.

@@ -6,11 +6,13 @@
 //! - [`bus`]: [`Bus`], the typed state every module reads and writes.
 //! - [`slots`]: the [`BatteryModel`] and [`HvacModel`] traits — the seam
 //!   where native models and WebAssembly components plug in.
+//! - [`params`]: model parameters, numbers or tables over named axes.
 //! - [`ledger`]: [`EnergyLedger`], the run's energy books.
 //! - [`text`]: escaping of input text for terminals, Markdown and labels.
 
 pub mod bus;
 pub mod ledger;
+pub mod params;
 pub mod rate;
 pub mod slots;
 pub mod text;
@@ -18,6 +20,7 @@ pub mod time;
 
 pub use bus::{Bus, ChargeState, ChargerMode, HvacMode};
 pub use ledger::EnergyLedger;
+pub use params::{AxisSpec, ParamShape, ParamValue, Table, TableAxis};
 pub use rate::{Mean, RateDivisor, Window};
 pub use slots::{BatteryInput, BatteryModel, BatteryOutput, BatterySetup, ChannelSpec, HvacInput, HvacModel, HvacOutput, HvacSetup, ModelInfo, ParamSpec, SlotError};
 pub use time::Clock;

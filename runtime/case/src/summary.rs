@@ -136,9 +136,12 @@ fn module_json(m: &vehron_engine::ModuleRecord) -> Value {
     o.insert("rate_divisor".into(), json!(m.rate_divisor));
     let mut p = Map::new();
     for (k, val) in &m.info.param_values {
-        p.insert(k.clone(), num(*val));
+        p.insert(k.clone(), param_json(val));
     }
     o.insert("params".into(), Value::Object(p));
+    if let Some(pv) = &m.info.provenance {
+        o.insert("provenance".into(), json!({ "author": pv.author, "license": pv.license, "url": pv.url }));
+    }
     if let Some(src) = &m.info.source {
         o.insert("path".into(), json!(src.path));
         o.insert("size_bytes".into(), json!(src.size_bytes));
@@ -147,6 +150,18 @@ fn module_json(m: &vehron_engine::ModuleRecord) -> Value {
         o.insert("world".into(), json!(src.world));
     }
     Value::Object(o)
+}
+
+/// A parameter as the model received it: a number, or a table with its
+/// axes (name, unit, points) and row-major values.
+fn param_json(v: &vehron_core::ParamValue) -> Value {
+    match v {
+        vehron_core::ParamValue::Scalar(x) => num(*x),
+        vehron_core::ParamValue::Table(t) => {
+            let axes: Vec<Value> = t.axes.iter().map(|a| json!({ "name": a.name, "unit": a.unit, "points": a.points.iter().map(|x| num(*x)).collect::<Vec<_>>() })).collect();
+            json!({ "axes": axes, "values": t.values.iter().map(|x| num(*x)).collect::<Vec<_>>() })
+        }
+    }
 }
 
 /// An input as recorded: its path relative to the root (or

@@ -133,26 +133,28 @@ fn main() {
     for (name, file) in [("Rust ECM battery step (wasm)", &ecm), ("C Rint battery step (wasm)", &rint_c)] {
         let bytes = std::fs::read(file).unwrap();
         let mut b = host.load_battery(&bytes, file, &setup, &[]).unwrap();
+        let mut ch = vec![0.0; b.info().channels.len()];
         let input = BatteryInput { dt_s: 0.5, power_demand_w: 10e3, ambient_temp_k: 296.15, pack_temp_k: 296.15, plugged_in: false };
         let n = 200_000;
         let secs = time(5, || {
             for k in 0..n {
                 let mut i = input;
                 i.power_demand_w = if k % 2 == 0 { 10e3 } else { -5e3 };
-                std::hint::black_box(b.step(&i).unwrap());
+                std::hint::black_box(BatteryModel::step(&mut b, &i, &mut ch).unwrap());
             }
         });
         out(format!("| {name} | {:.0} |", secs / n as f64 * 1e9));
     }
     {
         let mut b = native_battery(&cases[1].1, &setup).unwrap();
+        let mut ch = vec![0.0; b.info().channels.len()];
         let input = BatteryInput { dt_s: 0.5, power_demand_w: 10e3, ..Default::default() };
         let n = 200_000;
         let secs = time(5, || {
             for k in 0..n {
                 let mut i = input;
                 i.power_demand_w = if k % 2 == 0 { 10e3 } else { -5e3 };
-                std::hint::black_box(b.step(&i).unwrap());
+                std::hint::black_box(b.step(&i, &mut ch).unwrap());
             }
         });
         out(format!("| native ECM battery step | {:.0} |", secs / n as f64 * 1e9));

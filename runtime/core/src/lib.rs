@@ -22,7 +22,10 @@ pub use bus::{Bus, ChargeState, ChargerMode, HvacMode};
 pub use ledger::EnergyLedger;
 pub use params::{AxisSpec, ParamShape, ParamValue, Table, TableAxis};
 pub use rate::{Mean, RateDivisor, Window};
-pub use slots::{BatteryInput, BatteryModel, BatteryOutput, BatterySetup, ChannelSpec, HvacInput, HvacModel, HvacOutput, HvacSetup, ModelInfo, ParamSpec, SlotError};
+pub use slots::{
+    BatteryInput, BatteryModel, BatteryOutput, BatterySetup, ChannelSpec, HvacInput, HvacModel, HvacOutput, HvacSetup, ModelInfo, MotorInput, MotorModel, MotorOutput, MotorSetup, ParamSpec,
+    Provenance, SlotError,
+};
 pub use time::Clock;
 
 /// Standard gravity, m/s².

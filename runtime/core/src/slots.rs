@@ -1,17 +1,24 @@
-//! Model slots: the traits a battery or HVAC model implements, whether it
-//! is native Rust or a WebAssembly component behind `vehron-wasm-host`.
-//! The records mirror `wit/since_v0.1.0` field for field, in SI units.
-//! Further slots (motor, aux, charger) follow the same shape: `info`,
-//! a fallible `step` on a window-averaged input record, and `channels`.
+//! Model slots: the traits a battery, HVAC or traction-motor model
+//! implements, whether it is native Rust or a WebAssembly component behind
+//! `vehron-wasm-host`. The records mirror `wit/since_v0.2.0` (the newest
+//! WIT) in SI units; older WIT versions are adapted to them by the host.
+//! Every slot has the same shape: `info`, and one fallible `step` on a
+//! window-averaged input record that also fills the model's channels.
 
 use std::fmt;
+
+use crate::params::{ParamShape, ParamValue};
 
 /// A parameter a model accepts, as it describes itself.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamSpec {
     pub name: String,
     pub unit: String,
-    pub default_value: f64,
+    /// A number or a table over declared axes.
+    pub shape: ParamShape,
+    /// The default of a scalar; a table parameter has none (the vehicle
+    /// YAML must give it).
+    pub default_value: Option<f64>,
     pub description: String,
 }
 
@@ -45,12 +52,23 @@ pub struct ModelInfo {
     pub description: String,
     pub params: Vec<ParamSpec>,
     pub channels: Vec<ChannelSpec>,
+    /// Author, licence and URL, when the model states them (WIT 0.2.0).
+    pub provenance: Option<Provenance>,
     /// `native`, or `wasm` for a component.
     pub kind: String,
     /// For a component: file, size and sha256 of the `.wasm`.
     pub source: Option<ModelSource>,
     /// Parameter values the model was initialised with.
-    pub param_values: Vec<(String, f64)>,
+    pub param_values: Vec<(String, ParamValue)>,
+}
+
+/// Who made a model and under which terms it is shared.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Provenance {
+    pub author: String,
+    /// SPDX licence expression.
+    pub license: String,
+    pub url: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -119,17 +137,23 @@ pub struct BatteryOutput {
     pub ocv_v: f64,
     /// Chemical minus terminal power, W.
     pub loss_power_w: f64,
+    /// What the pack can deliver / accept over the next window at its
+    /// terminals (both >= 0): the engine bounds its demand by them.
     pub max_discharge_power_w: f64,
     pub max_charge_power_w: f64,
+    /// Heat generated in the pack over the window, when the model says;
+    /// `None` keeps the engine's own estimate.
+    pub heat_w: Option<f64>,
 }
 
 pub trait BatteryModel {
     fn info(&self) -> &ModelInfo;
-    /// State before the first step (SoC, OCV and voltage at rest).
+    /// State before the first step (SoC, OCV and voltage at rest, and the
+    /// limits that bound the first window).
     fn initial(&self) -> BatteryOutput;
-    fn step(&mut self, input: &BatteryInput) -> Result<BatteryOutput, SlotError>;
-    /// Values of `info().channels`, same order, into `out`.
-    fn channels(&mut self, out: &mut [f64]) -> Result<(), SlotError>;
+    /// One window; writes the values of `info().channels`, same order,
+    /// into `channels` (whose length is the number declared).
+    fn step(&mut self, input: &BatteryInput, channels: &mut [f64]) -> Result<BatteryOutput, SlotError>;
     /// What the model printed (stdout then stderr), for the case package;
     /// only sandboxed guests with WASI have any.
     fn captured_output(&self) -> Option<String> {
@@ -167,8 +191,60 @@ pub struct HvacOutput {
 
 pub trait HvacModel {
     fn info(&self) -> &ModelInfo;
-    fn step(&mut self, input: &HvacInput) -> Result<HvacOutput, SlotError>;
-    fn channels(&mut self, out: &mut [f64]) -> Result<(), SlotError>;
+    /// One window; fills `channels` as [`BatteryModel::step`] does.
+    fn step(&mut self, input: &HvacInput, channels: &mut [f64]) -> Result<HvacOutput, SlotError>;
+    /// As [`BatteryModel::captured_output`].
+    fn captured_output(&self) -> Option<String> {
+        None
+    }
+}
+
+/// The motor rating every motor model receives, from the vehicle YAML.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorSetup {
+    pub peak_power_w: f64,
+    pub peak_torque_nm: f64,
+    pub max_speed_rads: f64,
+    pub base_speed_rads: f64,
+    pub max_regen_power_w: f64,
+    pub max_regen_torque_nm: f64,
+    pub inverter_efficiency: f64,
+    pub ambient_temp_k: f64,
+    pub dt_s: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MotorInput {
+    pub dt_s: f64,
+    /// >= 0, at most the setup's max speed.
+    pub speed_rads: f64,
+    /// + motoring, − generating.
+    pub torque_request_nm: f64,
+    pub dc_bus_voltage_v: f64,
+    pub motor_temp_k: f64,
+    pub coolant_temp_k: f64,
+    pub ambient_temp_k: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MotorOutput {
+    /// Delivered shaft torque: same sign as the request, no larger.
+    pub torque_nm: f64,
+    /// Motor efficiency at this operating point.
+    pub efficiency: f64,
+    /// + drawn from the DC bus (motoring), − fed back (generating).
+    pub dc_power_w: f64,
+    pub motor_loss_w: f64,
+    pub inverter_loss_w: f64,
+    /// Torque envelope at this speed, both >= 0.
+    pub max_motoring_torque_nm: f64,
+    pub max_generating_torque_nm: f64,
+}
+
+pub trait MotorModel {
+    fn info(&self) -> &ModelInfo;
+    /// One window; fills `channels` as [`BatteryModel::step`] does.
+    fn step(&mut self, input: &MotorInput, channels: &mut [f64]) -> Result<MotorOutput, SlotError>;
     /// As [`BatteryModel::captured_output`].
     fn captured_output(&self) -> Option<String> {
         None
@@ -186,6 +262,7 @@ pub fn check_battery_output(o: &BatteryOutput) -> Result<(), SlotError> {
         ("loss-power-w", o.loss_power_w),
         ("max-discharge-power-w", o.max_discharge_power_w),
         ("max-charge-power-w", o.max_charge_power_w),
+        ("heat-power-w", o.heat_w.unwrap_or(0.0)),
     ];
     for (name, v) in fields {
         if !v.is_finite() {
@@ -197,6 +274,9 @@ pub fn check_battery_output(o: &BatteryOutput) -> Result<(), SlotError> {
     }
     if o.terminal_voltage_v < 0.0 || o.ocv_v <= 0.0 {
         return Err(SlotError::BadOutput(format!("terminal-voltage-v {} / ocv-v {}: voltages must be positive", o.terminal_voltage_v, o.ocv_v)));
+    }
+    if o.max_discharge_power_w < 0.0 || o.max_charge_power_w < 0.0 {
+        return Err(SlotError::BadOutput(format!("max-discharge-power-w {} / max-charge-power-w {}: limits must be >= 0", o.max_discharge_power_w, o.max_charge_power_w)));
     }
     Ok(())
 }
@@ -213,6 +293,36 @@ pub fn check_hvac_output(o: &HvacOutput) -> Result<(), SlotError> {
     }
     if !(150.0..=450.0).contains(&o.cabin_temp_k) {
         return Err(SlotError::BadOutput(format!("cabin-temp-k is {}, expected 150..=450 K", o.cabin_temp_k)));
+    }
+    Ok(())
+}
+
+/// Same for motor outputs: finite, delivered torque on the request's side
+/// and no larger, efficiency in (0, 1], losses and envelope >= 0.
+pub fn check_motor_output(o: &MotorOutput, request_nm: f64) -> Result<(), SlotError> {
+    let fields = [
+        ("torque-nm", o.torque_nm),
+        ("efficiency", o.efficiency),
+        ("dc-power-w", o.dc_power_w),
+        ("motor-loss-power-w", o.motor_loss_w),
+        ("inverter-loss-power-w", o.inverter_loss_w),
+        ("max-motoring-torque-nm", o.max_motoring_torque_nm),
+        ("max-generating-torque-nm", o.max_generating_torque_nm),
+    ];
+    for (name, v) in fields {
+        if !v.is_finite() {
+            return Err(SlotError::BadOutput(format!("{name} is {v}, expected a finite number")));
+        }
+    }
+    if !(o.efficiency > 0.0 && o.efficiency <= 1.0) {
+        return Err(SlotError::BadOutput(format!("efficiency is {}, expected 0 < efficiency <= 1", o.efficiency)));
+    }
+    if o.motor_loss_w < 0.0 || o.inverter_loss_w < 0.0 || o.max_motoring_torque_nm < 0.0 || o.max_generating_torque_nm < 0.0 {
+        return Err(SlotError::BadOutput("losses and the torque envelope must be >= 0".into()));
+    }
+    let same_side = o.torque_nm == 0.0 || (o.torque_nm > 0.0) == (request_nm > 0.0);
+    if !same_side || o.torque_nm.abs() > request_nm.abs() * (1.0 + 1e-12) {
+        return Err(SlotError::BadOutput(format!("torque-nm {} for a request of {request_nm} N·m: delivered torque must be on the request's side and no larger", o.torque_nm)));
     }
     Ok(())
 }

@@ -285,7 +285,8 @@ impl Simulation {
                 occupants: p.occupants,
                 setpoint_k: p.setpoint_k,
             };
-            let out = self.hvac.step(&input).and_then(|o| slots::check_hvac_output(&o).map(|_| o));
+            let n = self.n_bat_extra;
+            let out = self.hvac.step(&input, &mut self.extra[n..]).and_then(|o| slots::check_hvac_output(&o).map(|_| o));
             let out = match out {
                 Ok(o) => o,
                 Err(e) => return Err(self.err("hvac", k, e)),
@@ -295,10 +296,6 @@ impl Simulation {
             b.q_hvac_w = out.thermal_power_w;
             b.hvac_mode = HvacMode::from_thermal_power(out.thermal_power_w);
             b.t_cabin_k = out.cabin_temp_k;
-            let n = self.n_bat_extra;
-            if let Err(e) = self.hvac.channels(&mut self.extra[n..]) {
-                return Err(self.err("hvac", k, e));
-            }
         }
         let p = &mut self.plan;
         let b = &mut self.bus;
@@ -388,13 +385,10 @@ impl Simulation {
         let dtw = self.plan.dt_s * f64::from(n);
         let b = &self.bus;
         let input = BatteryInput { dt_s: dtw, power_demand_w: mean.demand_w, ambient_temp_k: b.t_ambient_k, pack_temp_k: b.t_batt_k, plugged_in: b.is_plugged_in };
-        let out = match self.battery.step(&input).and_then(|o| slots::check_battery_output(&o).map(|_| o)) {
+        let out = match self.battery.step(&input, &mut self.extra[..self.n_bat_extra]).and_then(|o| slots::check_battery_output(&o).map(|_| o)) {
             Ok(o) => o,
             Err(e) => return Err(self.err("battery", k, e)),
         };
-        if let Err(e) = self.battery.channels(&mut self.extra[..self.n_bat_extra]) {
-            return Err(self.err("battery", k, e));
-        }
         let delivered_w = out.terminal_voltage_v * out.current_a;
         let l = &mut self.ledger;
         l.battery_terminal_j += delivered_w * dtw;

@@ -37,17 +37,15 @@ impl BatteryModel for Faulty {
     fn initial(&self) -> BatteryOutput {
         self.inner.initial()
     }
-    fn step(&mut self, input: &BatteryInput) -> Result<BatteryOutput, SlotError> {
+    fn step(&mut self, input: &BatteryInput, channels: &mut [f64]) -> Result<BatteryOutput, SlotError> {
         self.steps += 1;
-        let mut out = self.inner.step(input)?;
+        let mut inner_channels = vec![0.0; self.inner.info().channels.len()];
+        let mut out = self.inner.step(input, &mut inner_channels)?;
         if matches!(self.fault, Fault::HugeCurrent) && self.steps >= self.from_step {
             out.current_a = 1e307;
         }
+        channels[0] = if matches!(self.fault, Fault::NanChannel) && self.steps >= self.from_step { f64::NAN } else { 1.0 };
         Ok(out)
-    }
-    fn channels(&mut self, out: &mut [f64]) -> Result<(), SlotError> {
-        out[0] = if matches!(self.fault, Fault::NanChannel) && self.steps >= self.from_step { f64::NAN } else { 1.0 };
-        Ok(())
     }
 }
 

@@ -84,7 +84,7 @@ impl HvacModel for CabinLoad {
         &self.info
     }
 
-    fn step(&mut self, x: &HvacInput) -> Result<HvacOutput, SlotError> {
+    fn step(&mut self, x: &HvacInput, _channels: &mut [f64]) -> Result<HvacOutput, SlotError> {
         let p = &self.p;
         let q_pass = self.passive_w(x);
         let q_ctl = self.c_jk * (x.setpoint_k - x.cabin_temp_k) / p.effective_control_tau_s();
@@ -101,10 +101,6 @@ impl HvacModel for CabinLoad {
         let electrical = if q_hvac > 0.0 { q_hvac / p.cop_heating.max(0.1) } else { -q_hvac / p.cop_cooling.max(0.1) };
         let cabin = x.cabin_temp_k + (q_pass + q_hvac) * x.dt_s / self.c_jk;
         Ok(HvacOutput { electrical_power_w: electrical, thermal_power_w: q_hvac, cabin_temp_k: cabin })
-    }
-
-    fn channels(&mut self, _out: &mut [f64]) -> Result<(), SlotError> {
-        Ok(())
     }
 }
 
@@ -136,7 +132,7 @@ mod tests {
         let mut h = CabinLoad::new(sedan());
         assert!((h.c_jk - 78_447.09).abs() < 0.1, "{}", h.c_jk);
         let x = HvacInput { dt_s: 2.0, ambient_temp_k: 303.15, cabin_temp_k: 303.15, vehicle_speed_ms: 27.7778, solar_irradiance_wm2: 750.0, occupants: 2, setpoint_k: 295.15 };
-        let o = h.step(&x).unwrap();
+        let o = h.step(&x, &mut []).unwrap();
         assert!((o.thermal_power_w + 3672.40).abs() < 0.01, "{}", o.thermal_power_w);
         assert!((o.electrical_power_w - 1468.962).abs() < 1e-3);
     }
@@ -147,7 +143,7 @@ mod tests {
         let mut x = HvacInput { dt_s: 2.0, ambient_temp_k: 278.15, cabin_temp_k: 278.15, vehicle_speed_ms: 20.0, solar_irradiance_wm2: 0.0, occupants: 1, setpoint_k: 295.15 };
         let mut last = HvacOutput::default();
         for _ in 0..20_000 {
-            last = h.step(&x).unwrap();
+            last = h.step(&x, &mut []).unwrap();
             x.cabin_temp_k = last.cabin_temp_k;
         }
         assert!((x.cabin_temp_k - 295.15).abs() < 1e-6, "{}", x.cabin_temp_k);
@@ -171,7 +167,7 @@ mod tests {
         assert!(p.passive_tau_s(0.0) < 1.0);
         let mut x = HvacInput { dt_s: 2.0, ambient_temp_k: 303.15, cabin_temp_k: 293.15, vehicle_speed_ms: 0.0, solar_irradiance_wm2: 0.0, occupants: 0, setpoint_k: 295.15 };
         for _ in 0..50 {
-            x.cabin_temp_k = h.step(&x).unwrap().cabin_temp_k;
+            x.cabin_temp_k = h.step(&x, &mut []).unwrap().cabin_temp_k;
         }
         assert!((x.cabin_temp_k - 303.15).abs() > 1e6, "{}", x.cabin_temp_k);
     }
@@ -180,7 +176,7 @@ mod tests {
     fn saturated_heating_is_pinned_at_rated_power() {
         let mut h = CabinLoad::new(sedan());
         let x = HvacInput { dt_s: 2.0, ambient_temp_k: 263.15, cabin_temp_k: 263.15, vehicle_speed_ms: 10.0, solar_irradiance_wm2: 0.0, occupants: 1, setpoint_k: 295.15 };
-        let o = h.step(&x).unwrap();
+        let o = h.step(&x, &mut []).unwrap();
         assert_eq!(o.thermal_power_w, 4500.0);
         assert_eq!(o.electrical_power_w, 2250.0);
     }

@@ -24,10 +24,11 @@ fn component(name: &str) -> Vec<u8> {
 /// also the final cabin temperature, printed so the loop is not elided.
 fn hvac_ns_per_call(h: &mut impl HvacModel, n: u32) -> (f64, f64) {
     let mut cabin = 283.15;
+    let mut ch = vec![0.0; h.info().channels.len()];
     let t = Instant::now();
     for _ in 0..n {
         let inp = HvacInput { dt_s: 0.1, ambient_temp_k: 273.15, cabin_temp_k: cabin, vehicle_speed_ms: 15.0, solar_irradiance_wm2: 100.0, occupants: 1, setpoint_k: 295.15 };
-        cabin = h.step(&inp).unwrap().cabin_temp_k;
+        cabin = h.step(&inp, &mut ch).unwrap().cabin_temp_k;
     }
     (t.elapsed().as_nanos() as f64 / f64::from(n), cabin)
 }

@@ -217,17 +217,17 @@ pub(crate) fn finish_info(info: &mut ModelInfo, bytes: &[u8], path: &str, sha: &
     info.kind = "wasm".into();
     info.source =
         Some(ModelSource { path: path.to_string(), size_bytes: bytes.len() as u64, sha256: sha.to_string(), wit_package: format!("{}@{}", export.package, export.version), world: world.to_string() });
-    let mut values: Vec<(String, f64)> = info
+    let mut values: Vec<(String, vehron_core::ParamValue)> = info
         .params
         .iter()
-        .map(|p| {
-            let v = params.iter().rev().find(|(n, _)| *n == p.name).map_or(p.default_value, |(_, v)| *v);
-            (p.name.clone(), v)
+        .filter_map(|p| {
+            let v = params.iter().rev().find(|(n, _)| *n == p.name).map(|(_, v)| *v).or(p.default_value)?;
+            Some((p.name.clone(), vehron_core::ParamValue::Scalar(v)))
         })
         .collect();
     for (n, v) in params {
         if !values.iter().any(|(m, _)| m == n) {
-            values.push((n.clone(), *v));
+            values.push((n.clone(), vehron_core::ParamValue::Scalar(*v)));
         }
     }
     info.param_values = values;

@@ -45,6 +45,26 @@ macro_rules! common_methods {
 common_methods!(WasmBattery);
 common_methods!(WasmHvac);
 
+// Transitional: the step and channels calls as two, for the host's own
+// tests, until the 0.2.0 adapter folds channels into the step result.
+impl WasmBattery {
+    pub fn step(&mut self, input: &BatteryInput) -> Result<BatteryOutput, SlotError> {
+        self.model.step(input)
+    }
+    pub fn channels(&mut self, out: &mut [f64]) -> Result<(), SlotError> {
+        self.model.channels(out)
+    }
+}
+
+impl WasmHvac {
+    pub fn step(&mut self, input: &HvacInput) -> Result<HvacOutput, SlotError> {
+        self.model.step(input)
+    }
+    pub fn channels(&mut self, out: &mut [f64]) -> Result<(), SlotError> {
+        self.model.channels(out)
+    }
+}
+
 impl BatteryModel for WasmBattery {
     fn captured_output(&self) -> Option<String> {
         output_text(&self.model.inst.captured())
@@ -59,12 +79,10 @@ impl BatteryModel for WasmBattery {
     }
 
     #[inline]
-    fn step(&mut self, input: &BatteryInput) -> Result<BatteryOutput, SlotError> {
-        self.model.step(input)
-    }
-
-    fn channels(&mut self, out: &mut [f64]) -> Result<(), SlotError> {
-        self.model.channels(out)
+    fn step(&mut self, input: &BatteryInput, channels: &mut [f64]) -> Result<BatteryOutput, SlotError> {
+        let out = self.model.step(input)?;
+        self.model.channels(channels)?;
+        Ok(out)
     }
 }
 
@@ -78,12 +96,10 @@ impl HvacModel for WasmHvac {
     }
 
     #[inline]
-    fn step(&mut self, input: &HvacInput) -> Result<HvacOutput, SlotError> {
-        self.model.step(input)
-    }
-
-    fn channels(&mut self, out: &mut [f64]) -> Result<(), SlotError> {
-        self.model.channels(out)
+    fn step(&mut self, input: &HvacInput, channels: &mut [f64]) -> Result<HvacOutput, SlotError> {
+        let out = self.model.step(input)?;
+        self.model.channels(channels)?;
+        Ok(out)
     }
 }
 
@@ -100,6 +116,7 @@ impl Host {
             loss_power_w: 0.0,
             max_discharge_power_w: 0.0,
             max_charge_power_w: 0.0,
+            heat_w: None,
         };
         Ok(WasmBattery { model, initial })
     }

@@ -48,8 +48,13 @@ macro_rules! types_conv {
                 name: i.name,
                 version: i.version,
                 description: i.description,
-                params: i.params.into_iter().map(|p| core::ParamSpec { name: p.name, unit: p.unit, default_value: p.default_value, description: p.description }).collect(),
+                params: i
+                    .params
+                    .into_iter()
+                    .map(|p| core::ParamSpec { name: p.name, unit: p.unit, shape: vehron_core::ParamShape::Scalar, default_value: Some(p.default_value), description: p.description })
+                    .collect(),
                 channels: i.channels.into_iter().map(|c| core::ChannelSpec { name: c.name, unit: c.unit }).collect(),
+                provenance: None,
                 kind: "wasm".into(),
                 source: None,
                 param_values: Vec::new(),
@@ -144,6 +149,7 @@ pub fn battery_output(o: wit_battery::BatteryOutput) -> core::BatteryOutput {
         loss_power_w: o.loss_power_w,
         max_discharge_power_w: o.max_discharge_power_w,
         max_charge_power_w: o.max_charge_power_w,
+        heat_w: None,
     }
 }
 

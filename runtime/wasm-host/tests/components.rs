@@ -46,7 +46,7 @@ fn ecm_params_are_passed_and_checked() {
     let host = host();
     let (b, p) = guest(ECM);
     let m = host.load_battery(&b, &p, &battery_setup(), &[("c1_f".into(), 9000.0)]).unwrap();
-    assert!(m.info().param_values.contains(&("c1_f".to_string(), 9000.0)));
+    assert!(m.info().param_values.contains(&("c1_f".to_string(), vehron_core::ParamValue::Scalar(9000.0))));
     let e = host.load_battery(&b, &p, &battery_setup(), &[("nope".into(), 1.0)]).err().unwrap();
     assert!(e.to_string().contains("unknown parameter 'nope'"), "{e}");
 }

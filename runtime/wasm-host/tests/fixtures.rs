@@ -5,7 +5,7 @@
 mod common;
 use common::*;
 
-use vehron_core::slots::{BatteryModel, SlotError};
+use vehron_core::slots::SlotError;
 use vehron_wasm_host::{Budget, Host, LoadError, LoadErrorKind, WasmBattery, MAX_COMPONENT_BYTES};
 
 fn load(host: &Host, name: &str) -> Result<WasmBattery, LoadError> {

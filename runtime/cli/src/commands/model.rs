@@ -54,7 +54,8 @@ fn inspect(file: &Path) -> Result<(), CliError> {
     println!("imports    {}", if i.imports.is_empty() { "(none)".to_string() } else { i.imports.join(", ") });
     println!("parameters");
     for p in &i.info.params {
-        println!("  {:<24} {:>12} {:<6} {}", shown(&p.name), p.default_value, shown(&p.unit), shown(&p.description));
+        let default = p.default_value.map_or_else(|| "(table)".to_string(), |v| v.to_string());
+        println!("  {:<24} {:>12} {:<6} {}", shown(&p.name), default, shown(&p.unit), shown(&p.description));
     }
     if !i.info.channels.is_empty() {
         println!("channels   {}", i.info.channels.iter().map(|c| format!("{} [{}]", shown(&c.name), shown(&c.unit))).collect::<Vec<_>>().join(", "));
@@ -92,9 +93,8 @@ fn check(file: &Path, slot: Slot) -> Result<(), CliError> {
             let mut extra = vec![0.0; b.info().channels.len()];
             for k in 0..4000 {
                 let input = BatteryInput { dt_s: 0.5, power_demand_w: profile[(k / 100) % 4], ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
-                let o = b.step(&input).map_err(|e| fail(k, e))?;
+                let o = BatteryModel::step(&mut b, &input, &mut extra).map_err(|e| fail(k, e))?;
                 vehron_core::slots::check_battery_output(&o).map_err(|e| fail(k, e))?;
-                b.channels(&mut extra).map_err(|e| fail(k, e))?;
             }
             (4000, load)
         }
@@ -115,9 +115,8 @@ fn check(file: &Path, slot: Slot) -> Result<(), CliError> {
                     occupants: 2,
                     setpoint_k: 295.15,
                 };
-                let o = h.step(&input).map_err(|e| fail(k, e))?;
+                let o = HvacModel::step(&mut h, &input, &mut extra).map_err(|e| fail(k, e))?;
                 vehron_core::slots::check_hvac_output(&o).map_err(|e| fail(k, e))?;
-                h.channels(&mut extra).map_err(|e| fail(k, e))?;
                 cabin = o.cabin_temp_k;
             }
             (4000, load)

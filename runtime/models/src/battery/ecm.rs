@@ -96,7 +96,7 @@ impl Ecm2Rc {
         self.soc = (self.soc - i * dt_s / self.lim.capacity_as).clamp(self.lim.soc_min, self.lim.soc_max);
         let (e, r) = self.thevenin(self.p.ocv_v(self.soc), a1, a2);
         let (dis, chg) = power_limits(e, r, self.soc, &self.lim);
-        BatteryOutput { current_a: i, terminal_voltage_v: v, soc: self.soc, ocv_v: ocv, loss_power_w: (ocv - v) * i, max_discharge_power_w: dis, max_charge_power_w: chg }
+        BatteryOutput { current_a: i, terminal_voltage_v: v, soc: self.soc, ocv_v: ocv, loss_power_w: (ocv - v) * i, max_discharge_power_w: dis, max_charge_power_w: chg, heat_w: None }
     }
 }
 
@@ -110,18 +110,15 @@ impl BatteryModel for Ecm2Rc {
         BatteryOutput { current_a: 0.0, terminal_voltage_v: ocv, soc: self.soc, ocv_v: ocv, ..BatteryOutput::default() }
     }
 
-    fn step(&mut self, input: &BatteryInput) -> Result<BatteryOutput, SlotError> {
+    fn step(&mut self, input: &BatteryInput, channels: &mut [f64]) -> Result<BatteryOutput, SlotError> {
         let ocv = self.p.ocv_v(self.soc);
         let (a1, a2) = self.alphas(input.dt_s);
         let (e, r) = self.thevenin(ocv, a1, a2);
         let i = current_for_power(input.power_demand_w, e, r, self.soc, input.dt_s, &self.lim);
-        Ok(self.advance(ocv, i, a1, a2, input.dt_s))
-    }
-
-    fn channels(&mut self, out: &mut [f64]) -> Result<(), SlotError> {
-        out[0] = self.v1;
-        out[1] = self.v2;
-        Ok(())
+        let out = self.advance(ocv, i, a1, a2, input.dt_s);
+        channels[0] = self.v1;
+        channels[1] = self.v2;
+        Ok(out)
     }
 }
 
@@ -167,7 +164,7 @@ mod tests {
     fn terminal_power_equals_demand_and_loss_closes() {
         let mut b = ecm();
         for p in [30e3, 30e3, -20e3, 0.0, 50e3] {
-            let o = b.step(&BatteryInput { dt_s: 0.5, power_demand_w: p, ..Default::default() }).unwrap();
+            let o = b.step(&BatteryInput { dt_s: 0.5, power_demand_w: p, ..Default::default() }, &mut [0.0; 2]).unwrap();
             assert!((o.terminal_voltage_v * o.current_a - p).abs() < 1e-7 * p.abs().max(1.0), "{p}");
             assert!((o.ocv_v * o.current_a - o.terminal_voltage_v * o.current_a - o.loss_power_w).abs() < 1e-9);
         }

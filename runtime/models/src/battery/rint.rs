@@ -35,6 +35,7 @@ impl Rint {
             loss_power_w: self.r_ohm * i * i,
             max_discharge_power_w: dis,
             max_charge_power_w: chg,
+            heat_w: None,
         }
     }
 }
@@ -52,13 +53,9 @@ impl BatteryModel for Rint {
         self.output(0.0)
     }
 
-    fn step(&mut self, input: &BatteryInput) -> Result<BatteryOutput, SlotError> {
+    fn step(&mut self, input: &BatteryInput, _channels: &mut [f64]) -> Result<BatteryOutput, SlotError> {
         let i = current_for_power(input.power_demand_w, self.ocv_v, self.r_ohm, self.soc, input.dt_s, &self.lim);
         self.soc = (self.soc - i * input.dt_s / self.lim.capacity_as).clamp(self.lim.soc_min, self.lim.soc_max);
         Ok(self.output(i))
-    }
-
-    fn channels(&mut self, _out: &mut [f64]) -> Result<(), SlotError> {
-        Ok(())
     }
 }

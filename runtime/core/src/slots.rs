@@ -103,6 +103,75 @@ impl fmt::Display for SlotError {
 
 impl std::error::Error for SlotError {}
 
+/// Why a slot could not be filled before the run; the kind decides the
+/// exit code (`Input`: 2, the others: 1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlotLoadError {
+    pub kind: SlotLoadKind,
+    pub message: String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SlotLoadKind {
+    /// The file, its WIT version or world, or the parameters given to it
+    /// are wrong: the user can fix the input.
+    Input,
+    /// The model itself failed while describing or initialising itself
+    /// (trap, error value, invalid description).
+    Model,
+    /// This program could not host the model (engine start-up).
+    Host,
+}
+
+impl SlotLoadError {
+    pub fn input(message: impl Into<String>) -> Self {
+        Self { kind: SlotLoadKind::Input, message: message.into() }
+    }
+    pub fn model(message: impl Into<String>) -> Self {
+        Self { kind: SlotLoadKind::Model, message: message.into() }
+    }
+    pub fn host(message: impl Into<String>) -> Self {
+        Self { kind: SlotLoadKind::Host, message: message.into() }
+    }
+}
+
+impl fmt::Display for SlotLoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for SlotLoadError {}
+
+/// One kind of model slot, declared once: what the config loader, the
+/// wasm host, `vehron model inspect/check`, the resolved YAML and the
+/// summary need to know about it. Adding a slot kind is its WIT
+/// interface, one entry in [`SLOTS`], the host's binding and the engine's
+/// use of it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SlotDef {
+    /// Slot name: the column prefix (`battery.soc`), the `slot` of the
+    /// summary's module record and the CLI's `--slot` value.
+    pub name: &'static str,
+    /// The vehicle YAML section holding `model: wasm`, `wasm_file:` and
+    /// `params:` for it.
+    pub yaml_section: &'static str,
+    /// The role of its component among the case package's inputs.
+    pub input_role: &'static str,
+    /// Interface and world names inside the `vehron:models` package.
+    pub wit_interface: &'static str,
+    pub wit_world: &'static str,
+    /// The first WIT minor version (of 0.x) that has this slot.
+    pub since_minor: u32,
+}
+
+pub const BATTERY_SLOT: SlotDef = SlotDef { name: "battery", yaml_section: "battery", input_role: "battery_model", wit_interface: "battery", wit_world: "battery-model", since_minor: 1 };
+pub const HVAC_SLOT: SlotDef = SlotDef { name: "hvac", yaml_section: "hvac", input_role: "hvac_model", wit_interface: "hvac", wit_world: "hvac-model", since_minor: 1 };
+pub const MOTOR_SLOT: SlotDef = SlotDef { name: "motor", yaml_section: "motor", input_role: "motor_model", wit_interface: "motor", wit_world: "motor-model", since_minor: 2 };
+
+/// Every slot kind, in the order their channels appear in timeseries.csv.
+pub const SLOTS: [SlotDef; 3] = [BATTERY_SLOT, HVAC_SLOT, MOTOR_SLOT];
+
 /// Pack data every battery model receives, from the vehicle YAML.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BatterySetup {

@@ -16,9 +16,12 @@ pub struct ParamSpec {
     pub unit: String,
     /// A number or a table over declared axes.
     pub shape: ParamShape,
-    /// The default of a scalar; a table parameter has none (the vehicle
-    /// YAML must give it).
+    /// The default of a scalar; a table parameter has none.
     pub default_value: Option<f64>,
+    /// The vehicle YAML must give it (only tables can be required; an
+    /// optional table left out is not passed and the model uses its own
+    /// default).
+    pub required: bool,
     pub description: String,
 }
 

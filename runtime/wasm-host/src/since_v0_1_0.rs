@@ -51,7 +51,7 @@ macro_rules! types_conv {
                 params: i
                     .params
                     .into_iter()
-                    .map(|p| core::ParamSpec { name: p.name, unit: p.unit, shape: vehron_core::ParamShape::Scalar, default_value: Some(p.default_value), description: p.description })
+                    .map(|p| core::ParamSpec { name: p.name, unit: p.unit, shape: vehron_core::ParamShape::Scalar, default_value: Some(p.default_value), required: false, description: p.description })
                     .collect(),
                 channels: i.channels.into_iter().map(|c| core::ChannelSpec { name: c.name, unit: c.unit }).collect(),
                 provenance: None,

@@ -15,6 +15,8 @@
 //! rasterisation is a pure function of the run: writing the same run twice
 //! gives byte-identical summary, time series, README and SVG plots.
 
+pub mod columns;
+pub mod energy_terms;
 pub mod envelope;
 pub mod limits;
 pub mod naming;
@@ -30,11 +32,13 @@ use std::path::{Path, PathBuf};
 use vehron_config::{TestcaseConfig, VehicleConfig};
 use vehron_engine::RunResult;
 
+pub use columns::{Column, COLUMNS};
+pub use energy_terms::{EnergyTerm, ENERGY_TERMS};
 pub use limits::{check_timeseries, MAX_TIMESERIES_ROWS};
 pub use naming::{case_name, slug};
 pub use package::{enclosing_package, PendingCase};
 pub use summary::{energy_terms_wh, summary_json};
-pub use timeseries::{write_timeseries, Streamed, TimeseriesWriter, EXTRA_COLUMNS, VEHRON_COLUMNS};
+pub use timeseries::{write_timeseries, Streamed, TimeseriesWriter};
 
 /// What was run, for the package's metadata.
 #[derive(Clone, Copy)]

@@ -6,6 +6,7 @@
 //! (its tick search does not end on a non-finite range); a plot whose
 //! data had non-finite or clamped values says so in its caption.
 
+use crate::energy_terms::Tint;
 use crate::envelope::{Envelope, CHANNELS};
 use plotters::prelude::*;
 use std::sync::Once;
@@ -70,38 +71,18 @@ impl PlotData {
     }
 }
 
+/// The energy-budget bars of the run, coloured by their group.
 fn energy_terms(run: &RunResult) -> Vec<(&'static str, f64, RGBColor)> {
-    let l = &run.ledger;
-    let wh = |j: f64| j / vehron_core::J_PER_WH;
-    let road = RGBColor(31, 119, 180);
-    let loss = RGBColor(255, 127, 14);
-    let dc = RGBColor(44, 160, 44);
-    let batt = RGBColor(214, 39, 40);
-    let mut energy = vec![
-        ("Aerodynamic drag", wh(l.aero_j), road),
-        ("Rolling resistance", wh(l.rolling_j), road),
-        ("Grade", wh(l.grade_j), road),
-        ("Inertia (net)", wh(l.inertia_j), road),
-        ("Kinetic energy in (accel.)", wh(l.inertia_accel_j), road),
-        ("Transmission loss", wh(l.transmission_loss_j), loss),
-        ("Motor loss", wh(l.motor_loss_j), loss),
-        ("Inverter loss", wh(l.inverter_loss_j), loss),
-        ("Friction braking", wh(l.friction_brake_j), loss),
-        ("Regen path loss", wh(l.regen_path_loss_j), loss),
-        ("Drive (DC)", wh(l.drive_j), dc),
-        ("Regen stored", -wh(l.regen_j), dc),
-        ("Auxiliaries", wh(l.aux_j), dc),
-        ("HVAC", wh(l.hvac_j), dc),
-        ("Battery internal loss", wh(l.battery_loss_j), batt),
-        ("Net from battery", wh(l.net_j()), batt),
-    ];
-    if l.charge_j > 0.0 {
-        energy.push(("Charge stored", -wh(l.charge_j), batt));
+    crate::energy_terms::bars(&run.ledger).into_iter().map(|(label, wh, tint)| (label, wh, tint_color(tint))).collect()
+}
+
+fn tint_color(tint: Tint) -> RGBColor {
+    match tint {
+        Tint::RoadLoad => RGBColor(31, 119, 180),
+        Tint::Loss => RGBColor(255, 127, 14),
+        Tint::DcBus => RGBColor(44, 160, 44),
+        Tint::Battery => RGBColor(214, 39, 40),
     }
-    if l.unserved_j > 0.0 {
-        energy.push(("Unserved demand", wh(l.unserved_j), batt));
-    }
-    energy
 }
 
 /// The plots of a case: file stem and pixel size.

@@ -1,6 +1,7 @@
 //! The case README: what was run, the headline figures, the energy
 //! budget, the warnings and how to run it again.
 
+use crate::energy_terms::Section;
 use crate::CaseInputs;
 use std::fmt::Write;
 use vehron_engine::RunResult;
@@ -74,34 +75,13 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     let _ = writeln!(s, "## Energy budget\n");
     let _ = writeln!(s, "| term | energy [Wh] |");
     let _ = writeln!(s, "|---|---:|");
-    let rows: [(&str, f64); 22] = [
-        ("Aerodynamic drag (wheel)", l.aero_j),
-        ("Rolling resistance (wheel)", l.rolling_j),
-        ("Grade (wheel)", l.grade_j),
-        ("Inertia, net (wheel)", l.inertia_j),
-        ("Kinetic energy put in while accelerating", l.inertia_accel_j),
-        ("Wheel traction asked", l.wheel_traction_j),
-        ("Wheel braking asked", l.wheel_braking_j),
-        ("Transmission loss", l.transmission_loss_j),
-        ("Motor loss", l.motor_loss_j),
-        ("Inverter loss", l.inverter_loss_j),
-        ("Friction braking", l.friction_brake_j),
-        ("Regen path loss", l.regen_path_loss_j),
-        ("Drive (DC)", l.drive_j),
-        ("Regen stored (DC)", l.regen_j),
-        ("Regen refused by the battery", l.regen_refused_j),
-        ("Auxiliaries (DC)", l.aux_j),
-        ("HVAC (DC)", l.hvac_j),
-        ("Charge stored", l.charge_j),
-        ("Charger input (grid)", l.charger_input_j),
-        ("Unserved demand", l.unserved_j),
-        ("Battery terminals", l.battery_terminal_j),
-        ("Battery internal loss", l.battery_loss_j),
-    ];
-    for (name, j) in rows {
-        let _ = writeln!(s, "| {name} | {:.2} |", wh(j));
+    for term in crate::energy_terms::by_section() {
+        if term.section == Section::Total {
+            let _ = writeln!(s, "| **{}** ({}) | **{:.2}** |", term.label, term.about, term.wh(l));
+        } else {
+            let _ = writeln!(s, "| {} | {:.2} |", term.label, term.wh(l));
+        }
     }
-    let _ = writeln!(s, "| **Net from the battery** (drive + aux + HVAC − regen − charge − unserved) | **{:.2}** |", wh(l.net_j()));
     let [road, dc] = l.balance_residuals();
     let _ = writeln!(s, "\nBalance residuals (relative): road load {road:.2e}, DC bus {dc:.2e}.\n");
 

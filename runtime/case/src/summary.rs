@@ -28,34 +28,10 @@ fn num(x: f64) -> Value {
     json!(x)
 }
 
-/// The energy terms in Wh, in the order of the breakdown.
+/// The energy terms in Wh, in the order of the breakdown
+/// ([`ENERGY_TERMS`](crate::energy_terms::ENERGY_TERMS)).
 pub fn energy_terms_wh(l: &EnergyLedger) -> Vec<(&'static str, f64)> {
-    let wh = |j: f64| j / vehron_core::J_PER_WH;
-    vec![
-        ("aero", wh(l.aero_j)),
-        ("rolling", wh(l.rolling_j)),
-        ("grade", wh(l.grade_j)),
-        ("inertia", wh(l.inertia_j)),
-        ("inertia_accel", wh(l.inertia_accel_j)),
-        ("wheel_traction", wh(l.wheel_traction_j)),
-        ("wheel_braking", wh(l.wheel_braking_j)),
-        ("drive", wh(l.drive_j)),
-        ("regen", wh(l.regen_j)),
-        ("regen_refused", wh(l.regen_refused_j)),
-        ("aux", wh(l.aux_j)),
-        ("hvac", wh(l.hvac_j)),
-        ("charge", wh(l.charge_j)),
-        ("charger_input", wh(l.charger_input_j)),
-        ("unserved", wh(l.unserved_j)),
-        ("battery_terminal", wh(l.battery_terminal_j)),
-        ("battery_loss", wh(l.battery_loss_j)),
-        ("transmission_loss", wh(l.transmission_loss_j)),
-        ("motor_loss", wh(l.motor_loss_j)),
-        ("inverter_loss", wh(l.inverter_loss_j)),
-        ("friction_brake", wh(l.friction_brake_j)),
-        ("regen_path_loss", wh(l.regen_path_loss_j)),
-        ("net", wh(l.net_j())),
-    ]
+    crate::energy_terms::ENERGY_TERMS.iter().map(|t| (t.key, t.wh(l))).collect()
 }
 
 /// Every warning of the run as text: configuration first, then the run's.

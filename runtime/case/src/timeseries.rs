@@ -1,5 +1,6 @@
-//! `timeseries.csv`: VEHRON's 49 columns in its order, then ours (units in
-//! the names), then the models' extra channels.
+//! `timeseries.csv`: the columns declared in [`COLUMNS`] (VEHRON's 49 in
+//! its order, then ours, units in the names), then the models' extra
+//! channels.
 //!
 //! Rows are formatted straight into byte buffers with `ryu`. A run's rows
 //! are streamed ([`TimeseriesWriter`]: formatted and written on a second
@@ -8,86 +9,14 @@
 //! Each row's text depends only on the row, so the bytes are identical
 //! whichever way they were written.
 
+use crate::columns::{Value, COLUMNS};
 use crate::envelope::{self, Envelope};
 use crate::{io_err, CaseError};
 use sha2::{Digest, Sha256};
 use std::io::{self, Write};
 use std::path::PathBuf;
 use std::sync::mpsc::{sync_channel, Receiver, SyncSender};
-use vehron_core::{Bus, ZERO_C_K};
 use vehron_engine::{Row, RowSink, RunResult};
-
-/// VEHRON 0.2.2's columns, in its order.
-pub const VEHRON_COLUMNS: [&str; 49] = [
-    "t",
-    "step_count",
-    "v_ms",
-    "v_kmh",
-    "a_ms2",
-    "distance_m",
-    "distance_km",
-    "grade_rad",
-    "throttle",
-    "brake",
-    "target_v_ms",
-    "target_v_kmh",
-    "soc",
-    "v_batt_v",
-    "i_batt_a",
-    "p_batt_w",
-    "motor_torque_nm",
-    "motor_speed_rads",
-    "motor_efficiency",
-    "engine_speed_rads",
-    "fuel_flow_kgs",
-    "fuel_consumed_kg",
-    "fc_power_w",
-    "h2_consumed_kg",
-    "t_batt_k",
-    "t_batt_c",
-    "t_motor_k",
-    "t_motor_c",
-    "t_coolant_k",
-    "t_coolant_c",
-    "t_cabin_k",
-    "t_cabin_c",
-    "t_ambient_k",
-    "t_ambient_c",
-    "p_drive_w",
-    "p_regen_w",
-    "p_hvac_w",
-    "p_aux_w",
-    "p_thermal_mgmt_w",
-    "p_external_charge_w",
-    "charger_input_power_w",
-    "is_plugged_in",
-    "charger_mode",
-    "charge_state",
-    "e_drive_wh",
-    "e_regen_wh",
-    "e_hvac_wh",
-    "e_aux_wh",
-    "total_energy_wh",
-];
-
-/// Our columns after VEHRON's.
-pub const EXTRA_COLUMNS: [&str; 15] = [
-    "wheel_power_w",
-    "wheel_torque_nm",
-    "f_aero_n",
-    "f_roll_n",
-    "f_grade_n",
-    "f_inertia_n",
-    "motor_torque_limit_nm",
-    "motor_loss_w",
-    "traction_short_w",
-    "p_friction_brake_w",
-    "q_hvac_w",
-    "hvac_mode",
-    "v_ocv_v",
-    "p_batt_loss_w",
-    "inverter_efficiency",
-];
 
 /// Every column name of the file, in order.
 pub fn header(run: &RunResult) -> Vec<String> {
@@ -96,7 +25,7 @@ pub fn header(run: &RunResult) -> Vec<String> {
 
 /// Every column name of a file whose models add `extra_columns`.
 pub fn header_for(extra_columns: &[String]) -> Vec<String> {
-    VEHRON_COLUMNS.iter().chain(EXTRA_COLUMNS.iter()).map(|s| s.to_string()).chain(extra_columns.iter().cloned()).collect()
+    COLUMNS.iter().map(|c| c.name.to_string()).chain(extra_columns.iter().cloned()).collect()
 }
 
 /// Rows per chunk when formatting on several threads.
@@ -120,9 +49,9 @@ pub fn write_timeseries(run: &RunResult, out: &mut impl Write) -> io::Result<()>
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(8);
     if rows.len() <= CHUNK_ROWS || threads == 1 {
         let mut buf = Vec::with_capacity(rows.len().min(CHUNK_ROWS) * 1200);
-        let mut cache = vec![NO_CACHE; 64 + n_extra];
+        let mut cache = RowCache::new(n_extra);
         for (i, row) in rows.iter().enumerate() {
-            write_row(&mut buf, &mut cache, dt, row, extra_of(i), n_extra);
+            write_row(&mut buf, &mut cache, dt, row, extra_of(i));
             if buf.len() > 1 << 20 {
                 out.write_all(&buf)?;
                 buf.clear();
@@ -138,14 +67,14 @@ pub fn write_timeseries(run: &RunResult, out: &mut impl Write) -> io::Result<()>
         for (t, group) in bufs.chunks_mut(per_thread).enumerate() {
             let extra_of = &extra_of;
             s.spawn(move || {
-                let mut cache = vec![NO_CACHE; 64 + n_extra];
+                let mut cache = RowCache::new(n_extra);
                 for (j, buf) in group.iter_mut().enumerate() {
                     let c = t * per_thread + j;
                     let lo = c * CHUNK_ROWS;
                     let hi = (lo + CHUNK_ROWS).min(rows.len());
                     buf.reserve((hi - lo) * (80 + 16 * n_extra) * 12);
                     for (i, row) in rows[lo..hi].iter().enumerate() {
-                        write_row(buf, &mut cache, dt, row, extra_of(lo + i), n_extra);
+                        write_row(buf, &mut cache, dt, row, extra_of(lo + i));
                     }
                 }
             });
@@ -198,34 +127,38 @@ struct Cached {
 
 const NO_CACHE: Cached = Cached { bits: u64::MAX, len: 0, text: [0; 24] };
 
+/// One [`Cached`] slot per column of a file: [`COLUMNS`], then the
+/// models' `n_extra` channels.
+struct RowCache(Vec<Cached>);
+
+impl RowCache {
+    fn new(n_extra: usize) -> Self {
+        RowCache(vec![NO_CACHE; COLUMNS.len() + n_extra])
+    }
+}
+
+/// Appends one cell and its separator to a row's text.
 struct Cells<'a> {
     buf: &'a mut Vec<u8>,
     ryu: ryu::Buffer,
-    cache: &'a mut [Cached],
-    col: usize,
 }
 
 impl Cells<'_> {
+    /// A number, through its column's `cache` slot.
     #[inline]
-    fn f(&mut self, x: f64) {
-        let col = self.col;
-        self.col += 1;
-        let Cells { buf, ryu, cache, .. } = self;
-        if let Some(c) = cache.get_mut(col) {
-            if c.bits == x.to_bits() {
-                buf.extend_from_slice(&c.text[..c.len as usize]);
-                return;
-            }
-            let start = buf.len();
-            fmt_f64(buf, ryu, x);
-            let written = &buf[start..];
-            if written.len() <= 24 {
-                c.bits = x.to_bits();
-                c.len = written.len() as u8;
-                c.text[..written.len()].copy_from_slice(written);
-            }
-        } else {
-            fmt_f64(buf, ryu, x);
+    fn f(&mut self, cache: &mut Cached, x: f64) {
+        let Cells { buf, ryu } = self;
+        if cache.bits == x.to_bits() {
+            buf.extend_from_slice(&cache.text[..cache.len as usize]);
+            return;
+        }
+        let start = buf.len();
+        fmt_f64(buf, ryu, x);
+        let written = &buf[start..];
+        if written.len() <= 24 {
+            cache.bits = x.to_bits();
+            cache.len = written.len() as u8;
+            cache.text[..written.len()].copy_from_slice(written);
         }
     }
 
@@ -269,68 +202,21 @@ fn fmt_f64(buf: &mut Vec<u8>, ryu: &mut ryu::Buffer, x: f64) {
     }
 }
 
-fn write_row(buf: &mut Vec<u8>, cache: &mut [Cached], dt: f64, row: &Row, extra: &[f64], n_extra: usize) {
-    let b: &Bus = &row.bus;
-    let e = &row.energy;
-    let mut c = Cells { buf, ryu: ryu::Buffer::new(), cache, col: 0 };
-    c.f(row.tick as f64 * dt);
-    c.u(row.tick);
-    c.f(b.v_ms);
-    c.f(b.v_ms * 3.6);
-    c.f(b.a_ms2);
-    c.f(b.distance_m);
-    c.f(b.distance_m / 1000.0);
-    c.f(b.grade_rad);
-    c.f(b.throttle);
-    c.f(b.brake);
-    c.f(b.target_v_ms);
-    c.f(b.target_v_ms * 3.6);
-    c.f(b.soc);
-    c.f(b.v_batt_v);
-    c.f(b.i_batt_a);
-    c.f(b.p_batt_w);
-    c.f(b.motor_torque_nm);
-    c.f(b.motor_speed_rads);
-    c.f(b.motor_efficiency);
-    // engine_speed_rads, fuel_flow_kgs, fuel_consumed_kg, fc_power_w, h2_consumed_kg
-    c.buf.extend_from_slice(b"0.0,0.0,0.0,0.0,0.0,");
-    for k in [b.t_batt_k, b.t_motor_k, b.t_coolant_k, b.t_cabin_k, b.t_ambient_k] {
-        c.f(k);
-        c.f(k - ZERO_C_K);
+/// One line of the file: every declared column, then the cache's model
+/// channels from `extra` (NaN for any missing).
+fn write_row(buf: &mut Vec<u8>, cache: &mut RowCache, dt: f64, row: &Row, extra: &[f64]) {
+    let mut c = Cells { buf, ryu: ryu::Buffer::new() };
+    let (fixed, model) = cache.0.split_at_mut(COLUMNS.len());
+    for (col, slot) in COLUMNS.iter().zip(fixed) {
+        match col.value {
+            Value::Number(f) => c.f(slot, f(row, dt)),
+            Value::Count(f) => c.u(f(row)),
+            Value::Word(f) => c.s(f(row)),
+            Value::Unmodelled => c.buf.extend_from_slice(b"0.0,"),
+        }
     }
-    c.f(b.p_drive_w);
-    c.f(b.p_regen_w);
-    c.f(b.p_hvac_w);
-    c.f(b.p_aux_w);
-    c.buf.extend_from_slice(b"0.0,"); // p_thermal_mgmt_w
-    c.f(b.p_external_charge_w);
-    c.f(b.charger_input_power_w);
-    c.s(if b.is_plugged_in { "True" } else { "False" });
-    c.s(b.charger_mode.as_str());
-    c.s(b.charge_state.as_str());
-    c.f(e.drive_wh);
-    c.f(e.regen_wh);
-    c.f(e.hvac_wh);
-    c.f(e.aux_wh);
-    c.f(e.net_wh);
-    // ours
-    c.f(b.wheel_power_w);
-    c.f(b.wheel_torque_nm);
-    c.f(b.f_aero_n);
-    c.f(b.f_roll_n);
-    c.f(b.f_grade_n);
-    c.f(b.f_inertia_n);
-    c.f(b.motor_torque_limit_nm);
-    c.f(b.motor_loss_w);
-    c.f(b.traction_short_w);
-    c.f(b.p_friction_brake_w);
-    c.f(b.q_hvac_w);
-    c.s(b.hvac_mode.as_str());
-    c.f(b.v_ocv_v);
-    c.f(b.p_batt_loss_w);
-    c.f(b.inverter_efficiency);
-    for i in 0..n_extra {
-        c.f(extra.get(i).copied().unwrap_or(f64::NAN));
+    for (i, slot) in model.iter_mut().enumerate() {
+        c.f(slot, extra.get(i).copied().unwrap_or(f64::NAN));
     }
     // replace the trailing separator with the line end
     if let Some(last) = c.buf.last_mut() {
@@ -426,13 +312,13 @@ fn write_chunks(mut file: std::fs::File, path: PathBuf, head: Vec<u8>, rx: Recei
     };
     out(&head)?;
     let mut envelope = Envelope::new();
-    let mut cache = vec![NO_CACHE; 64 + n_extra];
+    let mut cache = RowCache::new(n_extra);
     let mut buf = Vec::with_capacity(STREAM_CHUNK_ROWS * (900 + 20 * n_extra));
     for chunk in rx {
         buf.clear();
         for (i, row) in chunk.rows.iter().enumerate() {
             let extra = if n_extra == 0 { &[][..] } else { chunk.extra.get(i * n_extra..(i + 1) * n_extra).unwrap_or(&[]) };
-            write_row(&mut buf, &mut cache, dt_s, row, extra, n_extra);
+            write_row(&mut buf, &mut cache, dt_s, row, extra);
             envelope.push(row.tick as f64 * dt_s, &envelope::channels(row));
         }
         out(&buf)?;

@@ -2,7 +2,61 @@ mod common;
 
 use sha2::{Digest, Sha256};
 use std::path::Path;
-use vehron_case::{case_name, summary_json, write_case, write_timeseries, CaseInputs, WriteOptions, VEHRON_COLUMNS};
+use vehron_case::{case_name, summary_json, write_case, write_timeseries, CaseInputs, WriteOptions};
+
+/// VEHRON 0.2.2's columns, in its order: the compatibility contract the
+/// declared columns must keep (a fixture, not a second declaration).
+const VEHRON_0_2_2_COLUMNS: [&str; 49] = [
+    "t",
+    "step_count",
+    "v_ms",
+    "v_kmh",
+    "a_ms2",
+    "distance_m",
+    "distance_km",
+    "grade_rad",
+    "throttle",
+    "brake",
+    "target_v_ms",
+    "target_v_kmh",
+    "soc",
+    "v_batt_v",
+    "i_batt_a",
+    "p_batt_w",
+    "motor_torque_nm",
+    "motor_speed_rads",
+    "motor_efficiency",
+    "engine_speed_rads",
+    "fuel_flow_kgs",
+    "fuel_consumed_kg",
+    "fc_power_w",
+    "h2_consumed_kg",
+    "t_batt_k",
+    "t_batt_c",
+    "t_motor_k",
+    "t_motor_c",
+    "t_coolant_k",
+    "t_coolant_c",
+    "t_cabin_k",
+    "t_cabin_c",
+    "t_ambient_k",
+    "t_ambient_c",
+    "p_drive_w",
+    "p_regen_w",
+    "p_hvac_w",
+    "p_aux_w",
+    "p_thermal_mgmt_w",
+    "p_external_charge_w",
+    "charger_input_power_w",
+    "is_plugged_in",
+    "charger_mode",
+    "charge_state",
+    "e_drive_wh",
+    "e_regen_wh",
+    "e_hvac_wh",
+    "e_aux_wh",
+    "total_energy_wh",
+];
 
 fn opts() -> WriteOptions {
     WriteOptions { created: Some("2026-01-01T00:00:00Z".into()), no_plots: false }
@@ -22,7 +76,8 @@ fn timeseries_header_and_rows() {
     assert!(!text.contains('\r'));
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(&header[..49], &VEHRON_COLUMNS[..]);
+    assert_eq!(&header[..49], &VEHRON_0_2_2_COLUMNS[..]);
+    assert_eq!(vehron_case::columns::VEHRON_COLUMN_COUNT, 49);
     assert_eq!(header[49], "wheel_power_w");
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), run.rows.len());

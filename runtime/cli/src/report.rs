@@ -5,7 +5,7 @@
 use std::io::{IsTerminal, Write};
 use std::path::Path;
 use vehron_config::{TestcaseConfig, VehicleConfig};
-use vehron_core::{Bus, J_PER_WH};
+use vehron_core::Bus;
 use vehron_engine::RunResult;
 
 /// Input text for one line of the terminal.
@@ -66,7 +66,6 @@ impl Progress {
 }
 
 pub fn headline(run: &RunResult, dir: &Path) {
-    let l = &run.ledger;
     for w in &run.warnings {
         say(&format!("warning: {w}"));
     }
@@ -75,15 +74,7 @@ pub fn headline(run: &RunResult, dir: &Path) {
     if run.stop == vehron_engine::StopReason::SocMin {
         eprintln!("range     {:.1} km from SoC {:.3} to soc_min", run.distance_km(), run.soc_initial);
     }
-    eprintln!(
-        "energy    net {:.1} Wh = drive {:.1} + aux {:.1} + HVAC {:.1} − regen {:.1} − charge {:.1}",
-        l.net_j() / J_PER_WH,
-        l.drive_j / J_PER_WH,
-        l.aux_j / J_PER_WH,
-        l.hvac_j / J_PER_WH,
-        l.regen_j / J_PER_WH,
-        l.charge_j / J_PER_WH
-    );
+    eprintln!("energy    {}", vehron_case::energy_terms::headline(&run.ledger));
     eprintln!("          {:.2} kWh/100 km", run.kwh_per_100km());
     eprintln!("case      {}", shown(&dir.display().to_string()));
 }

@@ -55,7 +55,7 @@ const fn unmodelled(name: &'static str, unit: &'static str, about: &'static str)
 
 /// Every fixed column, in file order: VEHRON 0.2.2's first
 /// ([`VEHRON_COLUMN_COUNT`]), then ours.
-pub static COLUMNS: [Column; 64] = [
+pub const COLUMNS: [Column; 64] = [
     // --- VEHRON 0.2.2's, in its order ---
     num("t", "s", "time since the start: step count × dt", |r, dt| r.tick as f64 * dt),
     Column { name: "step_count", unit: "1", about: "master steps completed", value: Value::Count(|r| r.tick) },
@@ -127,6 +127,33 @@ pub static COLUMNS: [Column; 64] = [
 /// The declared column called `name`.
 pub fn column(name: &str) -> Option<&'static Column> {
     COLUMNS.iter().find(|c| c.name == name)
+}
+
+/// Where column `name` is in [`COLUMNS`]. In a constant, a name that is
+/// not declared fails the build.
+pub const fn index_of(name: &str) -> usize {
+    let mut i = 0;
+    while i < COLUMNS.len() {
+        if same(COLUMNS[i].name.as_bytes(), name.as_bytes()) {
+            return i;
+        }
+        i += 1;
+    }
+    panic!("no such column")
+}
+
+const fn same(a: &[u8], b: &[u8]) -> bool {
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
 }
 
 #[cfg(test)]

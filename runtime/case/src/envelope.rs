@@ -8,7 +8,7 @@
 //! [`CLAMP_ABS`] are clamped and counted, so the plotting library always
 //! gets finite data with a finite axis span.
 
-use vehron_core::ZERO_C_K;
+use crate::columns::{self, Value, COLUMNS};
 use vehron_engine::Row;
 
 /// Upper bound of buckets per channel (a plot is 1100 px wide).
@@ -18,29 +18,47 @@ pub const BUCKETS: usize = 1024;
 /// says so (the span of ±1e300 would overflow the axis arithmetic).
 pub const CLAMP_ABS: f64 = 1e12;
 
-/// The plotted channels, in [`channels`]' order.
-pub const CHANNELS: [&str; 14] =
-    ["v_kmh", "a_ms2", "distance_km", "soc_pct", "p_drive_kw", "p_regen_kw", "p_hvac_kw", "p_aux_kw", "p_batt_kw", "t_ambient_c", "t_batt_c", "t_motor_c", "t_coolant_c", "t_cabin_c"];
+/// A plotted channel: a declared column of `timeseries.csv`
+/// ([`crate::columns::COLUMNS`]) in its plot's axis unit.
+#[derive(Clone, Copy)]
+pub struct Channel {
+    /// The column's name; plots pick their series by it.
+    pub column: &'static str,
+    value: fn(&Row, f64) -> f64,
+    to_axis: fn(f64) -> f64,
+}
 
-/// The plotted values of one row, in [`CHANNELS`]' order.
-pub fn channels(row: &Row) -> [f64; 14] {
-    let b = &row.bus;
-    [
-        b.v_ms * 3.6,
-        b.a_ms2,
-        b.distance_m / 1000.0,
-        b.soc * 100.0,
-        b.p_drive_w / 1000.0,
-        b.p_regen_w / 1000.0,
-        b.p_hvac_w / 1000.0,
-        b.p_aux_w / 1000.0,
-        b.p_batt_w / 1000.0,
-        b.t_ambient_k - ZERO_C_K,
-        b.t_batt_k - ZERO_C_K,
-        b.t_motor_k - ZERO_C_K,
-        b.t_coolant_k - ZERO_C_K,
-        b.t_cabin_k - ZERO_C_K,
-    ]
+/// The channel of numeric column `column`; naming a column that is not
+/// declared, or not a number, fails the build.
+const fn plotted(column: &'static str, to_axis: fn(f64) -> f64) -> Channel {
+    match COLUMNS[columns::index_of(column)].value {
+        Value::Number(value) => Channel { column, value, to_axis },
+        _ => panic!("a plotted column holds numbers"),
+    }
+}
+
+/// The plotted channels, in [`channels`]' order.
+pub const CHANNELS: [Channel; 14] = [
+    plotted("v_kmh", |v| v),
+    plotted("a_ms2", |a| a),
+    plotted("distance_km", |d| d),
+    plotted("soc", |soc| soc * 100.0),    // %
+    plotted("p_drive_w", |w| w / 1000.0), // kW
+    plotted("p_regen_w", |w| w / 1000.0),
+    plotted("p_hvac_w", |w| w / 1000.0),
+    plotted("p_aux_w", |w| w / 1000.0),
+    plotted("p_batt_w", |w| w / 1000.0),
+    plotted("t_ambient_c", |c| c),
+    plotted("t_batt_c", |c| c),
+    plotted("t_motor_c", |c| c),
+    plotted("t_coolant_c", |c| c),
+    plotted("t_cabin_c", |c| c),
+];
+
+/// The plotted values of one row at master step `dt_s`, in [`CHANNELS`]'
+/// order.
+pub fn channels(row: &Row, dt_s: f64) -> [f64; 14] {
+    CHANNELS.map(|c| (c.to_axis)((c.value)(row, dt_s)))
 }
 
 /// Extremes of one channel within one bucket: (time, value) pairs.

@@ -132,7 +132,7 @@ pub fn write_case(parent_dir: &Path, inputs: &CaseInputs, run: &RunResult, opts:
     drop(csv);
     let mut envelope = Envelope::new();
     for row in &run.rows {
-        envelope.push(row.tick as f64 * run.dt_s, &envelope::channels(row));
+        envelope.push(row.tick as f64 * run.dt_s, &envelope::channels(row, run.dt_s));
     }
     pkg.complete(inputs, run, Some(&envelope), opts)
 }

@@ -43,7 +43,7 @@ pub struct PlotData {
 }
 
 fn channel(name: &str) -> usize {
-    CHANNELS.iter().position(|c| *c == name).expect("a plotted channel")
+    CHANNELS.iter().position(|c| c.column == name).expect("a plotted channel")
 }
 
 impl PlotData {
@@ -148,13 +148,13 @@ where
             panel(&panels[1], "Acceleration", "Acceleration [m/s²]", false, &[("a_ms2", "acceleration")])?;
             panel(&panels[2], "Distance", "Distance [km]", true, &[("distance_km", "distance")])
         }
-        "soc" => panel(&body, "Battery state of charge", "SoC [%]", true, &[("soc_pct", "SoC")]),
+        "soc" => panel(&body, "Battery state of charge", "SoC [%]", true, &[("soc", "SoC")]),
         "power" => panel(
             &body,
             "Electrical power on the DC bus",
             "Power [kW]",
             true,
-            &[("p_drive_kw", "drive"), ("p_regen_kw", "regen (recovered)"), ("p_hvac_kw", "HVAC"), ("p_aux_kw", "auxiliaries"), ("p_batt_kw", "battery terminals")],
+            &[("p_drive_w", "drive"), ("p_regen_w", "regen (recovered)"), ("p_hvac_w", "HVAC"), ("p_aux_w", "auxiliaries"), ("p_batt_w", "battery terminals")],
         ),
         "temperatures" => {
             panel(&body, "Temperatures", "Temperature [°C]", true, &[("t_ambient_c", "ambient"), ("t_batt_c", "battery"), ("t_motor_c", "motor"), ("t_coolant_c", "coolant"), ("t_cabin_c", "cabin")])

@@ -319,7 +319,7 @@ fn write_chunks(mut file: std::fs::File, path: PathBuf, head: Vec<u8>, rx: Recei
         for (i, row) in chunk.rows.iter().enumerate() {
             let extra = if n_extra == 0 { &[][..] } else { chunk.extra.get(i * n_extra..(i + 1) * n_extra).unwrap_or(&[]) };
             write_row(&mut buf, &mut cache, dt_s, row, extra);
-            envelope.push(row.tick as f64 * dt_s, &envelope::channels(row));
+            envelope.push(row.tick as f64 * dt_s, &envelope::channels(row, dt_s));
         }
         out(&buf)?;
     }

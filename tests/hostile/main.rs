@@ -8,6 +8,7 @@
 mod common;
 mod files;
 mod names;
+mod outputs;
 mod package;
 mod physics;
 mod recorder;

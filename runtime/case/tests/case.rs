@@ -312,3 +312,37 @@ fn partial_folders_of_dead_runs_are_swept_and_others_kept() {
     assert!(!stale.exists());
     assert!(foreign.exists());
 }
+
+/// The header, the README's energy budget and the
+/// summary's energy keys are the declared tables, each entry once.
+#[test]
+fn outputs_come_from_the_declared_tables() {
+    use vehron_case::energy_terms::{by_section, Section};
+    use vehron_case::{COLUMNS, ENERGY_TERMS};
+    let (v, t) = common::load("Cruise 90", 30.0, 0.1);
+    let run = common::simulate(&v, &t);
+    let inputs = CaseInputs { vehicle: &v, testcase: &t, program_version: "0.1.0-test" };
+
+    let header = vehron_case::timeseries::header(&run);
+    let names: Vec<&str> = COLUMNS.iter().map(|c| c.name).collect();
+    assert_eq!(&header[..names.len()], &names[..]);
+    for (i, c) in COLUMNS.iter().enumerate() {
+        assert!(!c.unit.is_empty(), "{}: a unit, or 1", c.name);
+        assert_eq!(header.iter().filter(|h| **h == c.name).count(), 1, "{} once in the header", c.name);
+        assert!(COLUMNS[..i].iter().all(|d| d.name != c.name));
+    }
+
+    let readme = vehron_case::readme::readme(&inputs, &run, false);
+    let rows = |heading: &str| -> Vec<String> {
+        let start = readme.find(heading).expect("a README section") + heading.len();
+        let lines = readme[start..].lines().take_while(|l| !l.starts_with("## "));
+        lines.filter(|l| l.starts_with("| ") && !l.starts_with("|---")).skip(1).map(|l| l[2..].split(" | ").next().unwrap_or("").trim_matches('`').to_string()).collect()
+    };
+    let labels: Vec<String> = by_section().iter().map(|t| if t.section == Section::Total { format!("**{}** ({})", t.label, t.about) } else { t.label.to_string() }).collect();
+    assert_eq!(rows("## Energy budget"), labels);
+    assert_eq!(labels.len(), ENERGY_TERMS.len());
+
+    let s = summary_json(&inputs, &run);
+    let keys: Vec<&str> = s["energy_breakdown_wh"].as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    assert_eq!(keys, ENERGY_TERMS.iter().map(|t| t.key).collect::<Vec<_>>());
+}

@@ -1,5 +1,5 @@
 //! The package's outputs come from their declarations: the CSV header,
-//! the README's energy budget, `summary.json`'s energy
+//! the README's column list and energy budget, `summary.json`'s energy
 //! keys and the terminal headline all follow `vehron_case::COLUMNS` and
 //! `vehron_case::ENERGY_TERMS`, model channels after the fixed columns.
 
@@ -50,6 +50,7 @@ fn a_package_s_outputs_follow_the_declared_tables() {
 
     let readme = read(&pkg.join("README.md"));
 
+    assert_eq!(first_cells(&section(&readme, "## Columns of `timeseries.csv`")), header, "the README lists every column once, in file order");
     let budget = first_cells(&section(&readme, "## Energy budget"));
     let labels: Vec<String> = by_section().iter().map(|t| if t.section == Section::Total { format!("**{}** ({})", t.label, t.about) } else { t.label.to_string() }).collect();
     assert_eq!(budget, labels, "the README's energy budget is the declared terms by section");

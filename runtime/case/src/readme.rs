@@ -1,6 +1,8 @@
 //! The case README: what was run, the headline figures, the energy
-//! budget, the warnings and how to run it again.
+//! budget, the warnings, the files and the columns of `timeseries.csv`,
+//! and how to run it again.
 
+use crate::columns::COLUMNS;
 use crate::energy_terms::Section;
 use crate::CaseInputs;
 use std::fmt::Write;
@@ -14,6 +16,22 @@ fn wh(j: f64) -> f64 {
 /// for Markdown (no HTML, no emphasis, no broken table rows).
 fn md(s: &str) -> String {
     vehron_core::text::markdown(s)
+}
+
+/// What each column of `timeseries.csv` holds: the declared columns
+/// ([`COLUMNS`], in file order), then the models' channels.
+fn columns_section(s: &mut String, run: &RunResult) {
+    let _ = writeln!(s, "## Columns of `timeseries.csv`\n");
+    let _ = writeln!(s, "| column | unit | what it holds |");
+    let _ = writeln!(s, "|---|---|---|");
+    for c in &COLUMNS {
+        let _ = writeln!(s, "| `{}` | {} | {} |", c.name, c.unit, c.about);
+    }
+    for name in &run.extra_columns {
+        let slot = name.split_once('.').map_or("a", |(slot, _)| slot);
+        let _ = writeln!(s, "| {} | — | a channel of the {} model (a unit ends its name) |", md(name), md(slot));
+    }
+    s.push('\n');
 }
 
 pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String {
@@ -106,6 +124,7 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     let _ = writeln!(s, "- `vehicle.yaml` / `testcase.yaml`: the inputs as given; referenced files are under `inputs/`");
     let _ = writeln!(s, "- `vehicle_resolved.yaml` / `testcase_resolved.yaml`: every setting with its default filled in");
     let _ = writeln!(s, "- `manifest.json`: size and SHA-256 of every file\n");
+    columns_section(&mut s, run);
 
     let _ = writeln!(s, "## Run it again\n");
     let _ = writeln!(s, "From this folder (the new package goes beside this one, never inside it):\n");

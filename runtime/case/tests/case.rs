@@ -313,7 +313,7 @@ fn partial_folders_of_dead_runs_are_swept_and_others_kept() {
     assert!(foreign.exists());
 }
 
-/// The header, the README's energy budget and the
+/// The header, the README's column list and energy budget and the
 /// summary's energy keys are the declared tables, each entry once.
 #[test]
 fn outputs_come_from_the_declared_tables() {
@@ -338,6 +338,7 @@ fn outputs_come_from_the_declared_tables() {
         let lines = readme[start..].lines().take_while(|l| !l.starts_with("## "));
         lines.filter(|l| l.starts_with("| ") && !l.starts_with("|---")).skip(1).map(|l| l[2..].split(" | ").next().unwrap_or("").trim_matches('`').to_string()).collect()
     };
+    assert_eq!(rows("## Columns of `timeseries.csv`"), header);
     let labels: Vec<String> = by_section().iter().map(|t| if t.section == Section::Total { format!("**{}** ({})", t.label, t.about) } else { t.label.to_string() }).collect();
     assert_eq!(rows("## Energy budget"), labels);
     assert_eq!(labels.len(), ENERGY_TERMS.len());

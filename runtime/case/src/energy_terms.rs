@@ -21,7 +21,9 @@ use vehron_core::{EnergyLedger, J_PER_WH};
 /// The unit of every term as reported.
 pub const ENERGY_UNIT: &str = "Wh";
 
-/// What the sign of a term means.
+/// What the sign of a term means. It decides how a term is drawn and
+/// written, not how the net is summed: `net` is the ledger's own
+/// [`EnergyLedger::net_j`], so its figure never depends on this table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Sign {
     /// Energy used, lost or not delivered; never negative.

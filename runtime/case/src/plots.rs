@@ -6,6 +6,7 @@
 //! (its tick search does not end on a non-finite range); a plot whose
 //! data had non-finite or clamped values says so in its caption.
 
+use crate::energy_terms::Tint;
 use crate::envelope::{Envelope, CHANNELS};
 use plotters::prelude::*;
 use std::sync::Once;
@@ -42,7 +43,7 @@ pub struct PlotData {
 }
 
 fn channel(name: &str) -> usize {
-    CHANNELS.iter().position(|c| *c == name).expect("a plotted channel")
+    CHANNELS.iter().position(|c| c.column == name).expect("a plotted channel")
 }
 
 impl PlotData {
@@ -70,38 +71,18 @@ impl PlotData {
     }
 }
 
+/// The energy-budget bars of the run, coloured by their group.
 fn energy_terms(run: &RunResult) -> Vec<(&'static str, f64, RGBColor)> {
-    let l = &run.ledger;
-    let wh = |j: f64| j / vehron_core::J_PER_WH;
-    let road = RGBColor(31, 119, 180);
-    let loss = RGBColor(255, 127, 14);
-    let dc = RGBColor(44, 160, 44);
-    let batt = RGBColor(214, 39, 40);
-    let mut energy = vec![
-        ("Aerodynamic drag", wh(l.aero_j), road),
-        ("Rolling resistance", wh(l.rolling_j), road),
-        ("Grade", wh(l.grade_j), road),
-        ("Inertia (net)", wh(l.inertia_j), road),
-        ("Kinetic energy in (accel.)", wh(l.inertia_accel_j), road),
-        ("Transmission loss", wh(l.transmission_loss_j), loss),
-        ("Motor loss", wh(l.motor_loss_j), loss),
-        ("Inverter loss", wh(l.inverter_loss_j), loss),
-        ("Friction braking", wh(l.friction_brake_j), loss),
-        ("Regen path loss", wh(l.regen_path_loss_j), loss),
-        ("Drive (DC)", wh(l.drive_j), dc),
-        ("Regen stored", -wh(l.regen_j), dc),
-        ("Auxiliaries", wh(l.aux_j), dc),
-        ("HVAC", wh(l.hvac_j), dc),
-        ("Battery internal loss", wh(l.battery_loss_j), batt),
-        ("Net from battery", wh(l.net_j()), batt),
-    ];
-    if l.charge_j > 0.0 {
-        energy.push(("Charge stored", -wh(l.charge_j), batt));
+    crate::energy_terms::bars(&run.ledger).into_iter().map(|(label, wh, tint)| (label, wh, tint_color(tint))).collect()
+}
+
+fn tint_color(tint: Tint) -> RGBColor {
+    match tint {
+        Tint::RoadLoad => RGBColor(31, 119, 180),
+        Tint::Loss => RGBColor(255, 127, 14),
+        Tint::DcBus => RGBColor(44, 160, 44),
+        Tint::Battery => RGBColor(214, 39, 40),
     }
-    if l.unserved_j > 0.0 {
-        energy.push(("Unserved demand", wh(l.unserved_j), batt));
-    }
-    energy
 }
 
 /// The plots of a case: file stem and pixel size.
@@ -167,13 +148,13 @@ where
             panel(&panels[1], "Acceleration", "Acceleration [m/s²]", false, &[("a_ms2", "acceleration")])?;
             panel(&panels[2], "Distance", "Distance [km]", true, &[("distance_km", "distance")])
         }
-        "soc" => panel(&body, "Battery state of charge", "SoC [%]", true, &[("soc_pct", "SoC")]),
+        "soc" => panel(&body, "Battery state of charge", "SoC [%]", true, &[("soc", "SoC")]),
         "power" => panel(
             &body,
             "Electrical power on the DC bus",
             "Power [kW]",
             true,
-            &[("p_drive_kw", "drive"), ("p_regen_kw", "regen (recovered)"), ("p_hvac_kw", "HVAC"), ("p_aux_kw", "auxiliaries"), ("p_batt_kw", "battery terminals")],
+            &[("p_drive_w", "drive"), ("p_regen_w", "regen (recovered)"), ("p_hvac_w", "HVAC"), ("p_aux_w", "auxiliaries"), ("p_batt_w", "battery terminals")],
         ),
         "temperatures" => {
             panel(&body, "Temperatures", "Temperature [°C]", true, &[("t_ambient_c", "ambient"), ("t_batt_c", "battery"), ("t_motor_c", "motor"), ("t_coolant_c", "coolant"), ("t_cabin_c", "cabin")])

@@ -2,7 +2,61 @@ mod common;
 
 use sha2::{Digest, Sha256};
 use std::path::Path;
-use vehron_case::{case_name, summary_json, write_case, write_timeseries, CaseInputs, WriteOptions, VEHRON_COLUMNS};
+use vehron_case::{case_name, summary_json, write_case, write_timeseries, CaseInputs, WriteOptions};
+
+/// VEHRON 0.2.2's columns, in its order: the compatibility contract the
+/// declared columns must keep (a fixture, not a second declaration).
+const VEHRON_0_2_2_COLUMNS: [&str; 49] = [
+    "t",
+    "step_count",
+    "v_ms",
+    "v_kmh",
+    "a_ms2",
+    "distance_m",
+    "distance_km",
+    "grade_rad",
+    "throttle",
+    "brake",
+    "target_v_ms",
+    "target_v_kmh",
+    "soc",
+    "v_batt_v",
+    "i_batt_a",
+    "p_batt_w",
+    "motor_torque_nm",
+    "motor_speed_rads",
+    "motor_efficiency",
+    "engine_speed_rads",
+    "fuel_flow_kgs",
+    "fuel_consumed_kg",
+    "fc_power_w",
+    "h2_consumed_kg",
+    "t_batt_k",
+    "t_batt_c",
+    "t_motor_k",
+    "t_motor_c",
+    "t_coolant_k",
+    "t_coolant_c",
+    "t_cabin_k",
+    "t_cabin_c",
+    "t_ambient_k",
+    "t_ambient_c",
+    "p_drive_w",
+    "p_regen_w",
+    "p_hvac_w",
+    "p_aux_w",
+    "p_thermal_mgmt_w",
+    "p_external_charge_w",
+    "charger_input_power_w",
+    "is_plugged_in",
+    "charger_mode",
+    "charge_state",
+    "e_drive_wh",
+    "e_regen_wh",
+    "e_hvac_wh",
+    "e_aux_wh",
+    "total_energy_wh",
+];
 
 fn opts() -> WriteOptions {
     WriteOptions { created: Some("2026-01-01T00:00:00Z".into()), no_plots: false }
@@ -22,7 +76,8 @@ fn timeseries_header_and_rows() {
     assert!(!text.contains('\r'));
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(&header[..49], &VEHRON_COLUMNS[..]);
+    assert_eq!(&header[..49], &VEHRON_0_2_2_COLUMNS[..]);
+    assert_eq!(vehron_case::columns::VEHRON_COLUMN_COUNT, 49);
     assert_eq!(header[49], "wheel_power_w");
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), run.rows.len());
@@ -256,4 +311,39 @@ fn partial_folders_of_dead_runs_are_swept_and_others_kept() {
     write_case(tmp.path(), &inputs, &run, &WriteOptions { no_plots: true, ..Default::default() }).unwrap();
     assert!(!stale.exists());
     assert!(foreign.exists());
+}
+
+/// The header, the README's column list and energy budget and the
+/// summary's energy keys are the declared tables, each entry once.
+#[test]
+fn outputs_come_from_the_declared_tables() {
+    use vehron_case::energy_terms::{by_section, Section};
+    use vehron_case::{COLUMNS, ENERGY_TERMS};
+    let (v, t) = common::load("Cruise 90", 30.0, 0.1);
+    let run = common::simulate(&v, &t);
+    let inputs = CaseInputs { vehicle: &v, testcase: &t, program_version: "0.1.0-test" };
+
+    let header = vehron_case::timeseries::header(&run);
+    let names: Vec<&str> = COLUMNS.iter().map(|c| c.name).collect();
+    assert_eq!(&header[..names.len()], &names[..]);
+    for (i, c) in COLUMNS.iter().enumerate() {
+        assert!(!c.unit.is_empty(), "{}: a unit, or 1", c.name);
+        assert_eq!(header.iter().filter(|h| **h == c.name).count(), 1, "{} once in the header", c.name);
+        assert!(COLUMNS[..i].iter().all(|d| d.name != c.name));
+    }
+
+    let readme = vehron_case::readme::readme(&inputs, &run, false);
+    let rows = |heading: &str| -> Vec<String> {
+        let start = readme.find(heading).expect("a README section") + heading.len();
+        let lines = readme[start..].lines().take_while(|l| !l.starts_with("## "));
+        lines.filter(|l| l.starts_with("| ") && !l.starts_with("|---")).skip(1).map(|l| l[2..].split(" | ").next().unwrap_or("").trim_matches('`').to_string()).collect()
+    };
+    assert_eq!(rows("## Columns of `timeseries.csv`"), header);
+    let labels: Vec<String> = by_section().iter().map(|t| if t.section == Section::Total { format!("**{}** ({})", t.label, t.about) } else { t.label.to_string() }).collect();
+    assert_eq!(rows("## Energy budget"), labels);
+    assert_eq!(labels.len(), ENERGY_TERMS.len());
+
+    let s = summary_json(&inputs, &run);
+    let keys: Vec<&str> = s["energy_breakdown_wh"].as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    assert_eq!(keys, ENERGY_TERMS.iter().map(|t| t.key).collect::<Vec<_>>());
 }

@@ -30,6 +30,15 @@ impl CliError {
     pub fn output(message: impl Into<String>) -> Self {
         Self { code: EXIT_OUTPUT, message: message.into(), hint: None }
     }
+
+    /// A slot that could not be filled: bad input exits 2, a model that
+    /// failed to describe or initialise itself (or no host) exits 1.
+    pub fn slot_load(e: vehron_core::slots::SlotLoadError) -> Self {
+        match e.kind {
+            vehron_core::slots::SlotLoadKind::Input => Self::input(e.message, None),
+            _ => Self::run(e.message),
+        }
+    }
 }
 
 impl fmt::Display for CliError {

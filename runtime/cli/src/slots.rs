@@ -4,6 +4,7 @@
 use std::cell::OnceCell;
 use std::sync::atomic::{AtomicBool, Ordering};
 use vehron_config::{BatteryChoice, HvacChoice, VehicleConfig};
+use vehron_core::slots::SlotLoadError;
 use vehron_core::{BatteryModel, BatterySetup, HvacModel, HvacSetup};
 use vehron_engine::plan::{native_battery, native_hvac, SlotFactory};
 use vehron_wasm_host::Host;
@@ -54,25 +55,25 @@ impl Slots {
 
     /// The wasmtime host, created on first use (a native-only run never
     /// starts an engine).
-    fn host(&self) -> Result<&Host, String> {
-        self.host.get_or_init(new_host).as_ref().map_err(|e| format!("cannot start the WebAssembly host: {e}"))
+    fn host(&self) -> Result<&Host, SlotLoadError> {
+        self.host.get_or_init(new_host).as_ref().map_err(|e| SlotLoadError::host(format!("cannot start the WebAssembly host: {e}")))
     }
 }
 
 impl SlotFactory for Slots {
-    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, String> {
+    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
         if let BatteryChoice::Wasm(w) = &v.battery_choice {
             let bytes = v.wasm_bytes("battery_model").expect("the loader read the component");
-            let b = self.host()?.load_battery(bytes, &w.display, setup, &v.battery.params).map_err(|e| format!("{}: {e}", w.named_at))?;
+            let b = self.host()?.load_battery(bytes, &w.display, setup, &v.battery.params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
             return Ok(Box::new(b));
         }
         Ok(native_battery(v, setup).expect("a native choice"))
     }
 
-    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, String> {
+    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, SlotLoadError> {
         if let HvacChoice::Wasm(w) = &v.hvac_choice {
             let bytes = v.wasm_bytes("hvac_model").expect("the loader read the component");
-            let h = self.host()?.load_hvac(bytes, &w.display, setup, &v.hvac.params).map_err(|e| format!("{}: {e}", w.named_at))?;
+            let h = self.host()?.load_hvac(bytes, &w.display, setup, &v.hvac.params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
             return Ok(Box::new(h));
         }
         Ok(native_hvac(v).expect("a native choice"))

@@ -21,6 +21,11 @@ pub struct EnergyLedger {
     /// Traction the motor envelope could not deliver.
     pub traction_short_j: f64,
     pub traction_short_s: f64,
+    /// Traction the battery's stated discharge limit cut before it was
+    /// asked (wheel side), and for how long: a cause apart from the
+    /// envelope's.
+    pub traction_limited_j: f64,
+    pub traction_limited_s: f64,
     // drivetrain losses on the traction path
     pub transmission_loss_j: f64,
     pub motor_loss_j: f64,
@@ -33,11 +38,16 @@ pub struct EnergyLedger {
     /// Regen the battery actually took (refused regen is not booked).
     pub regen_j: f64,
     pub regen_refused_j: f64,
+    /// Regen the battery's stated charge limit cut before it was asked
+    /// (DC side); that braking went to the friction brakes.
+    pub regen_limited_j: f64,
     pub aux_j: f64,
     pub hvac_j: f64,
     /// Energy into the battery from a charger (battery side).
     pub charge_j: f64,
     pub charge_refused_j: f64,
+    /// Charger power the battery's stated charge limit cut (battery side).
+    pub charge_limited_j: f64,
     /// Energy drawn from the grid by the charger.
     pub charger_input_j: f64,
     /// Demand the battery could not serve (at soc_min or a current limit).

@@ -11,6 +11,7 @@ use crate::plan::SlotFactory;
 use crate::{NativeSlots, Simulation};
 use std::path::Path;
 use vehron_config::{parse_vehicle, FileSource, TestcaseConfig};
+use vehron_core::slots::SlotLoadError;
 
 /// Default search interval for `motor.regen_blend_factor` (β ∈ [0, 1]).
 pub const BETA_BOUNDS: (f64, f64) = (0.0, 1.0);
@@ -48,7 +49,9 @@ pub enum CalibrateError {
     },
     /// The patched file did not load.
     Config(String),
-    /// The run could not be built or failed.
+    /// A slot could not be filled (its kind decides the exit code).
+    Setup(SlotLoadError),
+    /// A model failed during a run.
     Run(String),
     NoConvergence {
         best_value: f64,
@@ -67,6 +70,7 @@ impl std::fmt::Display for CalibrateError {
                 write!(f, "target {target:.3} kWh/100 km is unreachable: {kwh_at_lo:.3} kWh/100 km at {lo} and {kwh_at_hi:.3} kWh/100 km at {hi}")
             }
             Self::Config(e) => write!(f, "patched vehicle file does not load: {e}"),
+            Self::Setup(e) => write!(f, "run could not start: {e}"),
             Self::Run(e) => write!(f, "run failed: {e}"),
             Self::NoConvergence { best_value, best_kwh, iterations } => {
                 write!(f, "no convergence after {iterations} runs (best {best_value} → {best_kwh:.4} kWh/100 km)")
@@ -166,7 +170,7 @@ pub fn consumption(vehicle_yaml: &str, vehicle_display: &str, base_dir: &Path, t
 /// factory, so WebAssembly models calibrate like they run).
 pub fn consumption_with(vehicle_yaml: &str, vehicle_display: &str, base_dir: &Path, testcase: &TestcaseConfig, files: &dyn FileSource, slots: &dyn SlotFactory) -> Result<f64, CalibrateError> {
     let v = parse_vehicle(vehicle_yaml.as_bytes(), vehicle_display, base_dir, files).map_err(|e| CalibrateError::Config(e.to_string()))?;
-    let sim = Simulation::new(&v, testcase, slots).map_err(CalibrateError::Run)?;
+    let sim = Simulation::new(&v, testcase, slots).map_err(CalibrateError::Setup)?;
     let r = sim.run(crate::Recorder::none(), &mut |_, _| {}).map_err(|e| CalibrateError::Run(e.to_string()))?;
     Ok(r.kwh_per_100km())
 }

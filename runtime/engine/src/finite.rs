@@ -9,7 +9,7 @@
 
 use crate::plan::Plan;
 use crate::record::Cumulative;
-use crate::sim::RunError;
+use crate::sim::{Calls, RunError};
 use vehron_core::{Bus, EnergyLedger, ModelInfo, SlotError};
 
 /// A non-finite value found after a step.
@@ -83,7 +83,7 @@ channels!(BUS, bus_values, bus_sum, Bus, [
 
 // Every account of the books.
 channels!(LEDGER, ledger_values, ledger_sum, EnergyLedger, [
-    aero_j => "ledger", rolling_j => "ledger", grade_j => "ledger", inertia_j => "ledger", inertia_accel_j => "ledger", wheel_traction_j => "ledger", wheel_braking_j => "ledger", traction_short_j => "ledger", traction_short_s => "ledger", transmission_loss_j => "ledger", motor_loss_j => "ledger", inverter_loss_j => "ledger", friction_brake_j => "ledger", regen_path_loss_j => "ledger", drive_j => "ledger", regen_j => "ledger", regen_refused_j => "ledger", aux_j => "ledger", hvac_j => "ledger", charge_j => "ledger", charge_refused_j => "ledger", charger_input_j => "ledger", unserved_j => "ledger", battery_terminal_j => "ledger", battery_loss_j => "ledger",
+    aero_j => "ledger", rolling_j => "ledger", grade_j => "ledger", inertia_j => "ledger", inertia_accel_j => "ledger", wheel_traction_j => "ledger", wheel_braking_j => "ledger", traction_short_j => "ledger", traction_short_s => "ledger", traction_limited_j => "ledger", traction_limited_s => "ledger", transmission_loss_j => "ledger", motor_loss_j => "ledger", inverter_loss_j => "ledger", friction_brake_j => "ledger", regen_path_loss_j => "ledger", drive_j => "ledger", regen_j => "ledger", regen_refused_j => "ledger", regen_limited_j => "ledger", aux_j => "ledger", hvac_j => "ledger", charge_j => "ledger", charge_refused_j => "ledger", charge_limited_j => "ledger", charger_input_j => "ledger", unserved_j => "ledger", battery_terminal_j => "ledger", battery_loss_j => "ledger",
 ]);
 
 /// The first non-finite value: bus channels first (a bad book follows a
@@ -116,34 +116,43 @@ pub(crate) fn sum_is_finite(bus: &Bus, cum: &Cumulative, extra: &[f64], ledger: 
     (bus_sum(bus) + totals + extra.iter().sum::<f64>() + books).is_finite()
 }
 
-/// The non-finite value, if any; `n_battery` model channels come first in
-/// `extra`, then the HVAC model's.
+/// The non-finite value, if any; `extra` holds the battery model's
+/// channels, then the HVAC model's, then the motor model's.
 #[cold]
 #[inline(never)]
-pub(crate) fn culprit(bus: &Bus, ledger: &EnergyLedger, extra: &[f64], battery: &ModelInfo, hvac: &ModelInfo) -> Option<NonFinite> {
+pub(crate) fn culprit(bus: &Bus, ledger: &EnergyLedger, extra: &[f64], infos: [&ModelInfo; 3]) -> Option<NonFinite> {
     // The running totals are the books in Wh, so the books name the culprit.
-    let n_battery = battery.channels.len();
     let names = |i: usize| {
-        if i < n_battery {
-            ("battery", battery.channels[i].column("battery"))
-        } else {
-            ("hvac", hvac.channels.get(i - n_battery).map_or_else(|| format!("hvac channel {}", i - n_battery), |c| c.column("hvac")))
+        let mut i = i;
+        for (slot, info) in ["battery", "hvac", "motor"].into_iter().zip(infos) {
+            if i < info.channels.len() {
+                return (slot, info.channels[i].column(slot));
+            }
+            i -= info.channels.len();
         }
+        ("motor", format!("motor channel {i}"))
     };
     find(bus, ledger, extra, &names)
 }
 
-/// The run error for `bad`, found after step `tick`.
+/// The run error for `bad`, found after step `tick`. A slot's model is
+/// named with its own call count; a built-in module's call is the
+/// window of its rate that holds the step.
 #[cold]
-pub(crate) fn run_error(bad: NonFinite, tick: u64, plan: &Plan, battery: &ModelInfo, hvac: &ModelInfo) -> RunError {
-    let info = match bad.slot {
-        "battery" => battery.clone(),
-        "hvac" => hvac.clone(),
-        slot => crate::sim::builtin_modules(plan).into_iter().find(|m| m.slot == slot).map_or_else(|| crate::sim::native_info(slot), |m| m.info),
+pub(crate) fn run_error(bad: NonFinite, tick: u64, plan: &Plan, infos: [&ModelInfo; 3], calls: Calls) -> RunError {
+    let (info, call) = match bad.slot {
+        "battery" => (infos[0].clone(), calls.battery),
+        "hvac" => (infos[1].clone(), calls.hvac),
+        "motor" => (infos[2].clone(), calls.motor),
+        slot => {
+            let m = crate::sim::builtin_modules(plan, infos[2], None).into_iter().find(|m| m.slot == slot);
+            let divisor = m.as_ref().map_or(1, |m| u64::from(m.rate_divisor));
+            (m.map_or_else(|| crate::sim::native_info(slot), |m| m.info), tick / divisor + 1)
+        }
     };
     let model = crate::sim::model_label(&info);
     let error = SlotError::BadOutput(format!("{} became {}, expected a finite number; the run stops before it reaches an output", bad.channel, bad.value));
-    RunError { slot: bad.slot, model, tick, time_s: tick as f64 * plan.dt_s, error }
+    RunError { slot: bad.slot, model, call, tick, time_s: tick as f64 * plan.dt_s, error }
 }
 
 #[cfg(test)]
@@ -166,18 +175,18 @@ mod tests {
         bus.distance_m = f64::MAX;
         ledger.aero_j = -f64::MAX;
         assert!(sum_is_finite(&bus, &ledger, &[f64::MIN_POSITIVE]));
-        assert_eq!(culprit(&bus, &ledger, &[], &info(), &info()), None);
+        assert_eq!(culprit(&bus, &ledger, &[], [&info(), &info(), &info()]), None);
         bus.t_coolant_k = f64::NEG_INFINITY;
         assert!(!sum_is_finite(&bus, &ledger, &[]));
-        let bad = culprit(&bus, &ledger, &[], &info(), &info()).unwrap();
+        let bad = culprit(&bus, &ledger, &[], [&info(), &info(), &info()]).unwrap();
         assert_eq!((bad.slot, bad.channel.as_str()), ("coolant_loop", "t_coolant_k"));
         bus.t_coolant_k = 300.0;
         ledger.hvac_j = f64::INFINITY;
         assert!(!sum_is_finite(&bus, &ledger, &[]));
-        assert_eq!(culprit(&bus, &ledger, &[], &info(), &info()).unwrap().slot, "ledger");
+        assert_eq!(culprit(&bus, &ledger, &[], [&info(), &info(), &info()]).unwrap().slot, "ledger");
         ledger.hvac_j = 0.0;
         assert!(!sum_is_finite(&bus, &ledger, &[0.0, f64::NAN]));
-        let bad = culprit(&bus, &ledger, &[0.0, f64::NAN], &info(), &info()).unwrap();
-        assert_eq!((bad.slot, bad.channel.as_str()), ("hvac", "hvac channel 1"));
+        let bad = culprit(&bus, &ledger, &[0.0, f64::NAN], [&info(), &info(), &info()]).unwrap();
+        assert_eq!((bad.slot, bad.channel.as_str()), ("motor", "motor channel 1"));
     }
 }

@@ -1,10 +1,11 @@
 //! Turns a vehicle and a testcase into model parameters (SI, derived
-//! values filled), and builds the battery and HVAC slots.
+//! values filled), and builds the battery, HVAC and motor slots.
 
 use crate::route::Route;
 use vehron_config::{BatteryChoice, HvacChoice, TestcaseConfig, VehicleConfig};
+use vehron_core::slots::SlotLoadError;
 use vehron_core::*;
-use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
+use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, motor_slot::NativeMotor, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
 
 /// Default share of peak power available to regen (VEHRON's constant).
 pub const DEFAULT_REGEN_POWER_SHARE: f64 = 0.45;
@@ -32,7 +33,6 @@ pub struct Plan {
     pub route: Route,
     pub road: RoadLoadParams,
     pub reducer: Reducer,
-    pub motor: MotorParams,
     pub regen: RegenParams,
     pub thermal: ThermalParams,
     pub charger: Option<ChargerParams>,
@@ -47,6 +47,7 @@ pub struct Plan {
     pub rates: Rates,
     pub battery_setup: BatterySetup,
     pub hvac_setup: HvacSetup,
+    pub motor_setup: MotorSetup,
     pub record_stride: u64,
 }
 
@@ -57,26 +58,70 @@ pub struct Rates {
     pub aux: RateDivisor,
     pub thermal: RateDivisor,
     pub coolant: RateDivisor,
+    /// The motor slot steps every master step: the testcase has no
+    /// `rates.motor` key yet, and the envelope must follow the trace.
+    pub motor: RateDivisor,
 }
 
-/// Builds the battery and HVAC models named by a vehicle. The engine's
-/// own [`NativeSlots`] knows the native models; the CLI adds wasm.
+/// Builds the battery, HVAC and motor models named by a vehicle. The
+/// engine's own [`NativeSlots`] knows the native models; the CLI adds
+/// wasm. Errors are typed so the caller maps their kind to an exit code.
 pub trait SlotFactory {
-    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, String>;
-    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, occupants: u32) -> Result<Box<dyn HvacModel>, String>;
+    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError>;
+    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, occupants: u32) -> Result<Box<dyn HvacModel>, SlotLoadError>;
+    /// The traction motor and inverter; the native twin unless a factory
+    /// knows better (the vehicle YAML has no motor component key yet).
+    fn motor(&self, v: &VehicleConfig, setup: &MotorSetup) -> Result<Box<dyn MotorModel>, SlotLoadError> {
+        Ok(native_motor(v, setup))
+    }
 }
 
 /// Native models only; a wasm selection is an error naming the fix.
 pub struct NativeSlots;
 
+const NO_WASM_HOST: &str = "this program was built without the WebAssembly host";
+
 impl SlotFactory for NativeSlots {
-    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, String> {
-        native_battery(v, setup).ok_or_else(|| "this program was built without the WebAssembly host".into())
+    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
+        native_battery(v, setup).ok_or_else(|| SlotLoadError::host(NO_WASM_HOST))
     }
 
-    fn hvac(&self, v: &VehicleConfig, _setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, String> {
-        native_hvac(v).ok_or_else(|| "this program was built without the WebAssembly host".into())
+    fn hvac(&self, v: &VehicleConfig, _setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, SlotLoadError> {
+        native_hvac(v).ok_or_else(|| SlotLoadError::host(NO_WASM_HOST))
     }
+}
+
+/// The native motor twin (analytical, or the vehicle's efficiency map)
+/// behind the motor slot.
+pub fn native_motor(v: &VehicleConfig, _setup: &MotorSetup) -> Box<dyn MotorModel> {
+    Box::new(NativeMotor::new(motor_params(v)))
+}
+
+/// The native motor's parameters in SI, from the vehicle's `motor:`.
+pub fn motor_params(v: &VehicleConfig) -> MotorParams {
+    let m = &v.motor;
+    let max_speed_rads = m.max_speed_rpm * RPM_TO_RADS;
+    let peak_power_w = m.peak_power_kw * 1000.0;
+    MotorParams {
+        peak_power_w,
+        peak_torque_nm: m.peak_torque_nm,
+        max_speed_rads,
+        base_speed_rads: MotorParams::derive_base_speed(peak_power_w, m.peak_torque_nm, max_speed_rads, m.base_speed_rpm.map(|r| r * RPM_TO_RADS)),
+        regen_power_w: regen_power_w(v),
+        regen_torque_nm: m.max_regen_torque_nm.unwrap_or(m.peak_torque_nm),
+        base_efficiency: m.base_efficiency,
+        min_efficiency: m.min_efficiency,
+        max_efficiency: m.max_efficiency,
+        regen_efficiency: m.regen_efficiency,
+        inverter_efficiency: m.inverter_efficiency,
+        map: v.motor_map.as_ref().map(|mm| EfficiencyMap { speeds_rads: mm.speeds_rads.clone(), torques_nm: mm.torques_nm.clone(), efficiency: mm.efficiency.clone() }),
+    }
+}
+
+/// Regen power ceiling: the configured one, or VEHRON's share of peak.
+fn regen_power_w(v: &VehicleConfig) -> f64 {
+    let m = &v.motor;
+    m.max_regen_power_kw.map_or(DEFAULT_REGEN_POWER_SHARE * m.peak_power_kw * 1000.0, |kw| kw * 1000.0)
 }
 
 pub fn native_battery(v: &VehicleConfig, s: &BatterySetup) -> Option<Box<dyn BatteryModel>> {
@@ -134,26 +179,18 @@ impl Plan {
             Some(c) => Route::cycle(c.clone(), grade_rad),
             None => Route::Constant { speed_ms: t.route.target_speed_kmh / 3.6, grade_rad },
         };
-        let max_speed_rads = m.max_speed_rpm * RPM_TO_RADS;
-        let peak_power_w = m.peak_power_kw * 1000.0;
-        let regen_power_w = m.max_regen_power_kw.map_or(DEFAULT_REGEN_POWER_SHARE * peak_power_w, |kw| kw * 1000.0);
-        let motor = MotorParams {
-            peak_power_w,
-            peak_torque_nm: m.peak_torque_nm,
-            max_speed_rads,
-            base_speed_rads: MotorParams::derive_base_speed(peak_power_w, m.peak_torque_nm, max_speed_rads, m.base_speed_rpm.map(|r| r * RPM_TO_RADS)),
-            regen_power_w,
-            regen_torque_nm: m.max_regen_torque_nm.unwrap_or(m.peak_torque_nm),
-            base_efficiency: m.base_efficiency,
-            min_efficiency: m.min_efficiency,
-            max_efficiency: m.max_efficiency,
-            regen_efficiency: m.regen_efficiency,
-            inverter_efficiency: m.inverter_efficiency,
-            map: v.motor_map.as_ref().map(|mm| EfficiencyMap { speeds_rads: mm.speeds_rads.clone(), torques_nm: mm.torques_nm.clone(), efficiency: mm.efficiency.clone() }),
-        };
+        let regen_power_w = regen_power_w(v);
+        let motor = motor_params(v);
         let b = &v.battery;
         let capacity_ah = b.capacity_kwh * 1000.0 / b.nominal_voltage_v;
-        let rates = Rates { battery: divisor(t.rates.battery), hvac: divisor(t.rates.hvac), aux: divisor(t.rates.aux), thermal: divisor(t.rates.thermal), coolant: divisor(t.rates.coolant) };
+        let rates = Rates {
+            battery: divisor(t.rates.battery),
+            hvac: divisor(t.rates.hvac),
+            aux: divisor(t.rates.aux),
+            thermal: divisor(t.rates.thermal),
+            coolant: divisor(t.rates.coolant),
+            motor: divisor(1),
+        };
         let ambient_k = env.ambient_temp_c + ZERO_C_K;
         let charger = charger_params(v, t)?;
         let sim = &t.simulation;
@@ -168,6 +205,17 @@ impl Plan {
         };
         let max_ticks = clock.ticks_in(t.max_duration_s());
         let record_stride = if t.route.range_test { clock.ticks_in(1.0).max(1) } else { 1 };
+        let motor_setup = MotorSetup {
+            peak_power_w: motor.peak_power_w,
+            peak_torque_nm: motor.peak_torque_nm,
+            max_speed_rads: motor.max_speed_rads,
+            base_speed_rads: motor.base_speed_rads,
+            max_regen_power_w: motor.regen_power_w,
+            max_regen_torque_nm: motor.regen_torque_nm,
+            inverter_efficiency: motor.inverter_efficiency,
+            ambient_temp_k: ambient_k,
+            dt_s: dt_s * f64::from(rates.motor.get()),
+        };
         let plan = Plan {
             dt_s,
             max_ticks,
@@ -185,7 +233,6 @@ impl Plan {
                 drivetrain_efficiency: body.drivetrain_efficiency,
             },
             reducer: Reducer { ratio, efficiency: body.transmission_efficiency, wheel_radius_m: body.wheel_radius_m },
-            motor,
             regen: RegenParams {
                 blend_factor: m.regen_blend_factor,
                 efficiency: m.regen_efficiency.unwrap_or(DEFAULT_REGEN_EFFICIENCY),
@@ -227,6 +274,7 @@ impl Plan {
                 ambient_temp_k: ambient_k,
                 dt_s: dt_s * f64::from(rates.battery.get()),
             },
+            motor_setup,
             hvac_setup: HvacSetup { cabin_temp_init_k: ambient_k, setpoint_k: v.hvac.cabin_setpoint_c + ZERO_C_K, ambient_temp_k: ambient_k, dt_s: dt_s * f64::from(rates.hvac.get()) },
             rates,
             record_stride,

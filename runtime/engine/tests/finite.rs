@@ -6,6 +6,7 @@
 
 use std::path::Path;
 use vehron_config::*;
+use vehron_core::slots::SlotLoadError;
 use vehron_core::*;
 use vehron_engine::plan::native_battery;
 use vehron_engine::*;
@@ -52,11 +53,11 @@ impl BatteryModel for Faulty {
 struct FaultySlots(Fault);
 
 impl SlotFactory for FaultySlots {
-    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, String> {
+    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
         let info = ModelInfo { name: "faulty".into(), version: "9.9".into(), channels: vec![ChannelSpec::new("probe", "V")], kind: "native".into(), ..ModelInfo::default() };
         Ok(Box::new(Faulty { inner: native_battery(v, setup).unwrap(), info, fault: self.0, steps: 0, from_step: 3 }))
     }
-    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, occupants: u32) -> Result<Box<dyn HvacModel>, String> {
+    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, occupants: u32) -> Result<Box<dyn HvacModel>, SlotLoadError> {
         NativeSlots.hvac(v, setup, occupants)
     }
 }
@@ -75,7 +76,8 @@ fn a_nan_model_channel_stops_the_run_at_its_step() {
     assert_eq!((e.slot, e.model.as_str(), e.tick), ("battery", "`faulty` 9.9", 14));
     assert!((e.time_s - 1.4).abs() < 1e-9, "{}", e.time_s);
     let text = e.to_string();
-    assert!(text.contains("battery model `faulty` 9.9 failed at step 14 (t = 1.4"), "{text}");
+    assert_eq!(e.call, 3);
+    assert!(text.contains("battery model `faulty` 9.9 failed on its call 3 (t = 1.4 s, engine step 14)"), "{text}");
     assert!(text.contains("battery.probe_V became NaN, expected a finite number"), "{text}");
 }
 
@@ -90,10 +92,10 @@ fn an_overflowing_current_stops_the_run_naming_the_battery_channel() {
 fn an_honest_pack_runs_to_the_end() {
     struct Honest;
     impl SlotFactory for Honest {
-        fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, String> {
+        fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
             NativeSlots.battery(v, setup)
         }
-        fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, occupants: u32) -> Result<Box<dyn HvacModel>, String> {
+        fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, occupants: u32) -> Result<Box<dyn HvacModel>, SlotLoadError> {
             NativeSlots.hvac(v, setup, occupants)
         }
     }

@@ -4,7 +4,8 @@
 //! - [`dynamics`]: prescribed-speed longitudinal road load.
 //! - [`reducer`]: fixed-ratio gear between wheel and motor.
 //! - [`motor`]: analytical envelope and efficiency, or a bilinear
-//!   efficiency map, plus the inverter.
+//!   efficiency map, plus the inverter; [`motor_slot`] wraps it as the
+//!   native twin of a motor-slot model.
 //! - [`regen`]: blended regenerative braking with blend factor β.
 //! - [`battery`]: Rint and two-RC equivalent-circuit packs.
 //! - [`hvac`]: lumped cabin with heating and cooling.
@@ -16,6 +17,7 @@ pub mod charger;
 pub mod dynamics;
 pub mod hvac;
 pub mod motor;
+pub mod motor_slot;
 pub mod reducer;
 pub mod regen;
 pub mod thermal;

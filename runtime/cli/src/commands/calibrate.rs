@@ -25,11 +25,22 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), CliError> {
     // The binary's own slots, so a WebAssembly model calibrates as it runs
     // (one host, its code compiled once for all the runs).
     let slots = crate::slots::Slots::new();
-    let c = vehron_engine::calibrate::calibrate_with(&text, &display, base, &t, &fs, &a.param, a.target, bounds, 1e-4, &slots).map_err(|e| CliError::input(e.to_string(), None))?;
+    let c = vehron_engine::calibrate::calibrate_with(&text, &display, base, &t, &fs, &a.param, a.target, bounds, 1e-4, &slots).map_err(calibrate_error)?;
     let out = a.write.clone().unwrap_or_else(|| a.vehicle.with_extension("calibrated.yaml"));
     std::fs::write(&out, &c.patched_yaml).map_err(|e| CliError::output(format!("cannot write {}: {}", out.display(), vehron_config::io_reason(&e))))?;
     eprintln!("{} = {:.6} gives {:.4} kWh/100 km (target {}, residual {:+.2e}, {} runs)", a.param, c.value, c.achieved_kwh_per_100km, a.target, c.residual, c.iterations);
     eprintln!("calibrated vehicle written to {}", out.display());
     println!("{}", c.value);
     Ok(())
+}
+
+/// A model failing during a run exits 1 as it does under `vehron run`;
+/// a slot that cannot be filled follows its kind; the rest is bad input.
+fn calibrate_error(e: vehron_engine::calibrate::CalibrateError) -> CliError {
+    use vehron_engine::calibrate::CalibrateError;
+    match e {
+        CalibrateError::Setup(s) => CliError::slot_load(vehron_core::slots::SlotLoadError { message: format!("run could not start: {}", s.message), ..s }),
+        CalibrateError::Run(_) => CliError::run(e.to_string()),
+        e => CliError::input(e.to_string(), None),
+    }
 }

@@ -66,7 +66,7 @@ pub fn execute(v: &VehicleConfig, t: &TestcaseConfig, parent: &Path, flags: &Out
         report::spec_sheet(v, t);
     }
     let factory = slots::Slots::new();
-    let sim = vehron_engine::Simulation::new(v, t, &factory).map_err(|e| CliError::input(e, None))?;
+    let sim = vehron_engine::Simulation::new(v, t, &factory).map_err(CliError::slot_load)?;
     let extra_columns = sim.extra_columns();
     vehron_case::check_timeseries(t, sim.max_rows(), extra_columns.len()).map_err(|d| CliError::input(d.to_string(), None))?;
     let inputs = vehron_case::CaseInputs { vehicle: v, testcase: t, program_version: env!("CARGO_PKG_VERSION") };

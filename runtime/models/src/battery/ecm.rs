@@ -105,9 +105,15 @@ impl BatteryModel for Ecm2Rc {
         &self.info
     }
 
+    /// At rest, with the limits of the first window (the RC branches
+    /// start relaxed, so the Thevenin source is the OCV).
     fn initial(&self) -> BatteryOutput {
         let ocv = self.p.ocv_v(self.soc);
-        BatteryOutput { current_a: 0.0, terminal_voltage_v: ocv, soc: self.soc, ocv_v: ocv, ..BatteryOutput::default() }
+        let dt_s = self.lim.window_s;
+        let (a1, a2) = ((-dt_s / (self.p.r1_ohm * self.p.c1_f)).exp(), (-dt_s / (self.p.r2_ohm * self.p.c2_f)).exp());
+        let (e, r) = self.thevenin(ocv, a1, a2);
+        let (dis, chg) = power_limits(e, r, self.soc, &self.lim);
+        BatteryOutput { current_a: 0.0, terminal_voltage_v: ocv, soc: self.soc, ocv_v: ocv, max_discharge_power_w: dis, max_charge_power_w: chg, ..BatteryOutput::default() }
     }
 
     fn step(&mut self, input: &BatteryInput, channels: &mut [f64]) -> Result<BatteryOutput, SlotError> {

@@ -41,7 +41,14 @@ impl Rint {
 }
 
 pub(crate) fn limits(s: &BatterySetup) -> PackLimits {
-    PackLimits { capacity_as: s.capacity_ah * 3600.0, soc_min: s.soc_min, soc_max: s.soc_max, max_charge_current_a: s.max_charge_current_a, max_discharge_current_a: s.max_discharge_current_a }
+    PackLimits {
+        capacity_as: s.capacity_ah * 3600.0,
+        soc_min: s.soc_min,
+        soc_max: s.soc_max,
+        max_charge_current_a: s.max_charge_current_a,
+        max_discharge_current_a: s.max_discharge_current_a,
+        window_s: s.dt_s,
+    }
 }
 
 impl BatteryModel for Rint {

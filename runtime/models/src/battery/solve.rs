@@ -9,6 +9,9 @@ pub struct PackLimits {
     pub soc_max: f64,
     pub max_charge_current_a: f64,
     pub max_discharge_current_a: f64,
+    /// The battery window the limits are stated for, s: the SoC headroom
+    /// left is spread over it.
+    pub window_s: f64,
 }
 
 /// Current (+ discharge) for demand `p_w` over `dt_s`, clipped to the
@@ -33,12 +36,17 @@ pub fn current_for_power(p_w: f64, e_eff: f64, r_eff: f64, soc: f64, dt_s: f64, 
     i
 }
 
-/// Power the pack can deliver and accept now (both >= 0).
+/// Power the pack can deliver and accept over the next window at its
+/// terminals (both >= 0): the same current limits [`current_for_power`]
+/// applies — the current limit, the peak-power current and the SoC
+/// headroom over `window_s` — so a demand within them is met in full.
 #[inline]
 pub fn power_limits(e_eff: f64, r_eff: f64, soc: f64, lim: &PackLimits) -> (f64, f64) {
-    let id = lim.max_discharge_current_a.min(e_eff / (2.0 * r_eff));
+    let headroom_dis_a = ((soc - lim.soc_min) * lim.capacity_as / lim.window_s).max(0.0);
+    let headroom_chg_a = ((lim.soc_max - soc) * lim.capacity_as / lim.window_s).max(0.0);
+    let id = lim.max_discharge_current_a.min(e_eff / (2.0 * r_eff)).min(headroom_dis_a);
     let dis = if soc <= lim.soc_min { 0.0 } else { (e_eff - r_eff * id) * id };
-    let ic = lim.max_charge_current_a;
+    let ic = lim.max_charge_current_a.min(headroom_chg_a);
     let chg = if soc >= lim.soc_max { 0.0 } else { (e_eff + r_eff * ic) * ic };
     (dis, chg)
 }
@@ -48,7 +56,7 @@ mod tests {
     use super::*;
 
     fn lim() -> PackLimits {
-        PackLimits { capacity_as: 150.0 * 3600.0, soc_min: 0.05, soc_max: 0.98, max_charge_current_a: 300.0, max_discharge_current_a: 750.0 }
+        PackLimits { capacity_as: 150.0 * 3600.0, soc_min: 0.05, soc_max: 0.98, max_charge_current_a: 300.0, max_discharge_current_a: 750.0, window_s: 0.5 }
     }
 
     #[test]
@@ -66,6 +74,18 @@ mod tests {
         let mut l = lim();
         l.max_discharge_current_a = 1e6;
         assert_eq!(current_for_power(1e9, 360.0, 0.08, 0.5, 0.5, &l), 360.0 / 0.16);
+    }
+
+    #[test]
+    fn a_demand_at_the_stated_limits_is_met_in_full() {
+        for soc in [0.5, 0.050001, 0.97999, 0.98, 0.05] {
+            let (dis, chg) = power_limits(360.0, 0.08, soc, &lim());
+            for p in [dis, -chg] {
+                let i = current_for_power(p, 360.0, 0.08, soc, 0.5, &lim());
+                let delivered = (360.0 - 0.08 * i) * i;
+                assert!((delivered - p).abs() <= 1e-6 * p.abs().max(1.0), "soc {soc}: {delivered} of {p}");
+            }
+        }
     }
 
     #[test]

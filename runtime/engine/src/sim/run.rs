@@ -1,0 +1,121 @@
+//! Running a built [`Simulation`] to its stop: the row loop, the stop
+//! conditions, the end-of-run flush and the result.
+
+use super::{builtin_modules, modules, RunError, Simulation};
+use crate::record::{ModuleRecord, Recorder, Row, RunResult, StopReason, IDLE_SPEED_MS};
+use vehron_core::*;
+
+impl Simulation {
+    /// Master steps the run can take at most (its duration guard, or the
+    /// end of a drive cycle).
+    pub fn max_steps(&self) -> u64 {
+        self.plan.cycle_ticks.unwrap_or(self.plan.max_ticks).min(self.plan.max_ticks)
+    }
+
+    /// Rows the run can record at most: one per `record_stride` steps
+    /// plus the final one. Known before the run, so an oversized time
+    /// series can be refused up front.
+    pub fn max_rows(&self) -> u64 {
+        self.max_steps() / self.plan.record_stride + 1
+    }
+
+    /// Runs to a stop condition, handing each recorded row to `recorder`.
+    /// `progress` is called about 200 times.
+    pub fn run(mut self, mut recorder: Recorder<'_>, progress: &mut dyn FnMut(f64, &Bus)) -> Result<RunResult, RunError> {
+        let dt = self.plan.dt_s;
+        let initial = self.bus;
+        let soc_initial = self.bus.soc;
+        let expected = self.max_steps();
+        let stride = self.plan.record_stride;
+        recorder.expect_rows(self.max_rows(), self.extra.len());
+        let report_every = (expected / 200).max(1);
+        let (mut charge_steps, mut idle_steps) = (0u64, 0u64);
+        let mut tick = 0u64;
+        let stop = loop {
+            self.step(tick)?;
+            tick += 1;
+            charge_steps += u64::from(self.bus.p_external_charge_w > 0.0);
+            idle_steps += u64::from(self.bus.v_ms.abs() < IDLE_SPEED_MS);
+            let stop = self.stop_reason(tick);
+            if tick.is_multiple_of(stride) || stop.is_some() {
+                if stop.is_some() {
+                    self.flush(tick)?;
+                }
+                recorder.record(Row { tick, bus: self.bus, energy: self.cum }, &self.extra);
+            }
+            if tick.is_multiple_of(report_every) {
+                progress(tick as f64 / expected as f64, &self.bus);
+            }
+            if let Some(s) = stop {
+                break s;
+            }
+        };
+        let mut modules = vec![
+            ModuleRecord { slot: "battery", info: self.battery.info().clone(), rate_divisor: self.plan.rates.battery.get(), output: self.battery.captured_output() },
+            ModuleRecord { slot: "hvac", info: self.hvac.info().clone(), rate_divisor: self.plan.rates.hvac.get(), output: self.hvac.captured_output() },
+        ];
+        modules.extend(builtin_modules(&self.plan, self.motor.info(), self.motor.captured_output()));
+        let extra_columns = self.extra_columns();
+        let mut warnings = modules::run_warnings(&self.ledger);
+        let (rows, extra, rows_truncated) = recorder.into_parts();
+        if rows_truncated {
+            warnings.push(format!("only the first {} rows of the time series were kept in memory", rows.len()));
+        }
+        Ok(RunResult {
+            dt_s: dt,
+            rows,
+            rows_truncated,
+            extra_columns,
+            extra,
+            ledger: self.ledger,
+            stop,
+            initial,
+            last: self.bus,
+            soc_initial,
+            modules,
+            warnings,
+            steps: tick,
+            charge_steps,
+            idle_steps,
+            cycle_passes: self.plan.route.pass_s().map(|p| tick as f64 * dt / p),
+            record_stride: stride,
+        })
+    }
+
+    fn stop_reason(&self, tick: u64) -> Option<StopReason> {
+        let p = &self.plan;
+        if p.distance_m.is_some_and(|d| self.bus.distance_m >= d) {
+            Some(StopReason::DistanceReached)
+        } else if p.cycle_ticks.is_some_and(|n| tick >= n) {
+            Some(StopReason::CycleComplete)
+        } else if p.stop_on_soc_min && self.bus.soc <= p.soc_min {
+            Some(StopReason::SocMin)
+        } else if tick >= p.max_ticks {
+            Some(StopReason::MaxDuration)
+        } else {
+            None
+        }
+    }
+
+    /// Stops the run before a NaN or infinity reaches an output.
+    #[inline]
+    pub(super) fn check_finite(&self, k: u64, books: bool) -> Result<(), RunError> {
+        use crate::finite::*;
+        match sum_is_finite(&self.bus, &self.cum, &self.extra, books.then_some(&self.ledger)) {
+            true => Ok(()),
+            false => {
+                let infos = [self.battery.info(), self.hvac.info(), self.motor.info()];
+                culprit(&self.bus, &self.ledger, &self.extra, infos).map_or(Ok(()), |bad| Err(run_error(bad, k, &self.plan, infos, self.calls)))
+            }
+        }
+    }
+
+    /// Integrates the partial windows of trailing modules at the end.
+    fn flush(&mut self, tick: u64) -> Result<(), RunError> {
+        self.battery_step(tick.saturating_sub(1))?;
+        self.thermal_step();
+        self.coolant_step();
+        self.cum = modules::cumulative(&self.ledger);
+        self.check_finite(tick.saturating_sub(1), true)
+    }
+}

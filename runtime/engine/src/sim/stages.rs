@@ -1,0 +1,216 @@
+//! The per-master-step stages, each a function of explicit inputs:
+//! route → demand → powertrain → (loads, in `mod.rs`: they step slots)
+//! → limits → books. The slow trailing stages are in `battery.rs`.
+
+use crate::plan::Plan;
+use vehron_core::*;
+use vehron_models::dynamics::RoadLoad;
+use vehron_models::regen::RegenOut;
+
+/// Where the vehicle is over one master step.
+#[derive(Clone, Copy)]
+pub(super) struct Leg {
+    pub v_prev_ms: f64,
+    pub v_next_ms: f64,
+    pub grade_rad: f64,
+    pub cos: f64,
+    pub sin: f64,
+}
+
+/// Route: speed at the step's end, grade at its middle. `trig` caches
+/// the last grade with its cosine and sine (a cycle's grade rarely moves).
+pub(super) fn route(plan: &mut Plan, trig: &mut (f64, f64, f64), v_prev_ms: f64, k: u64) -> Leg {
+    let dt = plan.dt_s;
+    let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+    let v_next_ms = plan.route.speed_ms(t1).max(0.0);
+    let grade_rad = plan.route.grade_rad(0.5 * (t0 + t1));
+    if grade_rad != trig.0 {
+        let (sin, cos) = grade_rad.sin_cos();
+        *trig = (grade_rad, cos, sin);
+    }
+    Leg { v_prev_ms, v_next_ms, grade_rad, cos: trig.1, sin: trig.2 }
+}
+
+/// Demand: the road load at the wheel for the prescribed speed change.
+pub(super) fn demand(plan: &Plan, leg: &Leg, b: &mut Bus) -> RoadLoad {
+    let r = plan.road.step_trig(leg.v_prev_ms, leg.v_next_ms, leg.cos, leg.sin, plan.dt_s);
+    b.v_ms = leg.v_next_ms;
+    b.target_v_ms = leg.v_next_ms;
+    b.a_ms2 = r.a_ms2;
+    b.grade_rad = leg.grade_rad;
+    b.distance_m += r.v_avg_ms * plan.dt_s;
+    b.throttle = r.throttle;
+    b.brake = r.brake;
+    b.f_aero_n = r.f_aero_n;
+    b.f_roll_n = r.f_roll_n;
+    b.f_grade_n = r.f_grade_n;
+    b.f_inertia_n = r.f_inertia_n;
+    b.wheel_torque_nm = r.f_wheel_n * plan.reducer.wheel_radius_m;
+    b.wheel_power_w = r.f_wheel_n * r.v_avg_ms;
+    r
+}
+
+/// The motor slot's input for this step: the shaft speed clamped to the
+/// motor's range (as the native motor always did), the torque the wheel
+/// asks through the reducer, and the bus state.
+pub(super) fn motor_input(plan: &Plan, r: &RoadLoad, b: &Bus) -> MotorInput {
+    let s = &plan.motor_setup;
+    MotorInput {
+        dt_s: s.dt_s,
+        speed_rads: plan.reducer.motor_speed_rads(r.v_avg_ms).clamp(0.0, s.max_speed_rads),
+        torque_request_nm: plan.reducer.motor_torque_nm(r.f_wheel_n),
+        dc_bus_voltage_v: b.v_batt_v,
+        motor_temp_k: b.t_motor_k,
+        coolant_temp_k: b.t_coolant_k,
+        ambient_temp_k: plan.ambient_k,
+    }
+}
+
+/// What the traction path does in one step, in the books' terms.
+#[derive(Clone, Copy, Default)]
+pub(super) struct Traction {
+    /// Wheel power the trace asks (+ traction, − braking).
+    pub wheel_w: f64,
+    /// Shaft power the motor delivers.
+    pub mech_w: f64,
+    /// DC power drawn while motoring (>= 0).
+    pub drive_w: f64,
+    pub motor_loss_w: f64,
+    pub inverter_loss_w: f64,
+    /// Wheel traction beyond the motor envelope.
+    pub envelope_short_w: f64,
+    /// Wheel traction the battery's discharge limit cut (see [`limit`]).
+    pub battery_short_w: f64,
+}
+
+/// Powertrain: reducer, motor output, inverter, regen split. Generating
+/// DC power the motor states is recorded in its channels only; braking
+/// energy flows through the regen blend.
+pub(super) fn powertrain(plan: &Plan, r: &RoadLoad, input: &MotorInput, m: &MotorOutput, b: &mut Bus) -> (Traction, RegenOut) {
+    let w = input.speed_rads;
+    let req = input.torque_request_nm;
+    let motoring = m.torque_nm * w > 0.0;
+    let t = Traction {
+        wheel_w: b.wheel_power_w,
+        mech_w: m.torque_nm * w,
+        drive_w: if m.dc_power_w > 0.0 { m.dc_power_w } else { 0.0 },
+        motor_loss_w: m.motor_loss_w,
+        inverter_loss_w: if motoring { m.inverter_loss_w } else { 0.0 },
+        envelope_short_w: (if req < 0.0 { 0.0 } else { (req - m.torque_nm) * w }) * plan.reducer.efficiency,
+        battery_short_w: 0.0,
+    };
+    b.motor_torque_nm = m.torque_nm;
+    b.motor_speed_rads = w;
+    b.motor_efficiency = m.efficiency;
+    b.motor_torque_limit_nm = if req < 0.0 { m.max_generating_torque_nm } else { m.max_motoring_torque_nm };
+    b.p_drive_w = t.drive_w;
+    b.traction_short_w = t.envelope_short_w;
+    let g = plan.regen.step(t.wheel_w, r.v_avg_ms, b.soc >= plan.soc_max);
+    b.p_regen_w = g.regen_w;
+    b.p_friction_brake_w = g.friction_w;
+    b.motor_loss_w = if t.wheel_w < 0.0 { g.path_loss_w } else { t.motor_loss_w };
+    (t, g)
+}
+
+/// What the battery stated it can deliver (+) and accept over the
+/// window it bounds, W, both >= 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Limits {
+    pub discharge_w: f64,
+    pub charge_w: f64,
+}
+
+impl Limits {
+    pub fn of(o: &BatteryOutput) -> Self {
+        Self { discharge_w: o.max_discharge_power_w, charge_w: o.max_charge_power_w }
+    }
+}
+
+/// What the limits took off the loads this step, W (DC side).
+#[derive(Clone, Copy, Default)]
+pub(super) struct Cuts {
+    pub regen_w: f64,
+    pub charge_w: f64,
+}
+
+/// Limits before demand: bounds the net demand on the bus by the
+/// battery's stated limits before the battery is asked. Too much
+/// discharge cuts traction (aux and HVAC are served), booked as traction
+/// shortfall; too much charge cuts regen first (that braking goes to the
+/// friction brakes) and then the charger. Where the limits do not bind,
+/// nothing is touched, so such runs are bit-identical to an engine
+/// without the stage.
+pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus) -> Cuts {
+    let demand_w = b.net_battery_demand_w();
+    let mut cuts = Cuts::default();
+    if demand_w > lim.discharge_w && t.drive_w > 0.0 {
+        let cut_w = (demand_w - lim.discharge_w).min(t.drive_w);
+        let keep = (t.drive_w - cut_w) / t.drive_w;
+        t.battery_short_w = (t.wheel_w - t.envelope_short_w) * (1.0 - keep);
+        t.drive_w -= cut_w;
+        t.mech_w *= keep;
+        t.motor_loss_w *= keep;
+        t.inverter_loss_w *= keep;
+        b.p_drive_w = t.drive_w;
+        b.motor_torque_nm *= keep;
+        b.motor_loss_w = t.motor_loss_w;
+    } else if demand_w < -lim.charge_w {
+        let excess_w = -lim.charge_w - demand_w;
+        if g.regen_w > 0.0 {
+            cuts.regen_w = excess_w.min(g.regen_w);
+            let keep = (g.regen_w - cuts.regen_w) / g.regen_w;
+            let kinetic_w = g.regen_w + g.path_loss_w + g.friction_w;
+            g.regen_w -= cuts.regen_w;
+            g.path_loss_w *= keep;
+            g.friction_w = kinetic_w - g.regen_w - g.path_loss_w;
+            b.p_regen_w = g.regen_w;
+            b.p_friction_brake_w = g.friction_w;
+            b.motor_loss_w = g.path_loss_w;
+        }
+        let rest_w = excess_w - cuts.regen_w;
+        if rest_w > 0.0 && b.p_external_charge_w > 0.0 {
+            cuts.charge_w = rest_w.min(b.p_external_charge_w);
+            let keep = (b.p_external_charge_w - cuts.charge_w) / b.p_external_charge_w;
+            b.p_external_charge_w -= cuts.charge_w;
+            b.charger_input_power_w *= keep;
+        }
+    }
+    cuts
+}
+
+/// Books of one master step (the battery closes its own per window).
+pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenOut, cuts: &Cuts, b: &Bus, dt: f64) {
+    l.aero_j += r.f_aero_n * r.v_avg_ms * dt;
+    l.rolling_j += r.f_roll_n * r.v_avg_ms * dt;
+    l.grade_j += r.f_grade_n * r.v_avg_ms * dt;
+    let inertia_w = r.f_inertia_n * r.v_avg_ms;
+    l.inertia_j += inertia_w * dt;
+    l.inertia_accel_j += inertia_w.max(0.0) * dt;
+    let wheel_w = t.wheel_w;
+    if wheel_w >= 0.0 {
+        l.wheel_traction_j += wheel_w * dt;
+        l.transmission_loss_j += (t.mech_w - (wheel_w - t.envelope_short_w - t.battery_short_w)) * dt;
+        l.motor_loss_j += t.motor_loss_w * dt;
+        l.inverter_loss_j += t.inverter_loss_w * dt;
+    } else {
+        l.wheel_braking_j -= wheel_w * dt;
+        l.friction_brake_j += g.friction_w * dt;
+        l.regen_path_loss_j += g.path_loss_w * dt;
+    }
+    if t.envelope_short_w > 0.0 {
+        l.traction_short_j += t.envelope_short_w * dt;
+        l.traction_short_s += dt;
+    }
+    if t.battery_short_w > 0.0 {
+        l.traction_limited_j += t.battery_short_w * dt;
+        l.traction_limited_s += dt;
+    }
+    l.regen_limited_j += cuts.regen_w * dt;
+    l.charge_limited_j += cuts.charge_w * dt;
+    l.drive_j += b.p_drive_w * dt;
+    l.regen_j += b.p_regen_w * dt;
+    l.aux_j += b.p_aux_w * dt;
+    l.hvac_j += b.p_hvac_w * dt;
+    l.charge_j += b.p_external_charge_w * dt;
+    l.charger_input_j += b.charger_input_power_w * dt;
+}

@@ -7,6 +7,7 @@
 #[allow(dead_code)] // each module uses a different part of it
 mod common;
 mod files;
+mod limits;
 mod names;
 mod package;
 mod physics;

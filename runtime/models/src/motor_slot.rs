@@ -59,3 +59,63 @@ impl MotorModel for NativeMotor {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::motor::EfficiencyMap;
+    use vehron_core::RPM_TO_RADS;
+
+    fn params(map: bool) -> MotorParams {
+        let max = 14_000.0 * RPM_TO_RADS;
+        let map = map.then(|| {
+            let (speeds, torques) = (vec![0.0, 400.0, max], vec![0.0, 150.0, 320.0]);
+            let efficiency = speeds.iter().flat_map(|s| torques.iter().map(move |t| 0.8 + 1e-4 * s + 1e-4 * t)).collect();
+            EfficiencyMap { speeds_rads: speeds, torques_nm: torques, efficiency }
+        });
+        MotorParams {
+            peak_power_w: 160e3,
+            peak_torque_nm: 320.0,
+            max_speed_rads: max,
+            base_speed_rads: MotorParams::derive_base_speed(160e3, 320.0, max, None),
+            regen_power_w: 72e3,
+            regen_torque_nm: 250.0,
+            base_efficiency: 0.93,
+            min_efficiency: 0.7,
+            max_efficiency: 0.98,
+            regen_efficiency: None,
+            inverter_efficiency: 0.97,
+            map,
+        }
+    }
+
+    #[test]
+    fn the_twin_reports_what_the_direct_call_computes_to_the_bit() {
+        for map in [false, true] {
+            let p = params(map);
+            let mut twin = NativeMotor::new(p.clone());
+            for i in 0..=60 {
+                let w = p.max_speed_rads * f64::from(i) / 60.0;
+                for j in -40..=40 {
+                    let req = 12.0 * f64::from(j);
+                    let direct = p.step(req, w);
+                    let input = MotorInput { speed_rads: w, torque_request_nm: req, ..MotorInput::default() };
+                    let o = twin.step(&input, &mut []).unwrap();
+                    vehron_core::slots::check_motor_output(&o, req).unwrap();
+                    let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+                    assert!(same(o.torque_nm, direct.torque_nm) && same(o.efficiency, direct.efficiency) && same(o.motor_loss_w, direct.motor_loss_w), "{w} {req}");
+                    let limit = if req < 0.0 { o.max_generating_torque_nm } else { o.max_motoring_torque_nm };
+                    assert!(same(limit, direct.torque_limit_nm), "{w} {req}");
+                    if direct.mech_power_w > 0.0 {
+                        assert!(same(o.dc_power_w, direct.dc_power_w) && same(o.inverter_loss_w, direct.inverter_loss_w), "{w} {req}");
+                    } else {
+                        // Generating: the DC power fed back, and losses that close.
+                        assert!(o.dc_power_w <= 0.0);
+                        let mech_w = direct.mech_power_w;
+                        assert!((-mech_w - o.motor_loss_w - o.inverter_loss_w + o.dc_power_w).abs() <= 1e-9 * mech_w.abs().max(1.0), "{w} {req}");
+                    }
+                }
+            }
+        }
+    }
+}

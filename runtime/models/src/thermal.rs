@@ -44,10 +44,11 @@ impl ThermalParams {
             .collect()
     }
 
+    /// The pack over a window with mean heat generation `heat_w` (the
+    /// model's own, or the engine's `battery_loss_w_per_a · |I|`).
     #[inline]
-    pub fn battery_k(&self, t_batt_k: f64, t_amb_k: f64, mean_abs_current_a: f64, dt_s: f64) -> f64 {
-        let q = self.battery_loss_w_per_a * mean_abs_current_a;
-        t_batt_k + (t_amb_k - t_batt_k) * dt_s / self.battery_tau_s + q * self.battery_heat_gain_k_per_j * dt_s
+    pub fn battery_k(&self, t_batt_k: f64, t_amb_k: f64, heat_w: f64, dt_s: f64) -> f64 {
+        t_batt_k + (t_amb_k - t_batt_k) * dt_s / self.battery_tau_s + heat_w * self.battery_heat_gain_k_per_j * dt_s
     }
 
     #[inline]
@@ -71,7 +72,7 @@ mod tests {
         let p = ThermalParams { battery_tau_s: 600.0, motor_tau_s: 450.0, coolant_tau_s: 900.0, battery_loss_w_per_a: 3.0, battery_heat_gain_k_per_j: 2e-5, motor_heat_gain_k_per_j: 1e-5 };
         assert_eq!(p.battery_k(300.0, 300.0, 0.0, 2.0), 300.0);
         assert!((p.battery_k(310.0, 300.0, 0.0, 2.0) - (310.0 - 10.0 * 2.0 / 600.0)).abs() < 1e-12);
-        assert!((p.battery_k(300.0, 300.0, 100.0, 2.0) - (300.0 + 300.0 * 2e-5 * 2.0)).abs() < 1e-12);
+        assert!((p.battery_k(300.0, 300.0, 3.0 * 100.0, 2.0) - (300.0 + 300.0 * 2e-5 * 2.0)).abs() < 1e-12);
         assert!((p.coolant_k(300.0, 310.0, 320.0, 10.0) - (300.0 + 15.0 * 10.0 / 900.0)).abs() < 1e-12);
         // steady state of the motor: loss balances relaxation
         let mut t = 300.0;

@@ -43,3 +43,16 @@ fn a_range_test_ends_on_the_batterys_stated_limit_not_on_unserved_demand() {
     let warnings = summary["warnings"].to_string();
     assert!(warnings.contains("the battery's discharge limit cut traction"), "{warnings}");
 }
+
+/// The motor slot answers every master step's torque request; a slower
+/// motor is refused, located, before anything runs (by the loader while
+/// it does not know the key, by the engine's plan once it does).
+#[test]
+fn a_motor_rate_divisor_above_one_is_refused_at_its_line() {
+    let dir = tempfile::tempdir().unwrap();
+    write(dir.path(), "vehicle.yaml", &std::fs::read_to_string(repo().join("tests/fixtures/bench_sedan.yaml")).unwrap());
+    write(dir.path(), "testcase.yaml", "testcase:\n  name: m\nroute:\n  mode: parametric\n  distance_km: 1\n  target_speed_kmh: 50\nsimulation:\n  rate_divisors:\n    motor: 2\n");
+    let run = vehron(dir.path(), &["run", "--vehicle", "vehicle.yaml", "--testcase", "testcase.yaml", "--output", "out", "--quiet"], DEADLINE);
+    run.assert_refused().assert_stderr_contains("testcase.yaml:9:").assert_stderr_contains("simulation.rate_divisors.motor");
+    assert!(visible_dirs(&dir.path().join("out")).is_empty());
+}

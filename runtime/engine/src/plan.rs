@@ -189,7 +189,7 @@ impl Plan {
             aux: divisor(t.rates.aux),
             thermal: divisor(t.rates.thermal),
             coolant: divisor(t.rates.coolant),
-            motor: divisor(1),
+            motor: motor_divisor(t)?,
         };
         let ambient_k = env.ambient_temp_c + ZERO_C_K;
         let charger = charger_params(v, t)?;
@@ -282,6 +282,31 @@ impl Plan {
         crate::stability::check_windows(v, t, &plan)?;
         Ok(plan)
     }
+}
+
+/// The motor slot steps every master step. A testcase asking for a slower
+/// motor (`simulation.rate_divisors.motor` > 1, read by name so this
+/// holds whether or not the loader knows the key yet) is refused: the
+/// motor answers each step's torque request, so holding its output over
+/// a window would either leave the prescribed speed trace or have the
+/// engine re-derive DC power and losses from a stale operating point.
+fn motor_divisor(t: &TestcaseConfig) -> Result<RateDivisor, String> {
+    let asked = t.rates.to_json().get("motor").and_then(|v| v.as_u64()).unwrap_or(1);
+    if asked <= 1 {
+        return Ok(divisor(1));
+    }
+    let file = t.inputs.iter().find(|f| f.role == "testcase");
+    let tree = file.and_then(vehron_config::reparse);
+    let pos = tree.as_ref().and_then(|n| vehron_config::entry(n, &["simulation", "rate_divisors", "motor"])).map(|(_, v)| v.pos);
+    Err(vehron_config::Diagnostic {
+        severity: vehron_config::Severity::Error,
+        file: file.map_or_else(|| "the testcase".into(), |f| f.display.clone()),
+        pos,
+        yaml_path: "simulation.rate_divisors.motor".into(),
+        message: format!("must be 1, found {asked}: the motor slot answers every master step's torque request, so the speed trace can be followed"),
+        hint: Some("remove the key or set it to 1; make a slow motor model cheaper instead, or raise simulation.dt_s".into()),
+    }
+    .to_string())
 }
 
 fn charger_params(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Option<ChargerParams>, String> {

@@ -118,7 +118,7 @@ use Section::{Battery, DcBus, Drivetrain, Total, Wheel};
 use Sign::{Either, Spent, Stored};
 
 /// Every energy term, in `summary.json` order.
-pub static ENERGY_TERMS: [EnergyTerm; 23] = [
+pub static ENERGY_TERMS: [EnergyTerm; 26] = [
     EnergyTerm::new("aero", Wheel, Spent, "Aerodynamic drag (wheel)", "work against air drag at the wheels", |l| l.aero_j).bar(Tint::RoadLoad, "Aerodynamic drag"),
     EnergyTerm::new("rolling", Wheel, Spent, "Rolling resistance (wheel)", "work against tyre rolling resistance at the wheels", |l| l.rolling_j).bar(Tint::RoadLoad, "Rolling resistance"),
     EnergyTerm::new("grade", Wheel, Either, "Grade (wheel)", "work against gravity: positive climbing, negative descending", |l| l.grade_j).bar(Tint::RoadLoad, "Grade"),
@@ -127,13 +127,30 @@ pub static ENERGY_TERMS: [EnergyTerm; 23] = [
         .bar(Tint::RoadLoad, "Kinetic energy in (accel.)"),
     EnergyTerm::new("wheel_traction", Wheel, Spent, "Wheel traction asked", "positive wheel work the trace asked for", |l| l.wheel_traction_j),
     EnergyTerm::new("wheel_braking", Wheel, Spent, "Wheel braking asked", "braking wheel work the trace asked for, as a positive number", |l| l.wheel_braking_j),
+    EnergyTerm::new(
+        "traction_battery_limited",
+        Wheel,
+        Spent,
+        "Traction cut by the battery's limit",
+        "wheel traction the battery's stated discharge limit cut before it was asked (the trace was kept)",
+        |l| l.traction_limited_j,
+    ),
     EnergyTerm::new("drive", DcBus, Spent, "Drive (DC)", "DC energy drawn for traction", |l| l.drive_j).bar(Tint::DcBus, "Drive (DC)").headline("drive"),
     EnergyTerm::new("regen", DcBus, Stored, "Regen stored (DC)", "braking energy the battery took back", |l| l.regen_j).bar(Tint::DcBus, "Regen stored").headline("regen"),
     EnergyTerm::new("regen_refused", DcBus, Spent, "Regen refused by the battery", "regen the battery could not take (full or at its current limit)", |l| l.regen_refused_j),
+    EnergyTerm::new(
+        "regen_battery_limited",
+        DcBus,
+        Spent,
+        "Regen cut by the battery's limit",
+        "regen the battery's stated charge limit cut before it was asked; the friction brakes took that braking",
+        |l| l.regen_limited_j,
+    ),
     EnergyTerm::new("aux", DcBus, Spent, "Auxiliaries (DC)", "DC energy drawn by the auxiliaries", |l| l.aux_j).bar(Tint::DcBus, "Auxiliaries").headline("aux"),
     EnergyTerm::new("hvac", DcBus, Spent, "HVAC (DC)", "DC energy drawn by the HVAC", |l| l.hvac_j).bar(Tint::DcBus, "HVAC").headline("HVAC"),
     EnergyTerm::new("charge", DcBus, Stored, "Charge stored", "charger energy the battery took", |l| l.charge_j).bar_if_positive(Tint::Battery, "Charge stored").headline("charge"),
     EnergyTerm::new("charger_input", DcBus, Spent, "Charger input (grid)", "energy the charger drew from the grid", |l| l.charger_input_j),
+    EnergyTerm::new("charge_battery_limited", DcBus, Spent, "Charge cut by the battery's limit", "charger power the battery's stated charge limit cut (battery side)", |l| l.charge_limited_j),
     EnergyTerm::new("unserved", DcBus, Spent, "Unserved demand", "demand the battery could not serve (at soc_min or a current limit)", |l| l.unserved_j)
         .bar_if_positive(Tint::Battery, "Unserved demand"),
     EnergyTerm::new("battery_terminal", Battery, Either, "Battery terminals", "∫ V·I dt at the battery terminals: positive discharging", |l| l.battery_terminal_j),

@@ -89,7 +89,17 @@ pub fn summary_json(inputs: &CaseInputs, run: &RunResult) -> Value {
     m.insert("energy_breakdown_wh".into(), Value::Object(e));
     let [road, dc] = l.balance_residuals();
     m.insert("balance".into(), json!({ "road_load_rel_residual": num(road), "dc_bus_rel_residual": num(dc) }));
-    m.insert("trace_shortfall".into(), json!({ "seconds": num(l.traction_short_s), "wheel_energy_wh": num(l.traction_short_j / vehron_core::J_PER_WH) }));
+    // The envelope's shortfall, and apart from it the traction the battery's
+    // stated limit cut: two causes an engineer fixes differently.
+    m.insert(
+        "trace_shortfall".into(),
+        json!({
+            "seconds": num(l.traction_short_s),
+            "wheel_energy_wh": num(l.traction_short_j / vehron_core::J_PER_WH),
+            "battery_limited_seconds": num(l.traction_limited_s),
+            "battery_limited_wheel_energy_wh": num(l.traction_limited_j / vehron_core::J_PER_WH),
+        }),
+    );
     m.insert("models".into(), Value::Array(run.modules.iter().map(module_json).collect()));
     m.insert("inputs".into(), Value::Array(all_inputs(inputs).map(input_json).collect()));
     m.insert("program_version".into(), json!(inputs.program_version));

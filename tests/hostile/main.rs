@@ -11,4 +11,5 @@ mod names;
 mod package;
 mod physics;
 mod recorder;
+mod tables;
 mod wasm;

@@ -163,7 +163,7 @@ impl PendingCase {
             }
         }
         self.write("vehicle_resolved.yaml", vehron_config::emit::to_yaml(&inputs.vehicle.resolved_json()).as_bytes())?;
-        self.write("testcase_resolved.yaml", vehron_config::emit::to_yaml(&inputs.testcase.resolved_json()).as_bytes())?;
+        self.write("testcase_resolved.yaml", vehron_config::emit::to_yaml(&inputs.testcase.resolved_json_for(inputs.vehicle)).as_bytes())?;
         let plotted = envelope.filter(|e| !opts.no_plots && e.rows() > 0);
         self.write("README.md", readme::readme(inputs, run, plotted.is_some()).as_bytes())?;
         if let Some(e) = plotted {

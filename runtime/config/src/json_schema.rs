@@ -112,6 +112,7 @@ pub fn markdown_reference() -> String {
             out.push_str(&format!("`{name}:`\n\n| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n"));
             for f in fields {
                 let default = match &f.default {
+                    None if f.derived => "derived".to_string(),
                     None => "**required**".to_string(),
                     Some(Json::Null) => "–".to_string(),
                     Some(v) => format!("`{v}`"),

@@ -11,7 +11,9 @@
 //!   planned).
 
 pub mod bounded;
+pub mod choice;
 pub mod cycle;
+pub mod defaults;
 pub mod diag;
 pub mod emit;
 pub mod files;
@@ -27,6 +29,7 @@ pub mod vehicle;
 pub mod yaml;
 
 pub use bounded::{read_bounded, InputKind, MAX_CYCLE_CSV_BYTES, MAX_MOTOR_MAP_BYTES, MAX_WASM_BYTES, MAX_YAML_BYTES};
+pub use choice::{BatteryKind, ChargingMode, HvacKind, MotorKind, Powertrain, RouteMode, TyreKind};
 pub use cycle::{parse_cycle, DriveCycle, GradeProfile};
 pub use diag::{ConfigError, Diagnostic, Diags, Severity};
 pub use files::{FileError, FileSource, Filesystem, InputFile, Lookup, Resolved, Root, RootedFilesystem};

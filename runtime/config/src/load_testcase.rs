@@ -1,18 +1,18 @@
 //! Reading a testcase file into a validated [`TestcaseConfig`].
 
+use crate::choice::{ChargingMode, RouteMode};
 use crate::cycle::{parse_cycle, DriveCycle};
 use crate::diag::{ConfigError, Diagnostic, Diags};
 use crate::files::{FileSource, InputFile};
 use crate::load_vehicle::read_section;
+use crate::load_vehicle::VehicleConfig;
 use crate::schema::{compact, MapView};
 use crate::testcase::*;
 use crate::yaml::Limits;
 use serde_json::{json, Value as Json};
 use std::path::Path;
 
-/// Longest a range test may run when the file sets no limit: 200 h.
-pub const RANGE_TEST_MAX_DURATION_S: f64 = 720_000.0;
-pub const DEFAULT_MAX_DURATION_S: f64 = 3600.0;
+pub use crate::defaults::{DEFAULT_MAX_DURATION_S, RANGE_TEST_MAX_DURATION_S};
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct TestcaseConfig {
@@ -32,12 +32,24 @@ pub const TESTCASE_SECTIONS: &[&str] = &["testcase", "environment", "route", "pa
 const VEHICLE_ONLY: &[&str] = &["vehicle", "battery", "motor", "tyre", "hvac", "aux_loads"];
 
 impl TestcaseConfig {
+    /// The run's time limit (resolved at load).
     pub fn max_duration_s(&self) -> f64 {
-        self.simulation.max_duration_s.unwrap_or(if self.route.range_test { RANGE_TEST_MAX_DURATION_S } else { DEFAULT_MAX_DURATION_S })
+        self.simulation.max_duration_s
     }
 
     pub fn is_drive_cycle(&self) -> bool {
-        self.route.mode == "drive_cycle"
+        self.route.mode == RouteMode::DriveCycle
+    }
+
+    /// Whether the vehicle is plugged into AC during the window.
+    pub fn charges_ac(&self) -> bool {
+        self.charging.enabled && self.charging.mode == ChargingMode::Ac
+    }
+
+    /// The charging target SoC this testcase gives `vehicle`: its own, else
+    /// a default from the vehicle's battery.
+    pub fn target_soc(&self, vehicle: &VehicleConfig) -> f64 {
+        crate::defaults::target_soc(self.charging.target_soc, &vehicle.battery)
     }
 
     /// Testcase payload mass added to the vehicle, kg.
@@ -45,10 +57,20 @@ impl TestcaseConfig {
         f64::from(self.payload.passengers) * self.payload.passenger_mass_kg + self.payload.cargo_kg
     }
 
+    /// Every field with its default filled, as written to
+    /// `testcase_resolved.yaml`: the charging target SoC defaults from the
+    /// vehicle the testcase runs with, so the package states that number.
+    pub fn resolved_json_for(&self, vehicle: &VehicleConfig) -> Json {
+        let mut json = self.resolved_json();
+        json["charging"]["target_soc"] = json!(self.target_soc(vehicle));
+        json
+    }
+
+    /// [`TestcaseConfig::resolved_json_for`] without a vehicle:
+    /// `charging.target_soc` stays `null` unless the file gives it.
     pub fn resolved_json(&self) -> Json {
         let mut sim = self.simulation.to_json();
         if let Json::Object(m) = &mut sim {
-            m.insert("max_duration_s".into(), json!(self.max_duration_s()));
             m.insert("rate_divisors".into(), self.rates.to_json());
         }
         json!({
@@ -76,10 +98,10 @@ pub fn parse_testcase(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn 
     let mut top = MapView::new(Some(&root), "", &mut d);
     let identity = read_section(&mut top, &mut d, "testcase", true, Identity::read_fields, Identity::KEYS, &[]);
     let environment = read_section(&mut top, &mut d, "environment", false, Environment::read_fields, Environment::KEYS, &[]);
-    let route = read_section(&mut top, &mut d, "route", true, Route::read_fields, Route::KEYS, &[]);
+    let mut route = read_section(&mut top, &mut d, "route", true, Route::read_fields, Route::KEYS, &[]);
     let payload = read_section(&mut top, &mut d, "payload", false, Payload::read_fields, Payload::KEYS, &[]);
     let mut sim_view = MapView::new(top.take("simulation"), "simulation", &mut d);
-    let simulation = Simulation::read_fields(&mut sim_view, &mut d);
+    let mut simulation = Simulation::read_fields(&mut sim_view, &mut d);
     let rates = {
         let mut v = MapView::new(sim_view.take("rate_divisors"), "simulation.rate_divisors", &mut d);
         let r = RateDivisors::read_fields(&mut v, &mut d);
@@ -98,11 +120,12 @@ pub fn parse_testcase(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn 
     let cycle = check_route(&route, &mut d, &rpos, files, base_dir, &mut inputs);
     check_windows(&simulation, &charging, &mut d, &root);
     let warnings = d.finish()?;
+    crate::defaults::resolve_testcase(&mut route, &mut simulation);
     Ok(TestcaseConfig { identity, environment, route, payload, simulation, rates, charging, cycle, inputs, warnings })
 }
 
 fn check_route(route: &Route, d: &mut Diags, rpos: &dyn Fn(&str) -> Option<crate::yaml::Pos>, files: &dyn FileSource, base_dir: &Path, inputs: &mut Vec<InputFile>) -> Option<DriveCycle> {
-    if route.mode == "parametric" {
+    if route.mode == RouteMode::Parametric {
         if route.distance_km.is_none() {
             d.error(rpos("mode"), "route.distance_km", "required for a parametric route", Some("add `distance_km: 25` (the run stops there)".into()));
         }
@@ -160,7 +183,7 @@ fn check_windows(sim: &Simulation, ch: &ChargingUse, d: &mut Diags, root: &crate
         );
     }
     let ch_node = crate::section_node(root, "charging");
-    if ch.enabled && ch.mode == "ac" && ch.end_s <= ch.start_s {
+    if ch.enabled && ch.mode == ChargingMode::Ac && ch.end_s <= ch.start_s {
         d.error(
             crate::key_pos(ch_node, "end_s"),
             "charging.end_s",
@@ -168,10 +191,10 @@ fn check_windows(sim: &Simulation, ch: &ChargingUse, d: &mut Diags, root: &crate
             Some("the plug-in window is start_s..end_s".into()),
         );
     }
-    if ch.enabled && ch.mode == "none" {
+    if ch.enabled && ch.mode == ChargingMode::None {
         d.warn(crate::key_pos(ch_node, "enabled"), "charging.enabled", "is true but mode is `none`: no charging happens", Some("set `mode: ac`".into()));
     }
-    if ch.enabled && ch.mode == "ac" && sim.external_charging_power_kw > 0.0 {
+    if ch.enabled && ch.mode == ChargingMode::Ac && sim.external_charging_power_kw > 0.0 {
         d.error(crate::key_pos(sim_node, "external_charging_power_kw"), "simulation.external_charging_power_kw", "cannot be combined with AC charging in the same run", None);
     }
 }

@@ -1,5 +1,6 @@
 //! Reading a vehicle file into a validated [`VehicleConfig`].
 
+use crate::choice::{BatteryKind, MotorKind};
 use crate::diag::{ConfigError, Diagnostic, Diags};
 use crate::files::{FileSource, InputFile};
 use crate::motor_map::{parse_motor_map, MotorMap};
@@ -110,12 +111,12 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     warn_present(&mut d, sect("charging"), "charging", CHARGING_INERT_FIELDS);
 
     let mut inputs = vec![crate::named_input("vehicle", display, bytes, files)];
-    let mut battery = battery;
+    let (mut battery, mut motor, mut charging) = (battery, motor, charging);
     check_battery(&mut battery, &mut d, sect("battery"));
     let battery_choice =
         slot_choice(&mut d, files, base_dir, sect("battery"), "battery", &battery.model, &battery.wasm_file, &battery.external_module_path, &battery.params, &mut inputs).map(|w| match w {
             Some(w) => BatteryChoice::Wasm(w),
-            None if battery.model == "ecm_2rc" => BatteryChoice::Ecm2Rc,
+            None if battery.model == BatteryKind::Ecm2Rc => BatteryChoice::Ecm2Rc,
             None => BatteryChoice::Rint,
         });
     let hvac_choice = slot_choice(&mut d, files, base_dir, sect("hvac"), "hvac", &hvac.model, &hvac.wasm_file, &hvac.external_module_path, &hvac.params, &mut inputs)
@@ -129,6 +130,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     }
 
     let warnings = d.finish()?;
+    crate::defaults::resolve_vehicle(&mut battery, &mut motor, &mut charging);
     Ok(VehicleConfig {
         body,
         battery,
@@ -194,14 +196,17 @@ fn check_battery(b: &mut Battery, d: &mut Diags, node: Option<&Node>) {
         );
         b.soc_init = clamped;
     }
-    if b.model != "ecm_2rc" {
+    if b.model != BatteryKind::Ecm2Rc {
         for key in ["r0_ohm", "r1_ohm", "c1_f", "r2_ohm", "c2_f", "ocv_empty_v", "ocv_full_v", "ocv_shape_gain"] {
             if key != "ocv_full_v" && pos(key).is_some() {
                 d.warn(pos(key), &format!("battery.{key}"), format!("only affects the ecm_2rc model; this battery is `{}`", b.model), None);
             }
         }
     }
-    if let (Some(e), Some(f)) = (b.ocv_empty_v, b.ocv_full_v) {
+    // Given values only (derived ones are NaN here): the defaults keep
+    // empty below full by construction.
+    let (e, f) = (b.ocv_empty_v, b.ocv_full_v);
+    {
         if e >= f {
             d.error(pos("ocv_full_v"), "battery.ocv_full_v", format!("must be greater than ocv_empty_v ({}), found {}", compact(e), compact(f)), None);
         }
@@ -274,12 +279,12 @@ fn check_motor(m: &Motor, d: &mut Diags, node: Option<&Node>, files: &dyn FileSo
     if m.min_efficiency > m.max_efficiency {
         d.error(pos("max_efficiency"), "motor.max_efficiency", format!("must be >= min_efficiency ({}), found {}", compact(m.min_efficiency), compact(m.max_efficiency)), None);
     }
-    match (m.model.as_str(), &m.map_file) {
-        ("efficiency_map", None) => {
+    match (m.model, &m.map_file) {
+        (MotorKind::EfficiencyMap, None) => {
             d.error(pos("model"), "motor.map_file", "required when model is `efficiency_map`", Some("add `map_file: path/to/map.csv` (speed_rpm,torque_nm,efficiency)".into()));
             None
         }
-        ("efficiency_map", Some(path)) => {
+        (MotorKind::EfficiencyMap, Some(path)) => {
             let reference = crate::Reference {
                 files,
                 base_dir,

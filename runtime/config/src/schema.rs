@@ -185,7 +185,7 @@ pub trait FieldType: Sized + Clone {
     fn placeholder() -> Self;
 }
 
-fn found(node: &Node) -> String {
+pub(crate) fn found(node: &Node) -> String {
     match &node.value {
         Value::Str { text, quoted: true } => format!("the string \"{}\"", crate::diag::excerpt(text)),
         Value::Str { text, quoted: false } => format!("`{}`", crate::diag::excerpt(text)),
@@ -416,8 +416,11 @@ pub struct FieldSpec {
     pub unit: &'static str,
     pub doc: &'static str,
     pub check: Check,
-    /// `None` means required.
+    /// `None` means required, unless the field is `derived`.
     pub default: Option<Json>,
+    /// The default is computed from other fields when the file leaves the
+    /// key out (or gives `null`); the doc says how.
+    pub derived: bool,
 }
 
 impl FieldSpec {
@@ -519,7 +522,8 @@ impl<'n> MapView<'n> {
             Some(n) => match T::from_node_checked(n, check) {
                 Ok(v) => v,
                 Err(msg) => {
-                    d.error(Some(n.pos), &path, msg, Some(doc.to_string()));
+                    let hint = choice_hint(check, n).unwrap_or_else(|| doc.to_string());
+                    d.error(Some(n.pos), &path, msg, Some(hint));
                     return default.unwrap_or_else(T::placeholder);
                 }
             },
@@ -560,6 +564,13 @@ impl<'n> MapView<'n> {
     }
 }
 
+/// A did-you-mean for a misspelt choice (`model: ecm2rc`).
+fn choice_hint(check: Check, node: &Node) -> Option<String> {
+    let Check::OneOf(options) = check else { return None };
+    let text = crate::choice::choice_text(node)?;
+    did_you_mean(&crate::diag::excerpt(&text), options.iter().copied()).map(|s| format!("did you mean `{s}`?"))
+}
+
 fn option_list(check: Check) -> Vec<&'static str> {
     match check {
         Check::OneOf(o) => o.to_vec(),
@@ -567,14 +578,54 @@ fn option_list(check: Check) -> Vec<&'static str> {
     }
 }
 
-/// The default of a field: `required` or `(expr)`.
+/// The default of a field: `required`, `derived` (computed from other
+/// fields after loading, see `defaults.rs`) or `(expr)`.
 #[macro_export]
 macro_rules! field_default {
     (required) => {
         None
     };
+    (derived) => {
+        None
+    };
     ($e:expr) => {
         Some(($e).into())
+    };
+}
+
+/// Whether a field's default is `derived`.
+#[macro_export]
+macro_rules! field_is_derived {
+    (derived) => {
+        true
+    };
+    ($other:tt) => {
+        false
+    };
+}
+
+/// The JSON Schema type of a field: a derived one may also be `null`
+/// (which asks for the derived value, as leaving the key out does).
+#[macro_export]
+macro_rules! field_schema_type {
+    (derived, $ty:ty) => {
+        <Option<$ty> as $crate::schema::FieldType>::schema_type()
+    };
+    ($other:tt, $ty:ty) => {
+        <$ty as $crate::schema::FieldType>::schema_type()
+    };
+}
+
+/// Reads one field. A `derived` field is a plain `f64` that reads as NaN
+/// until the loader computes it, so a derived value that was never filled
+/// shows as `null` in the resolved YAML (and fails the test that says so).
+#[macro_export]
+macro_rules! field_read {
+    (derived, $view:expr, $d:expr, $ty:ty, $name:expr, $check:expr, $doc:expr) => {
+        $view.field::<Option<$ty>>($d, $name, Some(None), $check, $doc).unwrap_or(f64::NAN)
+    };
+    ($default:tt, $view:expr, $d:expr, $ty:ty, $name:expr, $check:expr, $doc:expr) => {
+        $view.field::<$ty>($d, $name, $crate::field_default!($default), $check, $doc)
     };
 }
 
@@ -601,7 +652,7 @@ macro_rules! section {
                 vec![$(
                     $crate::schema::FieldSpec {
                         name: stringify!($field),
-                        schema_type: <$ty as $crate::schema::FieldType>::schema_type(),
+                        schema_type: $crate::field_schema_type!($default, $ty),
                         unit: $unit,
                         doc: $doc,
                         check: $check,
@@ -609,6 +660,7 @@ macro_rules! section {
                             let d: Option<$ty> = $crate::field_default!($default);
                             d.map(|v| $crate::schema::FieldType::to_json(&v))
                         },
+                        derived: $crate::field_is_derived!($default),
                     }
                 ),*]
             }
@@ -616,7 +668,7 @@ macro_rules! section {
             /// Reads the declared fields; the caller finishes the view.
             pub fn read_fields(view: &mut $crate::schema::MapView<'_>, d: &mut $crate::diag::Diags) -> Self {
                 Self {
-                    $( $field: view.field::<$ty>(d, stringify!($field), $crate::field_default!($default), $check, $doc), )*
+                    $( $field: $crate::field_read!($default, view, d, $ty, stringify!($field), $check, $doc), )*
                 }
             }
 
@@ -635,7 +687,7 @@ pub fn object_schema(description: &str, fields: &[FieldSpec], extra: Vec<(&str, 
     let mut required = Vec::new();
     for f in fields {
         props.insert(f.name.into(), f.json_schema());
-        if f.default.is_none() {
+        if f.default.is_none() && !f.derived {
             required.push(f.name);
         }
     }

@@ -1,5 +1,6 @@
 //! The testcase file: route, environment, payload and run settings.
 
+use crate::choice::{ChargingMode, RouteMode};
 use crate::schema::Check;
 use crate::section;
 
@@ -21,12 +22,10 @@ section! {
     }
 }
 
-pub const ROUTE_MODES: &[&str] = &["parametric", "drive_cycle"];
-
 section! {
     /// `route:` — what the vehicle drives.
     pub struct Route {
-        mode: String = ("parametric"), Check::OneOf(ROUTE_MODES), "", "parametric (constant speed) or drive_cycle (speed trace CSV)";
+        mode: RouteMode = (RouteMode::Parametric), Check::OneOf(RouteMode::SPELLINGS), "", "parametric (constant speed) or drive_cycle (speed trace CSV)";
         distance_km: Option<f64> = (None), Check::PositiveUpTo(100_000.0), "km", "Stop when this distance is reached (drive cycles repeat until then); required for parametric";
         grade_pct: f64 = (0.0), Check::Range(-50.0, 50.0), "%", "Constant road grade (a cycle's grade or elevation column replaces it)";
         target_speed_kmh: f64 = (0.0), Check::Range(0.0, 400.0), "km/h", "Constant speed of a parametric route";
@@ -49,7 +48,7 @@ section! {
     /// `simulation:` — the clock and the run's limits.
     pub struct Simulation {
         dt_s: f64 = (0.1), Check::Range(1e-4, 10.0), "s", "Master time step";
-        max_duration_s: Option<f64> = (None), Check::PositiveUpTo(1e7), "s", "Stop after this simulated time (default 3600 s; 720000 s for a range test)";
+        max_duration_s: f64 = derived, Check::PositiveUpTo(1e7), "s", "Stop after this simulated time (default 3600 s; 720000 s for a range test)";
         stop_on_soc_min: bool = (true), Check::Any, "", "Stop when the battery reaches soc_min";
         external_charging_power_kw: f64 = (0.0), Check::Range(0.0, 5000.0), "kW", "Legacy constant-power charging (battery side)";
         external_charging_start_s: f64 = (0.0), Check::Range(0.0, 1e7), "s", "Start of the constant-power charging window";
@@ -65,6 +64,7 @@ section! {
         aux: u32 = (10u32), Check::Count(1, 1_000_000), "", "Auxiliary loads";
         thermal: u32 = (20u32), Check::Count(1, 1_000_000), "", "Battery and motor thermal trends";
         coolant: u32 = (100u32), Check::Count(1, 1_000_000), "", "Coolant loop";
+        motor: u32 = (1u32), Check::Count(1, 1_000_000), "", "Traction motor slot (a wasm motor may run slower than the master step)";
     }
 }
 
@@ -72,7 +72,7 @@ section! {
     /// `charging:` — whether and when the vehicle is plugged in.
     pub struct ChargingUse {
         enabled: bool = (false), Check::Any, "", "Plug in during the window";
-        mode: String = ("none"), Check::OneOf(&["none", "ac"]), "", "none or ac";
+        mode: ChargingMode = (ChargingMode::None), Check::OneOf(ChargingMode::SPELLINGS), "", "none or ac";
         start_s: f64 = (0.0), Check::Range(0.0, 1e7), "s", "Plug-in time";
         end_s: f64 = (0.0), Check::Range(0.0, 1e7), "s", "Unplug time";
         target_soc: Option<f64> = (None), Check::Fraction, "", "Stop charging at this SoC (default min(soc_max, 0.8))";

@@ -12,6 +12,7 @@
 //! constants must also exceed the window their trend updates over; that
 //! needs the testcase and is checked when the pair is planned (`pair.rs`).
 
+use crate::choice::{BatteryKind, HvacKind, MotorKind, Powertrain, TyreKind};
 use crate::schema::{Check, ParamMap};
 use crate::section;
 
@@ -20,7 +21,7 @@ section! {
     pub struct Body {
         name: String = required, Check::Name, "", "Vehicle name, shown in reports and plot titles";
         archetype: String = ("car"), Check::Label, "", "Free-text class, used in the case folder name";
-        powertrain: String = ("bev"), Check::OneOf(&["bev"]), "", "Only battery-electric is supported";
+        powertrain: Powertrain = (Powertrain::Bev), Check::OneOf(Powertrain::SPELLINGS), "", "Only battery-electric is supported";
         mass_kg: f64 = required, Check::Range(50.0, 100_000.0), "kg", "Kerb mass; 50 kg..100 t spans a light quadricycle to a heavy truck";
         payload_kg: f64 = (0.0), Check::Range(0.0, 100_000.0), "kg", "Fixed payload added to the kerb mass";
         frontal_area_m2: f64 = required, Check::PositiveUpTo(50.0), "m2", "Frontal area A; a double-deck bus is about 12 m2";
@@ -33,12 +34,10 @@ section! {
     }
 }
 
-pub const BATTERY_MODELS: &[&str] = &["rint", "ecm_2rc", "wasm", "external"];
-
 section! {
     /// `battery:` — the traction pack and its model.
     pub struct Battery {
-        model: String = ("rint"), Check::OneOf(BATTERY_MODELS), "", "Battery model: rint, ecm_2rc, or wasm (a WebAssembly component)";
+        model: BatteryKind = (BatteryKind::Rint), Check::OneOf(BatteryKind::SPELLINGS), "", "Battery model: rint, ecm_2rc, or wasm (a WebAssembly component)";
         wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
         params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number)";
         external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
@@ -52,32 +51,31 @@ section! {
         soc_init: f64 = (1.0), Check::Fraction, "", "Initial state of charge; must lie in [soc_min, soc_max]";
         soc_min: f64 = (0.05), Check::Fraction, "", "Lowest usable state of charge";
         soc_max: f64 = (0.98), Check::Fraction, "", "Highest usable state of charge";
-        r0_ohm: Option<f64> = (None), Check::Range(1e-6, 10.0), "ohm", "ECM series resistance (default internal_resistance_ohm)";
-        r1_ohm: Option<f64> = (None), Check::Range(1e-6, 10.0), "ohm", "ECM first RC resistance (default 0.6 × R0)";
-        c1_f: Option<f64> = (None), Check::PositiveUpTo(1e7), "F", "ECM first RC capacitance (default 8000 F)";
-        r2_ohm: Option<f64> = (None), Check::Range(1e-6, 10.0), "ohm", "ECM second RC resistance (default 0.9 × R0)";
-        c2_f: Option<f64> = (None), Check::PositiveUpTo(1e7), "F", "ECM second RC capacitance (default 35000 F)";
-        ocv_empty_v: Option<f64> = (None), Check::Range(1.0, 2000.0), "V", "ECM OCV line at SoC 0 (default 0.90 × nominal); the tanh term puts the OCV at SoC 0 below it by ocv_shape_gain × (full − empty) × tanh 2";
-        ocv_full_v: Option<f64> = (None), Check::Range(1.0, 2000.0), "V", "ECM OCV line at SoC 1 (default 1.08 × nominal; the OCV at SoC 1 lies above it by the same tanh term); default AC CV target";
-        ocv_shape_gain: Option<f64> = (None), Check::Fraction, "", "ECM OCV tanh shape gain (default 0.08)";
+        r0_ohm: f64 = derived, Check::Range(1e-6, 10.0), "ohm", "ECM series resistance (default internal_resistance_ohm)";
+        r1_ohm: f64 = derived, Check::Range(1e-6, 10.0), "ohm", "ECM first RC resistance (default 0.6 × R0)";
+        c1_f: f64 = derived, Check::PositiveUpTo(1e7), "F", "ECM first RC capacitance (default 8000 F)";
+        r2_ohm: f64 = derived, Check::Range(1e-6, 10.0), "ohm", "ECM second RC resistance (default 0.9 × R0)";
+        c2_f: f64 = derived, Check::PositiveUpTo(1e7), "F", "ECM second RC capacitance (default 35000 F)";
+        ocv_empty_v: f64 = derived, Check::Range(1.0, 2000.0), "V", "ECM OCV line at SoC 0 (default 0.90 × nominal); the tanh term puts the OCV at SoC 0 below it by ocv_shape_gain × (full − empty) × tanh 2";
+        ocv_full_v: f64 = derived, Check::Range(1.0, 2000.0), "V", "ECM OCV line at SoC 1 (default 1.08 × nominal; the OCV at SoC 1 lies above it by the same tanh term); default AC CV target";
+        ocv_shape_gain: f64 = derived, Check::Fraction, "", "ECM OCV tanh shape gain (default 0.08)";
     }
 }
-
-pub const MOTOR_MODELS: &[&str] = &["analytical", "efficiency_map"];
 
 section! {
     /// `motor:` — traction motor envelope, efficiency, inverter and regen path.
     pub struct Motor {
-        model: String = ("analytical"), Check::OneOf(MOTOR_MODELS), "", "analytical, or efficiency_map (bilinear lookup in map_file)";
+        model: MotorKind = (MotorKind::Analytical), Check::OneOf(MotorKind::SPELLINGS), "", "analytical, or efficiency_map (bilinear lookup in map_file)";
         map_file: Option<String> = (None), Check::Path, "", "Efficiency map CSV: speed_rpm,torque_nm,efficiency on a full grid";
         peak_power_kw: f64 = required, Check::PositiveUpTo(5000.0), "kW", "Peak motoring power P_pk";
         peak_torque_nm: f64 = required, Check::PositiveUpTo(100_000.0), "N*m", "Peak motoring torque T_pk";
         max_speed_rpm: f64 = required, Check::PositiveUpTo(100_000.0), "rpm", "Maximum motor speed";
         base_efficiency: f64 = (0.93), Check::Efficiency, "", "eta_base of the analytical efficiency model";
-        base_speed_rpm: Option<f64> = (None), Check::PositiveUpTo(100_000.0), "rpm", "Corner speed; default P_pk/T_pk clipped to max speed";
-        max_regen_power_kw: Option<f64> = (None), Check::PositiveUpTo(5000.0), "kW", "Regen power ceiling P_regen,max (default 0.45 × peak power)";
-        max_regen_torque_nm: Option<f64> = (None), Check::PositiveUpTo(100_000.0), "N*m", "Generating torque limit (default peak torque)";
-        regen_efficiency: Option<f64> = (None), Check::Efficiency, "", "Regen path efficiency eta_regen (default 0.7)";
+        base_speed_rpm: f64 = derived, Check::PositiveUpTo(100_000.0), "rpm", "Corner speed; default P_pk/T_pk clipped to max speed";
+        max_regen_power_kw: f64 = derived, Check::PositiveUpTo(5000.0), "kW", "Regen power ceiling P_regen,max (default 0.45 × peak power)";
+        max_regen_torque_nm: f64 = derived, Check::PositiveUpTo(100_000.0), "N*m", "Generating torque limit (default peak torque)";
+        regen_efficiency: f64 = derived, Check::Efficiency, "", "Regen path efficiency eta_regen (default 0.7); when given, also the default of generating_efficiency";
+        generating_efficiency: Option<f64> = (None), Check::Efficiency, "", "Motor efficiency while generating, replacing the efficiency formula or map (default regen_efficiency when that is given; null: the formula or map)";
         regen_blend_factor: f64 = (1.0), Check::Fraction, "", "beta: share of braking opportunity routed to regen";
         regen_min_speed_ms: f64 = (0.5), Check::Range(0.0, 100.0), "m/s", "Regen is suppressed below this speed";
         min_efficiency: f64 = (0.70), Check::Efficiency, "", "Lower clip of motor efficiency";
@@ -89,18 +87,16 @@ section! {
 section! {
     /// `tyre:` — rolling resistance.
     pub struct Tyre {
-        model: String = ("rolling_resistance"), Check::OneOf(&["rolling_resistance"]), "", "Rolling-resistance model (the only one)";
+        model: TyreKind = (TyreKind::RollingResistance), Check::OneOf(TyreKind::SPELLINGS), "", "Rolling-resistance model (the only one)";
         rolling_resistance_coeff: f64 = (0.010), Check::PositiveUpTo(0.5), "", "Crr; rolling force is m g Crr cos(theta) (1 + 0.01 v)";
         tyre_size: String = (""), Check::Label, "", "Informational tyre size";
     }
 }
 
-pub const HVAC_MODELS: &[&str] = &["cabin_load", "wasm", "external"];
-
 section! {
     /// `hvac:` — lumped cabin and its heating/cooling system.
     pub struct Hvac {
-        model: String = ("cabin_load"), Check::OneOf(HVAC_MODELS), "", "cabin_load (native), or wasm";
+        model: HvacKind = (HvacKind::CabinLoad), Check::OneOf(HvacKind::SPELLINGS), "", "cabin_load (native), or wasm";
         wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
         params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model";
         external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
@@ -129,13 +125,13 @@ section! {
         dc_power_limit_kw: f64 = (80.0), Check::Range(0.0, 5000.0), "kW", "Accepted for VEHRON files; DC charging is not modelled";
         charge_efficiency_ac: f64 = (0.95), Check::Efficiency, "", "AC charger efficiency (grid to battery)";
         charge_efficiency_dc: f64 = (0.95), Check::Efficiency, "", "Accepted for VEHRON files; DC charging is not modelled";
-        target_voltage_v: Option<f64> = (None), Check::Range(1.0, 2000.0), "V", "CV threshold (default battery.ocv_full_v, else 1.05 × nominal)";
+        target_voltage_v: f64 = derived, Check::Range(1.0, 2000.0), "V", "CV threshold (default battery.ocv_full_v, else 1.05 × nominal)";
         termination_current_a: f64 = (5.0), Check::Range(0.0, 10_000.0), "A", "CV phase ends below this current";
         max_charge_current_a: Option<f64> = (None), Check::PositiveUpTo(10_000.0), "A", "Charger current limit";
         temp_min_charge_c: Option<f64> = (None), Check::Range(-60.0, 100.0), "degC", "No charging below this battery temperature";
         temp_max_charge_c: Option<f64> = (None), Check::Range(-60.0, 100.0), "degC", "No charging above this battery temperature";
         cv_enabled: bool = (true), Check::Any, "", "Switch to constant voltage at the target voltage";
-        charge_resistance_ohm: Option<f64> = (None), Check::Range(1e-6, 10.0), "ohm", "R_chg of the CV taper (default battery internal resistance)";
+        charge_resistance_ohm: f64 = derived, Check::Range(1e-6, 10.0), "ohm", "R_chg of the CV taper (default battery internal resistance)";
         dc_soc_taper_start: f64 = (0.8), Check::Fraction, "", "Accepted for VEHRON files; DC charging is not modelled";
         dc_min_taper_fraction: f64 = (0.15), Check::Fraction, "", "Accepted for VEHRON files; DC charging is not modelled";
     }

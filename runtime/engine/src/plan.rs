@@ -1,15 +1,13 @@
-//! Turns a vehicle and a testcase into model parameters (SI, derived
-//! values filled), and builds the battery and HVAC slots.
+//! Turns a vehicle and a testcase into model parameters in SI, and builds
+//! the battery and HVAC slots. Every default, derived ones included, is
+//! filled by the config layer (`vehron_config::defaults`); this only
+//! converts units.
 
 use crate::route::Route;
 use vehron_config::{BatteryChoice, HvacChoice, TestcaseConfig, VehicleConfig};
 use vehron_core::*;
 use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
 
-/// Default share of peak power available to regen (VEHRON's constant).
-pub const DEFAULT_REGEN_POWER_SHARE: f64 = 0.45;
-/// Default regen path efficiency (VEHRON's constant).
-pub const DEFAULT_REGEN_EFFICIENCY: f64 = 0.7;
 /// Brake force limit as a multiple of the drive force limit (VEHRON).
 pub const BRAKE_TO_DRIVE_FORCE: f64 = 1.8;
 
@@ -83,9 +81,14 @@ pub fn native_battery(v: &VehicleConfig, s: &BatterySetup) -> Option<Box<dyn Bat
     let b = &v.battery;
     match v.battery_choice {
         BatteryChoice::Rint => Some(Box::new(Rint::new(s))),
-        BatteryChoice::Ecm2Rc => Some(Box::new(Ecm2Rc::new(s, EcmParams::with_defaults(s, b.r0_ohm, b.r1_ohm, b.c1_f, b.r2_ohm, b.c2_f, b.ocv_empty_v, b.ocv_full_v, b.ocv_shape_gain)))),
+        BatteryChoice::Ecm2Rc => Some(Box::new(Ecm2Rc::new(s, ecm_params(b)))),
         BatteryChoice::Wasm { .. } => None,
     }
+}
+
+/// The ECM's parameters as the vehicle resolved them.
+pub fn ecm_params(b: &vehron_config::vehicle::Battery) -> EcmParams {
+    EcmParams { r0_ohm: b.r0_ohm, r1_ohm: b.r1_ohm, c1_f: b.c1_f, r2_ohm: b.r2_ohm, c2_f: b.c2_f, ocv_empty_v: b.ocv_empty_v, ocv_full_v: b.ocv_full_v, ocv_shape_gain: b.ocv_shape_gain }
 }
 
 pub fn native_hvac(v: &VehicleConfig) -> Option<Box<dyn HvacModel>> {
@@ -136,18 +139,18 @@ impl Plan {
         };
         let max_speed_rads = m.max_speed_rpm * RPM_TO_RADS;
         let peak_power_w = m.peak_power_kw * 1000.0;
-        let regen_power_w = m.max_regen_power_kw.map_or(DEFAULT_REGEN_POWER_SHARE * peak_power_w, |kw| kw * 1000.0);
+        let regen_power_w = m.max_regen_power_kw * 1000.0;
         let motor = MotorParams {
             peak_power_w,
             peak_torque_nm: m.peak_torque_nm,
             max_speed_rads,
-            base_speed_rads: MotorParams::derive_base_speed(peak_power_w, m.peak_torque_nm, max_speed_rads, m.base_speed_rpm.map(|r| r * RPM_TO_RADS)),
+            base_speed_rads: MotorParams::derive_base_speed(peak_power_w, m.peak_torque_nm, max_speed_rads, Some(m.base_speed_rpm * RPM_TO_RADS)),
             regen_power_w,
-            regen_torque_nm: m.max_regen_torque_nm.unwrap_or(m.peak_torque_nm),
+            regen_torque_nm: m.max_regen_torque_nm,
             base_efficiency: m.base_efficiency,
             min_efficiency: m.min_efficiency,
             max_efficiency: m.max_efficiency,
-            regen_efficiency: m.regen_efficiency,
+            regen_efficiency: m.generating_efficiency,
             inverter_efficiency: m.inverter_efficiency,
             map: v.motor_map.as_ref().map(|mm| EfficiencyMap { speeds_rads: mm.speeds_rads.clone(), torques_nm: mm.torques_nm.clone(), efficiency: mm.efficiency.clone() }),
         };
@@ -163,7 +166,8 @@ impl Plan {
             end_s: sim.external_charging_end_s,
         });
         let cycle_ticks = match (&t.cycle, t.route.distance_km, t.route.range_test) {
-            (Some(c), None, false) => Some(clock.ticks_in(c.duration_s() * f64::from(t.route.repeat.unwrap_or(1)))),
+            // The loader sets `repeat` (1 by default) exactly in this case.
+            (Some(c), None, false) => t.route.repeat.map(|n| clock.ticks_in(c.duration_s() * f64::from(n))),
             _ => None,
         };
         let max_ticks = clock.ticks_in(t.max_duration_s());
@@ -186,12 +190,7 @@ impl Plan {
             },
             reducer: Reducer { ratio, efficiency: body.transmission_efficiency, wheel_radius_m: body.wheel_radius_m },
             motor,
-            regen: RegenParams {
-                blend_factor: m.regen_blend_factor,
-                efficiency: m.regen_efficiency.unwrap_or(DEFAULT_REGEN_EFFICIENCY),
-                max_power_w: regen_power_w,
-                min_speed_ms: m.regen_min_speed_ms,
-            },
+            regen: RegenParams { blend_factor: m.regen_blend_factor, efficiency: m.regen_efficiency, max_power_w: regen_power_w, min_speed_ms: m.regen_min_speed_ms },
             thermal: {
                 let th = &v.thermal;
                 ThermalParams {
@@ -238,7 +237,7 @@ impl Plan {
 
 fn charger_params(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Option<ChargerParams>, String> {
     let use_ = &t.charging;
-    if !(use_.enabled && use_.mode == "ac") {
+    if !t.charges_ac() {
         return Ok(None);
     }
     let c = &v.charging;
@@ -251,14 +250,14 @@ fn charger_params(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Option<Charge
         end_s: use_.end_s,
         ac_power_limit_w: c.ac_power_limit_kw * 1000.0,
         efficiency: c.charge_efficiency_ac,
-        target_soc: use_.target_soc.unwrap_or(b.soc_max.min(0.8)),
-        target_voltage_v: c.target_voltage_v.or(b.ocv_full_v).unwrap_or(1.05 * b.nominal_voltage_v),
+        target_soc: t.target_soc(v),
+        target_voltage_v: c.target_voltage_v,
         termination_current_a: c.termination_current_a,
         max_charge_current_a: c.max_charge_current_a,
         temp_min_k: c.temp_min_charge_c.map(|x| x + ZERO_C_K),
         temp_max_k: c.temp_max_charge_c.map(|x| x + ZERO_C_K),
         cv_enabled: c.cv_enabled,
-        resistance_ohm: c.charge_resistance_ohm.unwrap_or(b.internal_resistance_ohm),
+        resistance_ohm: c.charge_resistance_ohm,
         nominal_voltage_v: b.nominal_voltage_v,
     }))
 }

@@ -6,7 +6,8 @@ use super::rint::limits;
 use super::solve::{current_for_power, power_limits, PackLimits};
 use vehron_core::{BatteryInput, BatteryModel, BatteryOutput, BatterySetup, ChannelSpec, ModelInfo, SlotError};
 
-/// ECM parameters with VEHRON's defaults filled.
+/// ECM parameters, every one given: the config layer fills VEHRON's
+/// defaults (`vehron_config::defaults`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EcmParams {
     pub r0_ohm: f64,
@@ -20,22 +21,6 @@ pub struct EcmParams {
 }
 
 impl EcmParams {
-    /// Defaults from the pack data; `Some` values override.
-    #[allow(clippy::too_many_arguments)]
-    pub fn with_defaults(s: &BatterySetup, r0: Option<f64>, r1: Option<f64>, c1: Option<f64>, r2: Option<f64>, c2: Option<f64>, empty: Option<f64>, full: Option<f64>, gain: Option<f64>) -> Self {
-        let r0 = r0.unwrap_or(s.internal_resistance_ohm);
-        Self {
-            r0_ohm: r0,
-            r1_ohm: r1.unwrap_or(0.6 * r0),
-            c1_f: c1.unwrap_or(8000.0),
-            r2_ohm: r2.unwrap_or(0.9 * r0),
-            c2_f: c2.unwrap_or(35_000.0),
-            ocv_empty_v: empty.unwrap_or(0.90 * s.nominal_voltage_v),
-            ocv_full_v: full.unwrap_or(1.08 * s.nominal_voltage_v),
-            ocv_shape_gain: gain.unwrap_or(0.08),
-        }
-    }
-
     pub fn ocv_v(&self, soc: f64) -> f64 {
         let s = soc.clamp(0.0, 1.0);
         let span = self.ocv_full_v - self.ocv_empty_v;
@@ -146,7 +131,7 @@ mod tests {
 
     fn ecm() -> Ecm2Rc {
         let s = setup();
-        Ecm2Rc::new(&s, EcmParams::with_defaults(&s, None, None, None, None, None, None, None, None))
+        Ecm2Rc::new(&s, EcmParams { r0_ohm: 0.08, r1_ohm: 0.6 * 0.08, c1_f: 8000.0, r2_ohm: 0.9 * 0.08, c2_f: 35_000.0, ocv_empty_v: 0.90 * 360.0, ocv_full_v: 1.08 * 360.0, ocv_shape_gain: 0.08 })
     }
 
     #[test]

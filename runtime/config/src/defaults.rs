@@ -1,0 +1,102 @@
+//! Defaults computed from other values (a `derived` field in
+//! [`crate::section!`]): the one place they are written, so the resolved
+//! YAML of a case package states the number the run used and the engine
+//! only converts units. Fixed defaults stay next to their field in
+//! `vehicle.rs` / `testcase.rs`.
+//!
+//! Order matters where one default reads whether another key was given:
+//! the CV voltage follows a *given* `battery.ocv_full_v` and the motor's
+//! generating efficiency a *given* `motor.regen_efficiency`, so those are
+//! resolved before the values they look at are filled.
+
+use crate::choice::RouteMode;
+use crate::testcase::{Route, Simulation};
+use crate::vehicle::{Battery, Charging, Motor};
+use vehron_core::RPM_TO_RADS;
+
+/// Regen power ceiling as a share of peak motoring power (VEHRON).
+pub const REGEN_POWER_SHARE: f64 = 0.45;
+/// Regen path efficiency (VEHRON).
+pub const REGEN_EFFICIENCY: f64 = 0.7;
+/// ECM first RC resistance as a share of R0.
+pub const ECM_R1_SHARE_OF_R0: f64 = 0.6;
+/// ECM second RC resistance as a share of R0.
+pub const ECM_R2_SHARE_OF_R0: f64 = 0.9;
+pub const ECM_C1_F: f64 = 8000.0;
+pub const ECM_C2_F: f64 = 35_000.0;
+/// ECM OCV line at SoC 0 as a share of the nominal voltage.
+pub const ECM_OCV_EMPTY_SHARE: f64 = 0.90;
+/// ECM OCV line at SoC 1 as a share of the nominal voltage.
+pub const ECM_OCV_FULL_SHARE: f64 = 1.08;
+pub const ECM_OCV_SHAPE_GAIN: f64 = 0.08;
+/// CV threshold as a share of the nominal voltage when the file gives
+/// neither `charging.target_voltage_v` nor `battery.ocv_full_v`.
+pub const CV_VOLTAGE_SHARE: f64 = 1.05;
+/// Highest default charging target SoC (below the battery's soc_max).
+pub const TARGET_SOC_CAP: f64 = 0.8;
+/// Longest a range test may run when the file sets no limit: 200 h.
+pub const RANGE_TEST_MAX_DURATION_S: f64 = 720_000.0;
+pub const DEFAULT_MAX_DURATION_S: f64 = 3600.0;
+
+/// `x` when the file gave it, else `default()`. Derived fields read as NaN
+/// until resolved; a given value is finite (checked at load).
+fn or_derived(x: f64, default: impl FnOnce() -> f64) -> f64 {
+    if x.is_nan() {
+        default()
+    } else {
+        x
+    }
+}
+
+/// Fills the vehicle's derived defaults in place.
+pub fn resolve_vehicle(battery: &mut Battery, motor: &mut Motor, charging: &mut Charging) {
+    // Before ocv_full_v is filled: the CV default follows a given one only.
+    charging.target_voltage_v = or_derived(charging.target_voltage_v, || or_derived(battery.ocv_full_v, || CV_VOLTAGE_SHARE * battery.nominal_voltage_v));
+    charging.charge_resistance_ohm = or_derived(charging.charge_resistance_ohm, || battery.internal_resistance_ohm);
+    resolve_ecm(battery);
+    resolve_motor(motor);
+}
+
+fn resolve_ecm(b: &mut Battery) {
+    b.r0_ohm = or_derived(b.r0_ohm, || b.internal_resistance_ohm);
+    let r0 = b.r0_ohm;
+    b.r1_ohm = or_derived(b.r1_ohm, || ECM_R1_SHARE_OF_R0 * r0);
+    b.c1_f = or_derived(b.c1_f, || ECM_C1_F);
+    b.r2_ohm = or_derived(b.r2_ohm, || ECM_R2_SHARE_OF_R0 * r0);
+    b.c2_f = or_derived(b.c2_f, || ECM_C2_F);
+    b.ocv_empty_v = or_derived(b.ocv_empty_v, || ECM_OCV_EMPTY_SHARE * b.nominal_voltage_v);
+    b.ocv_full_v = or_derived(b.ocv_full_v, || ECM_OCV_FULL_SHARE * b.nominal_voltage_v);
+    b.ocv_shape_gain = or_derived(b.ocv_shape_gain, || ECM_OCV_SHAPE_GAIN);
+}
+
+fn resolve_motor(m: &mut Motor) {
+    // Before regen_efficiency is filled: a given one also replaces the
+    // motor's efficiency formula while generating; the 0.7 default does not.
+    if m.generating_efficiency.is_none() && !m.regen_efficiency.is_nan() {
+        m.generating_efficiency = Some(m.regen_efficiency);
+    }
+    m.regen_efficiency = or_derived(m.regen_efficiency, || REGEN_EFFICIENCY);
+    m.max_regen_power_kw = or_derived(m.max_regen_power_kw, || REGEN_POWER_SHARE * m.peak_power_kw);
+    m.max_regen_torque_nm = or_derived(m.max_regen_torque_nm, || m.peak_torque_nm);
+    m.base_speed_rpm = or_derived(m.base_speed_rpm, || corner_speed_rads(m) / RPM_TO_RADS);
+}
+
+/// P_pk / T_pk, never above the maximum speed, rad/s.
+fn corner_speed_rads(m: &Motor) -> f64 {
+    (m.peak_power_kw * 1000.0 / m.peak_torque_nm).min(m.max_speed_rpm * RPM_TO_RADS)
+}
+
+/// Fills the testcase's own derived defaults in place.
+pub fn resolve_testcase(route: &mut Route, sim: &mut Simulation) {
+    sim.max_duration_s = or_derived(sim.max_duration_s, || if route.range_test { RANGE_TEST_MAX_DURATION_S } else { DEFAULT_MAX_DURATION_S });
+    let runs_once_or_set_times = route.mode == RouteMode::DriveCycle && route.distance_km.is_none() && !route.range_test;
+    if runs_once_or_set_times && route.repeat.is_none() {
+        route.repeat = Some(1);
+    }
+}
+
+/// The charging target SoC: the testcase's, else min(soc_max, 0.8) of
+/// the vehicle's battery (so it needs both files).
+pub fn target_soc(given: Option<f64>, battery: &Battery) -> f64 {
+    given.unwrap_or(battery.soc_max.min(TARGET_SOC_CAP))
+}

@@ -1,0 +1,63 @@
+//! The config layer through the real binary: the resolved YAML of a case
+//! package states every value the run used (derived defaults included),
+//! and table parameters given as a CSV file travel into the package like
+//! every other input.
+
+use crate::common::{vehron, visible_dirs, write};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+const DEADLINE: Duration = Duration::from_secs(120);
+
+/// A vehicle that leaves every derived default to the loader.
+const BARE_VEHICLE: &str = "vehicle:\n  name: car\n  mass_kg: 1500\n  frontal_area_m2: 2.2\n  drag_coefficient: 0.28\n  wheel_radius_m: 0.32\n  primary_reduction_ratio: 9\n\
+    battery:\n  model: ecm_2rc\n  capacity_kwh: 60\n  nominal_voltage_v: 400\n  internal_resistance_ohm: 0.05\n\
+    motor:\n  peak_power_kw: 150\n  peak_torque_nm: 300\n  max_speed_rpm: 15000\n";
+
+const TESTCASE: &str = "testcase:\n  name: t\nroute:\n  mode: parametric\n  distance_km: 0.5\n  target_speed_kmh: 60\n";
+
+/// Runs the pair in `dir` and returns the one package folder.
+fn run_pair(dir: &Path, vehicle_yaml: &str) -> (crate::common::Run, Option<PathBuf>) {
+    write(dir, "v.yaml", vehicle_yaml);
+    write(dir, "t.yaml", TESTCASE);
+    let r = vehron(dir, &["run", "--vehicle", "v.yaml", "--testcase", "t.yaml", "--output", "out"], DEADLINE);
+    let package = visible_dirs(&dir.join("out")).into_iter().next();
+    (r, package)
+}
+
+/// The value of `key:` under `section:` in a resolved YAML file.
+fn resolved_value(yaml: &str, section: &str, key: &str) -> String {
+    let body = yaml.split(&format!("\n{section}:\n")).nth(1).or_else(|| yaml.strip_prefix(&format!("{section}:\n"))).unwrap_or_else(|| panic!("no {section}:"));
+    let line = body.lines().take_while(|l| l.starts_with(' ')).find(|l| l.trim_start().starts_with(&format!("{key}:"))).unwrap_or_else(|| panic!("no {section}.{key}"));
+    line.split_once(": ").unwrap().1.to_string()
+}
+
+#[test]
+fn resolved_yaml_states_the_derived_defaults_the_run_used() {
+    let t = tempfile::tempdir().unwrap();
+    let (r, package) = run_pair(t.path(), BARE_VEHICLE);
+    r.assert_ok();
+    let package = package.expect("a case package");
+    let v = std::fs::read_to_string(package.join("vehicle_resolved.yaml")).unwrap();
+    // Each of these was `null` before the config layer resolved them.
+    for (section, key, expected) in [
+        ("motor", "max_regen_power_kw", "67.5"),
+        ("motor", "max_regen_torque_nm", "300.0"),
+        ("motor", "regen_efficiency", "0.7"),
+        ("battery", "r0_ohm", "0.05"),
+        ("battery", "r1_ohm", "0.03"),
+        ("battery", "c1_f", "8000.0"),
+        ("battery", "c2_f", "35000.0"),
+        ("battery", "ocv_empty_v", "360.0"),
+        ("battery", "ocv_full_v", "432.0"),
+        ("battery", "ocv_shape_gain", "0.08"),
+        ("charging", "target_voltage_v", "420.0"),
+        ("charging", "charge_resistance_ohm", "0.05"),
+    ] {
+        assert_eq!(resolved_value(&v, section, key), expected, "{section}.{key} in\n{v}");
+    }
+    assert!(resolved_value(&v, "motor", "base_speed_rpm").starts_with("4774.64"), "{v}");
+    let tc = std::fs::read_to_string(package.join("testcase_resolved.yaml")).unwrap();
+    assert_eq!(resolved_value(&tc, "charging", "target_soc"), "0.8", "{tc}");
+    assert_eq!(resolved_value(&tc, "simulation", "max_duration_s"), "3600.0", "{tc}");
+}

@@ -61,3 +61,49 @@ fn resolved_yaml_states_the_derived_defaults_the_run_used() {
     assert_eq!(resolved_value(&tc, "charging", "target_soc"), "0.8", "{tc}");
     assert_eq!(resolved_value(&tc, "simulation", "max_duration_s"), "3600.0", "{tc}");
 }
+
+const R0_CSV: &str = "temperature[K]\\soc[1],0.0,0.5,1.0\n263.15,0.20,0.15,0.16\n298.15,0.10,0.08,0.09\n";
+/// sha256 of [`R0_CSV`], computed once outside the program under test.
+const R0_CSV_SHA256: &str = "791d5213d8ede295c557ce37b1af06f70bcabd269b9119e9760e809685428a76";
+
+#[test]
+fn a_csv_table_parameter_is_copied_into_the_package_and_hashed() {
+    let t = tempfile::tempdir().unwrap();
+    write(t.path(), "r0_table.csv", R0_CSV);
+    let vehicle = BARE_VEHICLE.replace("  model: ecm_2rc\n", "  model: rint\n  params:\n    r0_ohm: { csv: r0_table.csv }\n");
+    let (r, package) = run_pair(t.path(), &vehicle);
+    r.assert_ok().assert_stderr_contains("battery.params: only used by wasm models; this battery is `rint`");
+    let package = package.expect("a case package");
+    assert_eq!(std::fs::read_to_string(package.join("inputs/r0_table.csv")).unwrap(), R0_CSV);
+    let manifest: serde_json::Value = serde_json::from_slice(&std::fs::read(package.join("manifest.json")).unwrap()).unwrap();
+    let entry = manifest["files"].as_array().unwrap().iter().find(|f| f["path"] == "inputs/r0_table.csv").unwrap_or_else(|| panic!("not in the manifest: {manifest}"));
+    assert_eq!(entry["sha256"], R0_CSV_SHA256);
+    let summary: serde_json::Value = serde_json::from_slice(&std::fs::read(package.join("summary.json")).unwrap()).unwrap();
+    let input = summary["inputs"].as_array().unwrap().iter().find(|i| i["role"] == "param_table").unwrap_or_else(|| panic!("{}", summary["inputs"]));
+    assert_eq!(input["path"], "r0_table.csv");
+    // The resolved vehicle states the table the run was given, inline.
+    let resolved = std::fs::read_to_string(package.join("vehicle_resolved.yaml")).unwrap();
+    assert!(resolved.contains("        - [0.2, 0.15, 0.16]\n"), "{resolved}");
+}
+
+#[test]
+fn a_bad_csv_table_is_refused_at_its_line_before_any_run() {
+    let t = tempfile::tempdir().unwrap();
+    write(t.path(), "r0_table.csv", &R0_CSV.replace("298.15,", "200.0,"));
+    let vehicle = BARE_VEHICLE.replace("  model: ecm_2rc\n", "  model: rint\n  params:\n    r0_ohm: { csv: r0_table.csv }\n");
+    let (r, package) = run_pair(t.path(), &vehicle);
+    r.assert_refused().assert_stderr_contains("r0_table.csv:1:1: axis `temperature` is not strictly increasing at point 2 (263.15 then 200)");
+    assert!(package.is_none(), "nothing written for bad input");
+}
+
+#[test]
+fn a_wasm_motor_loads_but_the_native_engine_refuses_to_run_it() {
+    let t = tempfile::tempdir().unwrap();
+    std::fs::copy(crate::common::repo().join("resources/models/rint_c_battery.wasm"), t.path().join("motor.wasm")).unwrap();
+    let vehicle = BARE_VEHICLE.replace("motor:\n", "motor:\n  model: wasm\n  wasm_file: motor.wasm\n");
+    write(t.path(), "v.yaml", &vehicle);
+    vehron(t.path(), &["validate", "v.yaml"], DEADLINE).assert_ok();
+    let (r, package) = run_pair(t.path(), &vehicle);
+    r.assert_refused().assert_stderr_contains("v.yaml:15:3: motor.wasm_file: this engine runs only the native motor models");
+    assert!(package.is_none());
+}

@@ -63,7 +63,8 @@ impl SlotFactory for Slots {
     fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, String> {
         if let BatteryChoice::Wasm(w) = &v.battery_choice {
             let bytes = v.wasm_bytes("battery_model").expect("the loader read the component");
-            let b = self.host()?.load_battery(bytes, &w.display, setup, &v.battery.params).map_err(|e| format!("{}: {e}", w.named_at))?;
+            let params = vehron_config::scalar_params("battery", &v.battery.params).map_err(|e| format!("{}: {e}", w.named_at))?;
+            let b = self.host()?.load_battery(bytes, &w.display, setup, &params).map_err(|e| format!("{}: {e}", w.named_at))?;
             return Ok(Box::new(b));
         }
         Ok(native_battery(v, setup).expect("a native choice"))
@@ -72,7 +73,8 @@ impl SlotFactory for Slots {
     fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, String> {
         if let HvacChoice::Wasm(w) = &v.hvac_choice {
             let bytes = v.wasm_bytes("hvac_model").expect("the loader read the component");
-            let h = self.host()?.load_hvac(bytes, &w.display, setup, &v.hvac.params).map_err(|e| format!("{}: {e}", w.named_at))?;
+            let params = vehron_config::scalar_params("hvac", &v.hvac.params).map_err(|e| format!("{}: {e}", w.named_at))?;
+            let h = self.host()?.load_hvac(bytes, &w.display, setup, &params).map_err(|e| format!("{}: {e}", w.named_at))?;
             return Ok(Box::new(h));
         }
         Ok(native_hvac(v).expect("a native choice"))

@@ -16,6 +16,8 @@ pub const MAX_MOTOR_MAP_BYTES: u64 = 8 << 20;
 /// Largest `.wasm` component file, bytes (16 MiB; the wasm host refuses
 /// larger components passed as bytes too).
 pub const MAX_WASM_BYTES: u64 = 16 << 20;
+/// Largest table-parameter CSV, bytes (8 MiB, like a motor map).
+pub const MAX_PARAM_TABLE_BYTES: u64 = 8 << 20;
 
 /// What kind of input a file is: sets its cap and names it in messages.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -24,6 +26,7 @@ pub enum InputKind {
     DriveCycle,
     MotorMap,
     Wasm,
+    ParamTable,
 }
 
 impl InputKind {
@@ -33,6 +36,7 @@ impl InputKind {
             "drive_cycle" => Self::DriveCycle,
             "motor_map" => Self::MotorMap,
             "wasm" => Self::Wasm,
+            "param_table" => Self::ParamTable,
             _ => Self::Yaml,
         }
     }
@@ -43,6 +47,7 @@ impl InputKind {
             Self::DriveCycle => MAX_CYCLE_CSV_BYTES,
             Self::MotorMap => MAX_MOTOR_MAP_BYTES,
             Self::Wasm => MAX_WASM_BYTES,
+            Self::ParamTable => MAX_PARAM_TABLE_BYTES,
         }
     }
 
@@ -52,6 +57,7 @@ impl InputKind {
             Self::DriveCycle => "drive-cycle CSV files",
             Self::MotorMap => "motor-map CSV files",
             Self::Wasm => "`.wasm` model files",
+            Self::ParamTable => "table-parameter CSV files",
         }
     }
 
@@ -61,6 +67,7 @@ impl InputKind {
             Self::DriveCycle => "a drive cycle is a few hundred kilobytes at most; is this the right file?",
             Self::MotorMap => "a motor map is a few kilobytes; is this the right file?",
             Self::Wasm => "a model component is a few megabytes at most; is this the right file?",
+            Self::ParamTable => "a parameter table is a few kilobytes; is this the right file?",
         }
     }
 }

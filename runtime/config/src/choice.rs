@@ -98,7 +98,7 @@ choice! {
 
 choice! {
     /// `motor.model`: which model fills the traction-motor slot.
-    pub enum MotorKind { Analytical = "analytical", EfficiencyMap = "efficiency_map" }
+    pub enum MotorKind { Analytical = "analytical", EfficiencyMap = "efficiency_map", Wasm = "wasm" }
 }
 
 choice! {

@@ -63,7 +63,8 @@ fn scalar(v: &Value) -> String {
             _ => n.to_string(),
         },
         Value::String(s) => quote(s),
-        Value::Array(_) => "[]".into(),
+        // Only lists inside lists get here (the rows of a 2-D table): flow style.
+        Value::Array(items) => format!("[{}]", items.iter().map(scalar).collect::<Vec<_>>().join(", ")),
         Value::Object(_) => "{}".into(),
     }
 }
@@ -96,5 +97,6 @@ mod tests {
     fn nested_maps_lists_and_quoting() {
         let v = json!({"vehicle": {"name": "Car: \"A\"", "mass_kg": 1600.0, "ratio": 3.45, "n": 2, "tags": ["a", "b"], "none": null, "empty": {}}});
         assert_eq!(to_yaml(&v), "vehicle:\n  name: \"Car: \\\"A\\\"\"\n  mass_kg: 1600.0\n  ratio: 3.45\n  n: 2\n  tags:\n    - \"a\"\n    - \"b\"\n  none: null\n  empty: {}\n");
+        assert_eq!(to_yaml(&json!({"values": [[0.2, 1.0], [0.1, 2.0]]})), "values:\n  - [0.2, 1.0]\n  - [0.1, 2.0]\n");
     }
 }

@@ -124,5 +124,30 @@ pub fn markdown_reference() -> String {
             out.push('\n');
         }
     }
+    out.push_str(TABLE_PARAMETERS);
     out
 }
+
+/// How `params:` takes tables, for the reference (the reader is `params.rs`).
+const TABLE_PARAMETERS: &str = "### Table parameters
+
+`params:` of `battery:`, `hvac:` and `motor:` gives each key (1 to 64 characters of `a-z`, `0-9`, `_`) a number, or a table over one or two named axes with units:
+
+```yaml
+params:
+  c1_f: 9000                          # a number
+  ocv_v:                              # 1-D, inline
+    axes:
+      - { name: soc, unit: \"1\", points: [0.0, 0.5, 1.0] }
+    values: [620.0, 700.0, 790.0]
+  r0_ohm:                             # 2-D, inline: one row per point of the first axis
+    axes:
+      - { name: temperature, unit: K, points: [263.15, 298.15] }
+      - { name: soc, unit: \"1\", points: [0.0, 0.5, 1.0] }
+    values: [[0.20, 0.15, 0.16], [0.10, 0.08, 0.09]]
+  r0_hot_ohm: { csv: r0_table.csv }   # a CSV file, relative to the vehicle file's folder
+```
+
+A table CSV (at most 8 MiB; `#` lines and blank lines are skipped) is, for 1-D, two columns under the header `soc[1],ocv[V]` (axis `name[unit]`, value `name[unit]`), one row per point; for 2-D, a grid whose first header cell is `temperature[K]\\soc[1]` followed by the second axis' points, then one row per first-axis point (`263.15,0.20,0.15,0.16`). Every axis needs at least 2 finite, strictly increasing points and the table one finite value per grid point. A CSV table is copied into the case package's `inputs/` and hashed in its manifest; `*_resolved.yaml` writes every table inline.
+
+";

@@ -22,21 +22,23 @@ pub mod load_testcase;
 pub mod load_vehicle;
 pub mod motor_map;
 pub mod pair;
+pub mod params;
 pub mod schema;
 pub mod testcase;
 pub mod text_rules;
 pub mod vehicle;
 pub mod yaml;
 
-pub use bounded::{read_bounded, InputKind, MAX_CYCLE_CSV_BYTES, MAX_MOTOR_MAP_BYTES, MAX_WASM_BYTES, MAX_YAML_BYTES};
+pub use bounded::{read_bounded, InputKind, MAX_CYCLE_CSV_BYTES, MAX_MOTOR_MAP_BYTES, MAX_PARAM_TABLE_BYTES, MAX_WASM_BYTES, MAX_YAML_BYTES};
 pub use choice::{BatteryKind, ChargingMode, HvacKind, MotorKind, Powertrain, RouteMode, TyreKind};
 pub use cycle::{parse_cycle, DriveCycle, GradeProfile};
 pub use diag::{ConfigError, Diagnostic, Diags, Severity};
 pub use files::{FileError, FileSource, Filesystem, InputFile, Lookup, Resolved, Root, RootedFilesystem};
 pub use load_testcase::{load_testcase, parse_testcase, TestcaseConfig};
-pub use load_vehicle::{load_vehicle, parse_vehicle, BatteryChoice, HvacChoice, VehicleConfig, WasmRef};
+pub use load_vehicle::{load_vehicle, parse_vehicle, BatteryChoice, HvacChoice, MotorChoice, VehicleConfig, WasmRef};
 pub use motor_map::{parse_motor_map, MotorMap};
 pub use pair::PairCheck;
+pub use params::{parse_table_csv, scalar_params, ParamMap};
 
 use yaml::{Limits, Node, Pos, Value};
 
@@ -122,7 +124,7 @@ pub fn entry<'a>(root: &'a Node, path: &[&str]) -> Option<(Pos, &'a Node)> {
 pub(crate) struct Reference<'a> {
     pub files: &'a dyn FileSource,
     pub base_dir: &'a std::path::Path,
-    /// `drive_cycle`, `motor_map` or `wasm`.
+    /// `drive_cycle`, `motor_map`, `wasm` or `param_table`.
     pub kind: &'a str,
     pub role: String,
     pub pos: Option<Pos>,

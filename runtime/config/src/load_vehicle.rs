@@ -25,6 +25,15 @@ pub enum HvacChoice {
     Wasm(WasmRef),
 }
 
+/// Which model fills the traction-motor slot.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MotorChoice {
+    Analytical,
+    /// The map is in `VehicleConfig::motor_map`.
+    EfficiencyMap,
+    Wasm(WasmRef),
+}
+
 /// A component named by the vehicle file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WasmRef {
@@ -48,6 +57,7 @@ pub struct VehicleConfig {
     pub thermal: Thermal,
     pub battery_choice: BatteryChoice,
     pub hvac_choice: HvacChoice,
+    pub motor_choice: MotorChoice,
     pub motor_map: Option<MotorMap>,
     /// The YAML itself first, then every file it referenced.
     pub inputs: Vec<InputFile>,
@@ -113,6 +123,12 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     let mut inputs = vec![crate::named_input("vehicle", display, bytes, files)];
     let (mut battery, mut motor, mut charging) = (battery, motor, charging);
     check_battery(&mut battery, &mut d, sect("battery"));
+    // Parameters first: the slot choice warns about them on a native model.
+    let tables = crate::params::ParamFiles { files, base_dir };
+    let mut hvac = hvac;
+    battery.params = crate::params::read_params(&mut d, sect("battery"), "battery", &tables, &mut inputs);
+    hvac.params = crate::params::read_params(&mut d, sect("hvac"), "hvac", &tables, &mut inputs);
+    motor.params = crate::params::read_params(&mut d, sect("motor"), "motor", &tables, &mut inputs);
     let battery_choice =
         slot_choice(&mut d, files, base_dir, sect("battery"), "battery", &battery.model, &battery.wasm_file, &battery.external_module_path, &battery.params, &mut inputs).map(|w| match w {
             Some(w) => BatteryChoice::Wasm(w),
@@ -121,6 +137,11 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
         });
     let hvac_choice = slot_choice(&mut d, files, base_dir, sect("hvac"), "hvac", &hvac.model, &hvac.wasm_file, &hvac.external_module_path, &hvac.params, &mut inputs)
         .map(|w| w.map_or(HvacChoice::CabinLoad, HvacChoice::Wasm));
+    let motor_choice = slot_choice(&mut d, files, base_dir, sect("motor"), "motor", &motor.model, &motor.wasm_file, &None, &motor.params, &mut inputs).map(|w| match w {
+        Some(w) => MotorChoice::Wasm(w),
+        None if motor.model == MotorKind::EfficiencyMap => MotorChoice::EfficiencyMap,
+        None => MotorChoice::Analytical,
+    });
     let motor_map = check_motor(&motor, &mut d, sect("motor"), files, base_dir, &mut inputs);
     if let (Some(lo), Some(hi)) = (charging.temp_min_charge_c, charging.temp_max_charge_c) {
         if lo >= hi {
@@ -142,6 +163,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
         thermal,
         battery_choice: battery_choice.expect("errors returned above"),
         hvac_choice: hvac_choice.expect("errors returned above"),
+        motor_choice: motor_choice.expect("errors returned above"),
         motor_map,
         inputs,
         warnings,
@@ -223,7 +245,7 @@ fn slot_choice(
     model: &str,
     wasm_file: &Option<String>,
     external: &Option<String>,
-    params: &[(String, f64)],
+    params: &[(String, crate::params::ParamValue)],
     inputs: &mut Vec<InputFile>,
 ) -> Option<Option<WasmRef>> {
     let pos = |k| crate::key_pos(node, k);
@@ -305,7 +327,7 @@ fn check_motor(m: &Motor, d: &mut Diags, node: Option<&Node>, files: &dyn FileSo
             }
         }
         (_, Some(_)) => {
-            d.warn(pos("map_file"), "motor.map_file", "ignored because motor.model is `analytical`", Some("set `model: efficiency_map` to use the map".into()));
+            d.warn(pos("map_file"), "motor.map_file", format!("ignored because motor.model is `{}`", m.model), Some("set `model: efficiency_map` to use the map".into()));
             None
         }
         _ => None,

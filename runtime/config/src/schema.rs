@@ -164,8 +164,7 @@ pub fn quote_list(items: &[&str]) -> String {
     items.iter().map(|s| format!("`{s}`")).collect::<Vec<_>>().join(", ")
 }
 
-/// A parameter map for a WebAssembly model: name → number, in YAML order.
-pub type ParamMap = Vec<(String, f64)>;
+pub use crate::params::ParamMap;
 
 /// Rust types a field can have.
 pub trait FieldType: Sized + Clone {
@@ -379,35 +378,6 @@ impl FieldType for Vec<String> {
     }
 }
 
-impl FieldType for ParamMap {
-    fn schema_type() -> Json {
-        json!("object")
-    }
-    fn from_node(node: &Node) -> Result<Self, String> {
-        match &node.value {
-            Value::Map(entries) => entries
-                .iter()
-                .map(|(k, v)| match f64::from_node(v) {
-                    Ok(x) if x.is_finite() => Ok((k.name.clone(), x)),
-                    Ok(x) => Err(format!("parameter `{}`: expected a finite number, found {}", crate::diag::excerpt(&k.name), compact(x))),
-                    Err(e) => Err(format!("parameter `{}`: {e}", crate::diag::excerpt(&k.name))),
-                })
-                .collect(),
-            Value::Null => Ok(Vec::new()),
-            _ => Err(format!("expected a mapping of parameter names to numbers, found {}", found(node))),
-        }
-    }
-    fn check(&self, _: Check) -> Result<(), String> {
-        Ok(())
-    }
-    fn to_json(&self) -> Json {
-        Json::Object(self.iter().map(|(k, v)| (k.clone(), json!(v))).collect())
-    }
-    fn placeholder() -> Self {
-        Vec::new()
-    }
-}
-
 /// One declared field, as the schema and docs see it.
 #[derive(Debug, Clone)]
 pub struct FieldSpec {
@@ -433,7 +403,7 @@ impl FieldSpec {
         };
         match (base, self.check) {
             ("boolean", _) => "`true` or `false`".into(),
-            ("object", _) => "a mapping of name: number".into(),
+            ("object", _) => "a mapping of name: number or table (see Table parameters)".into(),
             ("array", _) => "a list of texts".into(),
             ("string", Check::Any) => "text".into(),
             ("integer", c) => c.describe().replacen("a number", "a whole number", 1),

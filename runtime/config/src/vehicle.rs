@@ -39,7 +39,7 @@ section! {
     pub struct Battery {
         model: BatteryKind = (BatteryKind::Rint), Check::OneOf(BatteryKind::SPELLINGS), "", "Battery model: rint, ecm_2rc, or wasm (a WebAssembly component)";
         wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
-        params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number)";
+        params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table)";
         external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
         external_class_name: Option<String> = (None), Check::Label, "", "VEHRON's external class name (unused for .wasm)";
         capacity_kwh: f64 = required, Check::PositiveUpTo(10_000.0), "kWh", "Usable energy at nominal voltage";
@@ -65,7 +65,9 @@ section! {
 section! {
     /// `motor:` — traction motor envelope, efficiency, inverter and regen path.
     pub struct Motor {
-        model: MotorKind = (MotorKind::Analytical), Check::OneOf(MotorKind::SPELLINGS), "", "analytical, or efficiency_map (bilinear lookup in map_file)";
+        model: MotorKind = (MotorKind::Analytical), Check::OneOf(MotorKind::SPELLINGS), "", "analytical, efficiency_map (bilinear lookup in map_file), or wasm (a WebAssembly component)";
+        wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
+        params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table)";
         map_file: Option<String> = (None), Check::Path, "", "Efficiency map CSV: speed_rpm,torque_nm,efficiency on a full grid";
         peak_power_kw: f64 = required, Check::PositiveUpTo(5000.0), "kW", "Peak motoring power P_pk";
         peak_torque_nm: f64 = required, Check::PositiveUpTo(100_000.0), "N*m", "Peak motoring torque T_pk";
@@ -98,7 +100,7 @@ section! {
     pub struct Hvac {
         model: HvacKind = (HvacKind::CabinLoad), Check::OneOf(HvacKind::SPELLINGS), "", "cabin_load (native), or wasm";
         wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
-        params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model";
+        params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table)";
         external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
         external_class_name: Option<String> = (None), Check::Label, "", "VEHRON's external class name (unused for .wasm)";
         rated_power_kw: f64 = (4.0), Check::PositiveUpTo(100.0), "kW", "Thermal power limit of heating and cooling";

@@ -4,7 +4,7 @@
 //! converts units.
 
 use crate::route::Route;
-use vehron_config::{BatteryChoice, HvacChoice, TestcaseConfig, VehicleConfig};
+use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, TestcaseConfig, VehicleConfig};
 use vehron_core::*;
 use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
 
@@ -124,6 +124,9 @@ fn divisor(d: u32) -> RateDivisor {
 
 impl Plan {
     pub fn new(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Self, String> {
+        if let MotorChoice::Wasm(w) = &v.motor_choice {
+            return Err(format!("{}: this engine runs only the native motor models (analytical, efficiency_map); a WebAssembly motor loads and validates but cannot run yet", w.named_at));
+        }
         let dt_s = t.simulation.dt_s;
         let clock = Clock::new(dt_s);
         let body = &v.body;

@@ -24,6 +24,7 @@ pub mod motor_map;
 pub mod pair;
 pub mod params;
 pub mod schema;
+pub mod section_macro;
 pub mod testcase;
 pub mod text_rules;
 pub mod vehicle;

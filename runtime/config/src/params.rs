@@ -47,7 +47,29 @@ impl FieldType for ParamMap {
     fn placeholder() -> Self {
         Vec::new()
     }
+    fn schema_extra() -> Option<Json> {
+        let numbers = json!({"type": "array", "items": {"type": "number"}});
+        let axis = json!({
+            "type": "object",
+            "properties": {"name": {"type": "string", "pattern": NAME_PATTERN}, "unit": {"type": "string"}, "points": numbers},
+            "required": ["name", "unit", "points"],
+            "additionalProperties": false,
+        });
+        let inline = json!({
+            "type": "object",
+            "description": "A table: 1 or 2 axes; values are numbers (1-D) or one row per first-axis point (2-D)",
+            "properties": {"axes": {"type": "array", "items": axis, "minItems": 1, "maxItems": 2}, "values": {"type": "array", "items": {"type": ["number", "array"]}}},
+            "required": ["axes", "values"],
+            "additionalProperties": false,
+        });
+        let csv =
+            json!({"type": "object", "description": "A table CSV file, relative to the vehicle file", "properties": {"csv": {"type": "string"}}, "required": ["csv"], "additionalProperties": false});
+        Some(json!({"propertyNames": {"pattern": NAME_PATTERN}, "additionalProperties": {"oneOf": [{"type": "number"}, inline, csv]}}))
+    }
 }
+
+/// JSON Schema pattern of a parameter or axis name.
+const NAME_PATTERN: &str = "^[a-z0-9_]{1,64}$";
 
 /// Whether `name` may name a parameter or an axis: `[a-z0-9_]+`, at most
 /// [`MAX_PARAM_NAME_CHARS`] characters (it reaches a model's `init` and

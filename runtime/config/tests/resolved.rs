@@ -25,6 +25,7 @@ const NULL_MEANS_NONE: &[&str] = &[
     "hvac.wasm_file",
     "hvac.external_module_path",
     "hvac.external_class_name",
+    "motor.wasm_file",
     "motor.map_file",
     "motor.generating_efficiency",
     "charging.max_charge_current_a",

@@ -21,7 +21,7 @@ const HEAD: &str = "vehicle:\n  name: car\n  mass_kg: 1500\n  frontal_area_m2: 2
 const MOTOR: &str = "motor:\n  peak_power_kw: 150\n  peak_torque_nm: 300\n  max_speed_rpm: 15000\n";
 
 const INLINE: &str = "    c1_f: 9000\n    ocv_v:\n      axes:\n        - { name: soc, unit: \"1\", points: [0.0, 0.5, 1.0] }\n      values: [620.0, 700.0, 790.0]\n\
-    r0_ohm:\n      axes:\n        - { name: temperature, unit: K, points: [263.15, 298.15] }\n        - { name: soc, unit: \"1\", points: [0.0, 0.5, 1.0] }\n      values: [[0.20, 0.15, 0.16], [0.10, 0.08, 0.09]]\n";
+    \x20   r0_ohm:\n      axes:\n        - { name: temperature, unit: K, points: [263.15, 298.15] }\n        - { name: soc, unit: \"1\", points: [0.0, 0.5, 1.0] }\n      values: [[0.20, 0.15, 0.16], [0.10, 0.08, 0.09]]\n";
 const AS_CSV: &str = "    c1_f: 9000\n    ocv_v: { csv: ocv.csv }\n    r0_ohm: { csv: r0_table.csv }\n";
 const OCV_CSV: &str = "soc[1],ocv[V]\n0.0,620.0\n0.5,700.0\n1.0,790.0\n";
 const R0_CSV: &str = "temperature[K]\\soc[1],0.0,0.5,1.0\n263.15,0.20,0.15,0.16\n298.15,0.10,0.08,0.09\n";

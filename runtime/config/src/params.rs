@@ -148,7 +148,7 @@ fn read_value(d: &mut Diags, key: &Key, node: &Node, path: &str, src: &ParamFile
             d.error(Some(node.pos), path, format!("expected a finite number, found {}", compact(*x)), Some(FORMS.into()));
             return None;
         }
-        Value::Map(entries) if entries.iter().any(|(k, _)| k.name == "csv") => csv_table(d, entries, node, path, src, inputs)?,
+        Value::Map(entries) if entries.iter().any(|(k, _)| k.name == "csv") => csv_table(d, entries, path, src, inputs)?,
         Value::Map(entries) => inline_table(d, entries, node, path)?,
         _ => {
             d.error(Some(node.pos), path, format!("expected a number or a table, found {}", found(node)), Some(FORMS.into()));
@@ -293,7 +293,7 @@ fn read_values(d: &mut Diags, node: &Node, path: &str, axes: &[TableAxis]) -> Op
     Some(out)
 }
 
-fn csv_table(d: &mut Diags, entries: &[(Key, Node)], node: &Node, path: &str, src: &ParamFiles<'_>, inputs: &mut Vec<InputFile>) -> Option<Table> {
+fn csv_table(d: &mut Diags, entries: &[(Key, Node)], path: &str, src: &ParamFiles<'_>, inputs: &mut Vec<InputFile>) -> Option<Table> {
     if !only_keys(d, entries, &["csv"], path) {
         return None;
     }
@@ -306,7 +306,6 @@ fn csv_table(d: &mut Diags, entries: &[(Key, Node)], node: &Node, path: &str, sr
             return None;
         }
     };
-    let _ = node;
     let reference = crate::Reference {
         files: src.files,
         base_dir: src.base_dir,

@@ -107,3 +107,15 @@ fn a_wasm_motor_loads_but_the_native_engine_refuses_to_run_it() {
     r.assert_refused().assert_stderr_contains("v.yaml:15:3: motor.wasm_file: this engine runs only the native motor models");
     assert!(package.is_none());
 }
+
+#[test]
+fn a_table_for_a_numbers_only_component_is_refused_naming_the_key() {
+    let t = tempfile::tempdir().unwrap();
+    let table = "    c1_f: 9000\n    ocv_v:\n      axes:\n        - { name: soc, unit: \"1\", points: [0.0, 1.0] }\n      values: [620.0, 790.0]\n";
+    let vehicle = crate::common::resource("vehicles/case_a_wasm_ecm_heat_pump.yaml").replace("    c1_f: 9000\n", table);
+    write(t.path(), "v.yaml", &vehicle);
+    write(t.path(), "t.yaml", TESTCASE);
+    let r = vehron(t.path(), &["run", "--vehicle", "v.yaml", "--testcase", "t.yaml", "--output", "out"], DEADLINE);
+    r.assert_refused().assert_stderr_contains("battery.params.ocv_v is a table: table parameters need a vehron:models@0.2.0 model");
+    assert!(visible_dirs(&t.path().join("out")).is_empty(), "nothing written for bad input");
+}

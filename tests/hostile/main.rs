@@ -13,4 +13,5 @@ mod outputs;
 mod package;
 mod physics;
 mod recorder;
+mod tables;
 mod wasm;

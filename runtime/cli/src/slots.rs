@@ -5,8 +5,8 @@ use std::cell::OnceCell;
 use std::sync::atomic::{AtomicBool, Ordering};
 use vehron_config::{BatteryChoice, HvacChoice, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
-use vehron_core::{BatteryModel, BatterySetup, HvacModel, HvacSetup};
-use vehron_engine::plan::{native_battery, native_hvac, SlotFactory};
+use vehron_core::{BatteryModel, BatterySetup, HvacModel, HvacSetup, MotorModel, MotorSetup};
+use vehron_engine::plan::{native_battery, native_hvac, native_motor, SlotFactory};
 use vehron_wasm_host::Host;
 
 /// Set by `--no-cache`: every host of this process runs without the
@@ -64,7 +64,8 @@ impl SlotFactory for Slots {
     fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
         if let BatteryChoice::Wasm(w) = &v.battery_choice {
             let bytes = v.wasm_bytes("battery_model").expect("the loader read the component");
-            let b = self.host()?.load_battery(bytes, &w.display, setup, &v.battery.params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
+            let params = vehron_config::scalar_params("battery", &v.battery.params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
+            let b = self.host()?.load_battery(bytes, &w.display, setup, &params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
             return Ok(Box::new(b));
         }
         Ok(native_battery(v, setup).expect("a native choice"))
@@ -73,10 +74,15 @@ impl SlotFactory for Slots {
     fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, SlotLoadError> {
         if let HvacChoice::Wasm(w) = &v.hvac_choice {
             let bytes = v.wasm_bytes("hvac_model").expect("the loader read the component");
-            let h = self.host()?.load_hvac(bytes, &w.display, setup, &v.hvac.params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
+            let params = vehron_config::scalar_params("hvac", &v.hvac.params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
+            let h = self.host()?.load_hvac(bytes, &w.display, setup, &params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
             return Ok(Box::new(h));
         }
         Ok(native_hvac(v).expect("a native choice"))
+    }
+
+    fn motor(&self, v: &VehicleConfig, setup: &MotorSetup) -> Result<Box<dyn MotorModel>, SlotLoadError> {
+        native_motor(v, setup).ok_or_else(|| SlotLoadError::input("a WebAssembly motor needs the wasm host's motor slot, which this build does not have yet"))
     }
 }
 

@@ -1,5 +1,6 @@
 //! Reading a vehicle file into a validated [`VehicleConfig`].
 
+use crate::choice::{BatteryKind, MotorKind};
 use crate::diag::{ConfigError, Diagnostic, Diags};
 use crate::files::{FileSource, InputFile};
 use crate::motor_map::{parse_motor_map, MotorMap};
@@ -21,6 +22,15 @@ pub enum BatteryChoice {
 #[derive(Debug, Clone, PartialEq)]
 pub enum HvacChoice {
     CabinLoad,
+    Wasm(WasmRef),
+}
+
+/// Which model fills the traction-motor slot.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MotorChoice {
+    Analytical,
+    /// The map is in `VehicleConfig::motor_map`.
+    EfficiencyMap,
     Wasm(WasmRef),
 }
 
@@ -47,6 +57,7 @@ pub struct VehicleConfig {
     pub thermal: Thermal,
     pub battery_choice: BatteryChoice,
     pub hvac_choice: HvacChoice,
+    pub motor_choice: MotorChoice,
     pub motor_map: Option<MotorMap>,
     /// The YAML itself first, then every file it referenced.
     pub inputs: Vec<InputFile>,
@@ -110,16 +121,27 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     warn_present(&mut d, sect("charging"), "charging", CHARGING_INERT_FIELDS);
 
     let mut inputs = vec![crate::named_input("vehicle", display, bytes, files)];
-    let mut battery = battery;
+    let (mut battery, mut motor, mut charging) = (battery, motor, charging);
     check_battery(&mut battery, &mut d, sect("battery"));
+    // Parameters first: the slot choice warns about them on a native model.
+    let tables = crate::params::ParamFiles { files, base_dir };
+    let mut hvac = hvac;
+    battery.params = crate::params::read_params(&mut d, sect("battery"), "battery", &tables, &mut inputs);
+    hvac.params = crate::params::read_params(&mut d, sect("hvac"), "hvac", &tables, &mut inputs);
+    motor.params = crate::params::read_params(&mut d, sect("motor"), "motor", &tables, &mut inputs);
     let battery_choice =
         slot_choice(&mut d, files, base_dir, sect("battery"), "battery", &battery.model, &battery.wasm_file, &battery.external_module_path, &battery.params, &mut inputs).map(|w| match w {
             Some(w) => BatteryChoice::Wasm(w),
-            None if battery.model == "ecm_2rc" => BatteryChoice::Ecm2Rc,
+            None if battery.model == BatteryKind::Ecm2Rc => BatteryChoice::Ecm2Rc,
             None => BatteryChoice::Rint,
         });
     let hvac_choice = slot_choice(&mut d, files, base_dir, sect("hvac"), "hvac", &hvac.model, &hvac.wasm_file, &hvac.external_module_path, &hvac.params, &mut inputs)
         .map(|w| w.map_or(HvacChoice::CabinLoad, HvacChoice::Wasm));
+    let motor_choice = slot_choice(&mut d, files, base_dir, sect("motor"), "motor", &motor.model, &motor.wasm_file, &None, &motor.params, &mut inputs).map(|w| match w {
+        Some(w) => MotorChoice::Wasm(w),
+        None if motor.model == MotorKind::EfficiencyMap => MotorChoice::EfficiencyMap,
+        None => MotorChoice::Analytical,
+    });
     let motor_map = check_motor(&motor, &mut d, sect("motor"), files, base_dir, &mut inputs);
     if let (Some(lo), Some(hi)) = (charging.temp_min_charge_c, charging.temp_max_charge_c) {
         if lo >= hi {
@@ -129,6 +151,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     }
 
     let warnings = d.finish()?;
+    crate::defaults::resolve_vehicle(&mut battery, &mut motor, &mut charging);
     Ok(VehicleConfig {
         body,
         battery,
@@ -140,6 +163,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
         thermal,
         battery_choice: battery_choice.expect("errors returned above"),
         hvac_choice: hvac_choice.expect("errors returned above"),
+        motor_choice: motor_choice.expect("errors returned above"),
         motor_map,
         inputs,
         warnings,
@@ -194,14 +218,17 @@ fn check_battery(b: &mut Battery, d: &mut Diags, node: Option<&Node>) {
         );
         b.soc_init = clamped;
     }
-    if b.model != "ecm_2rc" {
+    if b.model != BatteryKind::Ecm2Rc {
         for key in ["r0_ohm", "r1_ohm", "c1_f", "r2_ohm", "c2_f", "ocv_empty_v", "ocv_full_v", "ocv_shape_gain"] {
             if key != "ocv_full_v" && pos(key).is_some() {
                 d.warn(pos(key), &format!("battery.{key}"), format!("only affects the ecm_2rc model; this battery is `{}`", b.model), None);
             }
         }
     }
-    if let (Some(e), Some(f)) = (b.ocv_empty_v, b.ocv_full_v) {
+    // Given values only (derived ones are NaN here): the defaults keep
+    // empty below full by construction.
+    let (e, f) = (b.ocv_empty_v, b.ocv_full_v);
+    {
         if e >= f {
             d.error(pos("ocv_full_v"), "battery.ocv_full_v", format!("must be greater than ocv_empty_v ({}), found {}", compact(e), compact(f)), None);
         }
@@ -218,7 +245,7 @@ fn slot_choice(
     model: &str,
     wasm_file: &Option<String>,
     external: &Option<String>,
-    params: &[(String, f64)],
+    params: &[(String, crate::params::ParamValue)],
     inputs: &mut Vec<InputFile>,
 ) -> Option<Option<WasmRef>> {
     let pos = |k| crate::key_pos(node, k);
@@ -274,12 +301,12 @@ fn check_motor(m: &Motor, d: &mut Diags, node: Option<&Node>, files: &dyn FileSo
     if m.min_efficiency > m.max_efficiency {
         d.error(pos("max_efficiency"), "motor.max_efficiency", format!("must be >= min_efficiency ({}), found {}", compact(m.min_efficiency), compact(m.max_efficiency)), None);
     }
-    match (m.model.as_str(), &m.map_file) {
-        ("efficiency_map", None) => {
+    match (m.model, &m.map_file) {
+        (MotorKind::EfficiencyMap, None) => {
             d.error(pos("model"), "motor.map_file", "required when model is `efficiency_map`", Some("add `map_file: path/to/map.csv` (speed_rpm,torque_nm,efficiency)".into()));
             None
         }
-        ("efficiency_map", Some(path)) => {
+        (MotorKind::EfficiencyMap, Some(path)) => {
             let reference = crate::Reference {
                 files,
                 base_dir,
@@ -300,7 +327,7 @@ fn check_motor(m: &Motor, d: &mut Diags, node: Option<&Node>, files: &dyn FileSo
             }
         }
         (_, Some(_)) => {
-            d.warn(pos("map_file"), "motor.map_file", "ignored because motor.model is `analytical`", Some("set `model: efficiency_map` to use the map".into()));
+            d.warn(pos("map_file"), "motor.map_file", format!("ignored because motor.model is `{}`", m.model), Some("set `model: efficiency_map` to use the map".into()));
             None
         }
         _ => None,

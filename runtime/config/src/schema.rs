@@ -164,8 +164,7 @@ pub fn quote_list(items: &[&str]) -> String {
     items.iter().map(|s| format!("`{s}`")).collect::<Vec<_>>().join(", ")
 }
 
-/// A parameter map for a WebAssembly model: name → number, in YAML order.
-pub type ParamMap = Vec<(String, f64)>;
+pub use crate::params::ParamMap;
 
 /// Rust types a field can have.
 pub trait FieldType: Sized + Clone {
@@ -183,9 +182,13 @@ pub trait FieldType: Sized + Clone {
     fn to_json(&self) -> Json;
     /// Value used after an error so reading can go on.
     fn placeholder() -> Self;
+    /// JSON Schema keywords beyond `type` (a parameter map's entries).
+    fn schema_extra() -> Option<Json> {
+        None
+    }
 }
 
-fn found(node: &Node) -> String {
+pub(crate) fn found(node: &Node) -> String {
     match &node.value {
         Value::Str { text, quoted: true } => format!("the string \"{}\"", crate::diag::excerpt(text)),
         Value::Str { text, quoted: false } => format!("`{}`", crate::diag::excerpt(text)),
@@ -379,35 +382,6 @@ impl FieldType for Vec<String> {
     }
 }
 
-impl FieldType for ParamMap {
-    fn schema_type() -> Json {
-        json!("object")
-    }
-    fn from_node(node: &Node) -> Result<Self, String> {
-        match &node.value {
-            Value::Map(entries) => entries
-                .iter()
-                .map(|(k, v)| match f64::from_node(v) {
-                    Ok(x) if x.is_finite() => Ok((k.name.clone(), x)),
-                    Ok(x) => Err(format!("parameter `{}`: expected a finite number, found {}", crate::diag::excerpt(&k.name), compact(x))),
-                    Err(e) => Err(format!("parameter `{}`: {e}", crate::diag::excerpt(&k.name))),
-                })
-                .collect(),
-            Value::Null => Ok(Vec::new()),
-            _ => Err(format!("expected a mapping of parameter names to numbers, found {}", found(node))),
-        }
-    }
-    fn check(&self, _: Check) -> Result<(), String> {
-        Ok(())
-    }
-    fn to_json(&self) -> Json {
-        Json::Object(self.iter().map(|(k, v)| (k.clone(), json!(v))).collect())
-    }
-    fn placeholder() -> Self {
-        Vec::new()
-    }
-}
-
 /// One declared field, as the schema and docs see it.
 #[derive(Debug, Clone)]
 pub struct FieldSpec {
@@ -416,8 +390,13 @@ pub struct FieldSpec {
     pub unit: &'static str,
     pub doc: &'static str,
     pub check: Check,
-    /// `None` means required.
+    /// `None` means required, unless the field is `derived`.
     pub default: Option<Json>,
+    /// The default is computed from other fields when the file leaves the
+    /// key out (or gives `null`); the doc says how.
+    pub derived: bool,
+    /// Further JSON Schema keywords of the field's type.
+    pub schema_extra: Option<Json>,
 }
 
 impl FieldSpec {
@@ -430,7 +409,7 @@ impl FieldSpec {
         };
         match (base, self.check) {
             ("boolean", _) => "`true` or `false`".into(),
-            ("object", _) => "a mapping of name: number".into(),
+            ("object", _) => "a mapping of name: number or table (see Table parameters)".into(),
             ("array", _) => "a list of texts".into(),
             ("string", Check::Any) => "text".into(),
             ("integer", c) => c.describe().replacen("a number", "a whole number", 1),
@@ -447,6 +426,9 @@ impl FieldSpec {
             s.insert("default".into(), d.clone());
         }
         self.check.schema(&mut s);
+        if let Some(Json::Object(extra)) = &self.schema_extra {
+            s.extend(extra.clone());
+        }
         Json::Object(s)
     }
 }
@@ -519,7 +501,8 @@ impl<'n> MapView<'n> {
             Some(n) => match T::from_node_checked(n, check) {
                 Ok(v) => v,
                 Err(msg) => {
-                    d.error(Some(n.pos), &path, msg, Some(doc.to_string()));
+                    let hint = choice_hint(check, n).unwrap_or_else(|| doc.to_string());
+                    d.error(Some(n.pos), &path, msg, Some(hint));
                     return default.unwrap_or_else(T::placeholder);
                 }
             },
@@ -560,73 +543,18 @@ impl<'n> MapView<'n> {
     }
 }
 
+/// A did-you-mean for a misspelt choice (`model: ecm2rc`).
+fn choice_hint(check: Check, node: &Node) -> Option<String> {
+    let Check::OneOf(options) = check else { return None };
+    let text = crate::choice::choice_text(node)?;
+    did_you_mean(&crate::diag::excerpt(&text), options.iter().copied()).map(|s| format!("did you mean `{s}`?"))
+}
+
 fn option_list(check: Check) -> Vec<&'static str> {
     match check {
         Check::OneOf(o) => o.to_vec(),
         _ => Vec::new(),
     }
-}
-
-/// The default of a field: `required` or `(expr)`.
-#[macro_export]
-macro_rules! field_default {
-    (required) => {
-        None
-    };
-    ($e:expr) => {
-        Some(($e).into())
-    };
-}
-
-/// Declares a config section: the struct, its field descriptors, its
-/// reader and its resolved (every default filled) JSON form.
-#[macro_export]
-macro_rules! section {
-    (
-        $(#[$meta:meta])*
-        pub struct $S:ident {
-            $( $(#[$fmeta:meta])* $field:ident : $ty:ty = $default:tt, $check:expr, $unit:literal, $doc:literal; )*
-        }
-    ) => {
-        $(#[$meta])*
-        #[derive(Debug, Clone, PartialEq)]
-        pub struct $S {
-            $( $(#[$fmeta])* #[doc = $doc] pub $field: $ty, )*
-        }
-
-        impl $S {
-            pub const KEYS: &'static [&'static str] = &[$(stringify!($field)),*];
-
-            pub fn fields() -> Vec<$crate::schema::FieldSpec> {
-                vec![$(
-                    $crate::schema::FieldSpec {
-                        name: stringify!($field),
-                        schema_type: <$ty as $crate::schema::FieldType>::schema_type(),
-                        unit: $unit,
-                        doc: $doc,
-                        check: $check,
-                        default: {
-                            let d: Option<$ty> = $crate::field_default!($default);
-                            d.map(|v| $crate::schema::FieldType::to_json(&v))
-                        },
-                    }
-                ),*]
-            }
-
-            /// Reads the declared fields; the caller finishes the view.
-            pub fn read_fields(view: &mut $crate::schema::MapView<'_>, d: &mut $crate::diag::Diags) -> Self {
-                Self {
-                    $( $field: view.field::<$ty>(d, stringify!($field), $crate::field_default!($default), $check, $doc), )*
-                }
-            }
-
-            pub fn to_json(&self) -> serde_json::Value {
-                let mut m = serde_json::Map::new();
-                $( m.insert(stringify!($field).into(), $crate::schema::FieldType::to_json(&self.$field)); )*
-                serde_json::Value::Object(m)
-            }
-        }
-    };
 }
 
 /// JSON Schema object for a section's fields.
@@ -635,7 +563,7 @@ pub fn object_schema(description: &str, fields: &[FieldSpec], extra: Vec<(&str, 
     let mut required = Vec::new();
     for f in fields {
         props.insert(f.name.into(), f.json_schema());
-        if f.default.is_none() {
+        if f.default.is_none() && !f.derived {
             required.push(f.name);
         }
     }

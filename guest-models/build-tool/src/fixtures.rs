@@ -35,6 +35,8 @@ enum Recipe {
     CBattery { dir: &'static str },
     /// A text file.
     Text(&'static str),
+    /// `fixtures/v0-2-guest` with a behaviour, against wit/since_v0.2.0.
+    V02 { behaviour: &'static str, world: &'static str },
 }
 
 struct Fixture {
@@ -159,6 +161,12 @@ const FIXTURES: &[Fixture] = &[
         recipe: Recipe::Text("This is a text file with a .wasm name, not WebAssembly.\n"),
         expect: "not WebAssembly at all: refused at load",
     },
+    Fixture { file: "v0_2_battery_table.wasm", recipe: Recipe::V02 { behaviour: "battery-table", world: "battery-model" }, expect: "0.2.0 Rint battery: R0 table over SoC, provenance, 2 channels; loads and runs" },
+    Fixture { file: "v0_2_motor.wasm", recipe: Recipe::V02 { behaviour: "motor", world: "motor-model" }, expect: "0.2.0 motor: torque envelope, losses, 1 channel; loads and runs" },
+    Fixture { file: "v0_2_channels_repeated.wasm", recipe: Recipe::V02 { behaviour: "channels-repeated", world: "battery-model" }, expect: "0.2.0 battery declaring the channel `r0` twice: refused at load" },
+    Fixture { file: "v0_2_channel_with_comma.wasm", recipe: Recipe::V02 { behaviour: "channel-with-comma", world: "battery-model" }, expect: "0.2.0 battery declaring a channel `soc,x`: refused at load" },
+    Fixture { file: "v0_2_wrong_channel_count.wasm", recipe: Recipe::V02 { behaviour: "wrong-channel-count", world: "battery-model" }, expect: "0.2.0 battery declaring 2 channels, returning 1 from step: BadOutput on the first step" },
+    Fixture { file: "v0_2_stack_overflow.wasm", recipe: Recipe::V02 { behaviour: "stack-overflow", world: "battery-model" }, expect: "0.2.0 battery whose step recurses: reported as a stack overflow" },
 ];
 
 /// Builds every fixture into `out` and writes `out/INDEX.md`.
@@ -262,6 +270,14 @@ fn make(layout: &Layout, recipe: &Recipe) -> Result<Vec<u8>> {
         }
         Recipe::Text(text) => Ok(text.as_bytes().to_vec()),
         Recipe::CBattery { dir } => c_battery(layout, dir),
+        Recipe::V02 { behaviour, world } => {
+            let env = vec![("VEHRON_FIXTURE_BEHAVIOUR", OsString::from(*behaviour))];
+            let core = std::fs::read(CargoBuild { package: "fixture-v0-2-guest", target: NO_WASI, env }.run(layout)?)?;
+            let component = componentize::componentize(&core, None, Adapter::None)?;
+            let dir = layout.repo.join("wit/since_v0.2.0");
+            componentize::verify(&component, &WitWorld { dir: &dir, world }, Adapter::None)?;
+            Ok(component)
+        }
     }
 }
 

@@ -98,7 +98,9 @@ fn guest_stack_overflow_is_called_a_stack_overflow() {
 
 #[test]
 fn repeated_or_unsafe_channel_names_are_refused() {
-    for (file, needle) in [("battery_channels_repeated.wasm", "channel \"v\" twice"), ("battery_channel_with_comma.wasm", "channel \"a,b\" containing ','")] {
+    for (file, needle) in
+        [("battery_channels_repeated.wasm", "channels[2] name \"v\" is declared twice"), ("battery_channel_with_comma.wasm", "channels[1] name \"a,b\" is not 1 to 64 characters of [a-z0-9_]")]
+    {
         let t = tempfile::tempdir().unwrap();
         case(t.path(), &fixture(file));
         run_case(t.path(), "out", &[]).assert_refused().assert_stderr_contains(needle).assert_stderr_contains("CSV columns");

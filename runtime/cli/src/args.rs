@@ -144,14 +144,6 @@ pub struct SchemaArgs {
     pub kind: SchemaKind,
 }
 
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
-pub enum Slot {
-    /// The battery-model world.
-    Battery,
-    /// The hvac-model world.
-    Hvac,
-}
-
 #[derive(Subcommand, Debug)]
 pub enum ModelCommand {
     /// World, version, exports, imports, declared parameters and sha256.
@@ -163,9 +155,9 @@ pub enum ModelCommand {
     Check {
         /// A component file, or a packaged model by name.
         file: PathBuf,
-        /// Which slot the component is for.
-        #[arg(long)]
-        slot: Slot,
+        /// Which slot the component is for (one of the slot kinds).
+        #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(vehron_core::slots::SLOTS.map(|d| d.name)))]
+        slot: String,
     },
 }
 

@@ -4,9 +4,10 @@
 use std::cell::OnceCell;
 use std::sync::atomic::{AtomicBool, Ordering};
 use vehron_config::{BatteryChoice, HvacChoice, VehicleConfig};
-use vehron_core::{BatteryModel, BatterySetup, HvacModel, HvacSetup};
+use vehron_core::slots::SlotLoadError;
+use vehron_core::{BatteryModel, BatterySetup, HvacModel, HvacSetup, ParamValue};
 use vehron_engine::plan::{native_battery, native_hvac, SlotFactory};
-use vehron_wasm_host::Host;
+use vehron_wasm_host::{Host, LoadError};
 
 /// Set by `--no-cache`: every host of this process runs without the
 /// compiled-code cache.
@@ -54,28 +55,54 @@ impl Slots {
 
     /// The wasmtime host, created on first use (a native-only run never
     /// starts an engine).
-    fn host(&self) -> Result<&Host, String> {
-        self.host.get_or_init(new_host).as_ref().map_err(|e| format!("cannot start the WebAssembly host: {e}"))
+    fn host(&self) -> Result<&Host, SlotLoadError> {
+        self.host.get_or_init(new_host).as_ref().map_err(|e| SlotLoadError::host(format!("cannot start the WebAssembly host: {e}")))
     }
-}
 
-impl SlotFactory for Slots {
-    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, String> {
+    /// The battery slot, with a typed error whose kind decides the exit code.
+    pub fn load_battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
         if let BatteryChoice::Wasm(w) = &v.battery_choice {
-            let bytes = v.wasm_bytes("battery_model").expect("the loader read the component");
-            let b = self.host()?.load_battery(bytes, &w.display, setup, &v.battery.params).map_err(|e| format!("{}: {e}", w.named_at))?;
+            let bytes = v.wasm_bytes(vehron_core::slots::BATTERY_SLOT.input_role).expect("the loader read the component");
+            let b = self.host()?.load_battery(bytes, &w.display, setup, &param_values(&v.battery.params)).map_err(|e| located(&w.named_at, &e))?;
             return Ok(Box::new(b));
         }
         Ok(native_battery(v, setup).expect("a native choice"))
     }
 
-    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, String> {
+    /// The HVAC slot, likewise.
+    pub fn load_hvac(&self, v: &VehicleConfig, setup: &HvacSetup) -> Result<Box<dyn HvacModel>, SlotLoadError> {
         if let HvacChoice::Wasm(w) = &v.hvac_choice {
-            let bytes = v.wasm_bytes("hvac_model").expect("the loader read the component");
-            let h = self.host()?.load_hvac(bytes, &w.display, setup, &v.hvac.params).map_err(|e| format!("{}: {e}", w.named_at))?;
+            let bytes = v.wasm_bytes(vehron_core::slots::HVAC_SLOT.input_role).expect("the loader read the component");
+            let h = self.host()?.load_hvac(bytes, &w.display, setup, &param_values(&v.hvac.params)).map_err(|e| located(&w.named_at, &e))?;
             return Ok(Box::new(h));
         }
         Ok(native_hvac(v).expect("a native choice"))
+    }
+}
+
+/// The YAML's parameters as the host takes them. (The config layer's
+/// `ParamMap` holds numbers today; with table values it becomes these.)
+fn param_values(params: &[(String, f64)]) -> Vec<(String, ParamValue)> {
+    params.iter().map(|(n, v)| (n.clone(), ParamValue::Scalar(*v))).collect()
+}
+
+/// A host refusal, prefixed with where the YAML named the component; the
+/// kind (input, model, host) is kept.
+fn located(named_at: &str, e: &LoadError) -> SlotLoadError {
+    let mut typed = e.slot_error();
+    typed.message = format!("{named_at}: {}", typed.message);
+    typed
+}
+
+// The engine's factory trait still returns text; the typed error's
+// message is what it prints.
+impl SlotFactory for Slots {
+    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, String> {
+        self.load_battery(v, setup).map_err(|e| e.message)
+    }
+
+    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, String> {
+        self.load_hvac(v, setup).map_err(|e| e.message)
     }
 }
 

@@ -9,7 +9,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use vehron_core::slots::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup};
+use vehron_core::slots::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup, MotorInput, MotorModel};
 use vehron_wasm_host::Host;
 
 #[path = "../tests/common/mod.rs"]
@@ -31,6 +31,44 @@ fn hvac_ns_per_call(h: &mut impl HvacModel, n: u32) -> (f64, f64) {
         cabin = h.step(&inp, &mut ch).unwrap().cabin_temp_k;
     }
     (t.elapsed().as_nanos() as f64 / f64::from(n), cabin)
+}
+
+/// ns per battery window (one step, channels included) over `n` calls,
+/// alternating ±20 kW; also a checksum so the loop is not elided.
+fn battery_ns_per_call(m: &mut impl BatteryModel, n: u32) -> (f64, f64) {
+    let mut ch = vec![0.0; m.info().channels.len()];
+    let t = Instant::now();
+    let mut acc = 0.0;
+    for i in 0..n {
+        let inp = BatteryInput { dt_s: 0.1, power_demand_w: if i % 2 == 0 { 20_000.0 } else { -20_000.0 }, ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
+        acc += m.step(&inp, &mut ch).unwrap().soc;
+    }
+    (t.elapsed().as_nanos() as f64 / f64::from(n), acc)
+}
+
+/// ns per motor window over `n` calls sweeping speed and both quadrants.
+fn motor_ns_per_call(m: &mut impl MotorModel, n: u32) -> (f64, f64) {
+    let mut ch = vec![0.0; m.info().channels.len()];
+    let t = Instant::now();
+    let mut acc = 0.0;
+    for i in 0..n {
+        let inp = MotorInput {
+            dt_s: 0.1,
+            speed_rads: f64::from(i % 1000) * 0.9,
+            torque_request_nm: if i % 2 == 0 { 150.0 } else { -80.0 },
+            dc_bus_voltage_v: 400.0,
+            motor_temp_k: 330.0,
+            coolant_temp_k: 310.0,
+            ambient_temp_k: 298.15,
+        };
+        acc += m.step(&inp, &mut ch).unwrap().dc_power_w;
+    }
+    (t.elapsed().as_nanos() as f64 / f64::from(n), acc)
+}
+
+/// A fixture's bytes, when the fixtures are built.
+fn fixture(name: &str) -> Option<Vec<u8>> {
+    std::fs::read(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../guest-models/out/fixtures").join(name)).ok()
 }
 
 fn main() {
@@ -56,31 +94,27 @@ fn main() {
     let mut m = warm;
     let n = 1_000_000;
     for round in 0..3 {
-        let t = Instant::now();
-        let mut acc = 0.0;
-        for i in 0..n {
-            let inp = BatteryInput { dt_s: 0.1, power_demand_w: if i % 2 == 0 { 20_000.0 } else { -20_000.0 }, ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
-            acc += m.step(&inp).unwrap().soc;
-        }
-        let ns = t.elapsed().as_nanos() as f64 / n as f64;
-        println!("ECM step (round {round}): {ns:.0} ns/call  [checksum {acc:.6}]");
+        let (ns, acc) = battery_ns_per_call(&mut m, n);
+        println!("ECM 0.1 window, step + channels (round {round}): {ns:.0} ns/call  [checksum {acc:.6}]");
     }
-    let mut ch = vec![0.0; m.info().channels.len()];
-    let t = Instant::now();
-    for _ in 0..n {
-        m.channels(&mut ch).unwrap();
-    }
-    println!("ECM channels ({} values): {:.0} ns/call", ch.len(), t.elapsed().as_nanos() as f64 / n as f64);
 
     // A trivial Rint guest (mostly call overhead), when the fixtures exist.
-    if let Ok(rint) = std::fs::read(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../guest-models/out/fixtures/battery_well_behaved.wasm")) {
+    if let Some(rint) = fixture("battery_well_behaved.wasm") {
         let mut r = host.load_battery(&rint, "rint", &setup, &[]).unwrap();
-        let t = Instant::now();
-        for i in 0..n {
-            let inp = BatteryInput { dt_s: 0.1, power_demand_w: if i % 2 == 0 { 20_000.0 } else { -20_000.0 }, ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
-            r.step(&inp).unwrap();
+        println!("Rint 0.1 fixture window: {:.0} ns/call", battery_ns_per_call(&mut r, n).0);
+    }
+    if let Some(b) = fixture("v0_2_battery_table.wasm") {
+        let table = vehron_core::Table { axes: vec![vehron_core::TableAxis { name: "soc".into(), unit: "1".into(), points: vec![0.0, 0.5, 1.0] }], values: vec![0.09, 0.08, 0.07] };
+        let mut r = host.load_battery(&b, "rint-0.2", &setup, &[("r0_ohm".into(), vehron_core::ParamValue::Table(table))]).unwrap();
+        for round in 0..3 {
+            println!("Rint 0.2 fixture window, channels in the result (round {round}): {:.0} ns/call", battery_ns_per_call(&mut r, n).0);
         }
-        println!("Rint fixture step: {:.0} ns/call", t.elapsed().as_nanos() as f64 / n as f64);
+    }
+    if let Some(b) = fixture("v0_2_motor.wasm") {
+        let mut mo = host.load_motor(&b, "motor", &common::motor_setup(), &[]).unwrap();
+        for round in 0..3 {
+            println!("motor 0.2 fixture window (round {round}): {:.0} ns/call", motor_ns_per_call(&mut mo, n).0);
+        }
     }
 
     // The Go thermostat (WASI sandbox), when built.

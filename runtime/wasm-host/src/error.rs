@@ -1,7 +1,11 @@
-//! Why a component was refused, as a kind the caller can branch on (the
-//! CLI maps every kind to "bad input", exit 2) plus the message for people.
+//! Why a component was refused, as a kind the caller can branch on plus
+//! the message for people. [`LoadError::slot_error`] sorts the kinds into
+//! the core's [`SlotLoadError`] kinds, which decide the exit code: the
+//! input is wrong (2), the model failed (1), or the host could not start.
 
 use std::fmt;
+
+use vehron_core::slots::{SlotLoadError, SlotLoadKind};
 
 use crate::limits::MEMORY_LIMIT;
 
@@ -23,15 +27,33 @@ pub enum LoadErrorKind {
     WrongWorld,
     /// Imports something the host does not provide.
     BadImports,
-    /// `describe` declares channels the case package cannot hold
-    /// (repeated names, or characters a CSV header cannot carry).
-    BadChannels,
+    /// The parameters given do not fit what the model declares (unknown
+    /// name, number vs table, axes, shape, a required table missing).
+    BadParams,
+    /// `describe` returned something unusable: a parameter or channel
+    /// name outside `[a-z0-9_]+` or repeated, a unit or provenance field
+    /// that is not short printable text, a bad URL.
+    InvalidDescription,
     /// Instantiation failed or trapped.
     Instantiate,
     /// The guest's own `init` returned an error.
     GuestInit,
     /// `describe` / `init` trapped.
     Trap,
+    /// The host itself could not start (engine, linker, epoch thread).
+    HostStart,
+}
+
+impl LoadErrorKind {
+    /// Whose fault it is, for the exit code.
+    pub fn slot_load_kind(self) -> SlotLoadKind {
+        use LoadErrorKind::*;
+        match self {
+            NotWasm | CoreModule | Invalid | TooLarge | UnsupportedVersion | WrongWorld | BadImports | BadParams => SlotLoadKind::Input,
+            InvalidDescription | Instantiate | GuestInit | Trap => SlotLoadKind::Model,
+            HostStart => SlotLoadKind::Host,
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -52,6 +74,19 @@ impl fmt::Display for LoadError {
 }
 
 impl std::error::Error for LoadError {}
+
+impl LoadError {
+    /// The typed error of the slot seam, message as [`fmt::Display`].
+    pub fn slot_error(&self) -> SlotLoadError {
+        SlotLoadError { kind: self.kind.slot_load_kind(), message: self.to_string() }
+    }
+}
+
+impl From<LoadError> for SlotLoadError {
+    fn from(e: LoadError) -> Self {
+        e.slot_error()
+    }
+}
 
 /// The component being loaded, for building errors.
 pub(crate) struct Ctx<'a> {

@@ -4,8 +4,8 @@ use vehron_core::slots::ModelInfo;
 
 use crate::error::{Ctx, LoadError, LoadErrorKind};
 use crate::instance::Instance;
-use crate::load::{check_channels, finish_info};
-use crate::slot::KINDS;
+use crate::load::{check_description, finish_info};
+use crate::slot::kind_of_interface;
 use crate::{sha256_hex, Host};
 
 /// What `vehron model inspect` prints.
@@ -18,7 +18,9 @@ pub struct Inspection {
     pub package: String,
     /// e.g. `0.1.0`.
     pub version: String,
-    /// `battery-model` or `hvac-model`.
+    /// The slot it fills: `battery`, `hvac`, `motor`.
+    pub slot: String,
+    /// `battery-model`, `hvac-model` or `motor-model`.
     pub world: String,
     /// The exported interface, e.g. `vehron:models/battery@0.1.0`.
     pub interface: String,
@@ -26,7 +28,8 @@ pub struct Inspection {
     pub imports: Vec<String>,
     /// Imports WASI (gets the deterministic sandboxed WASI).
     pub uses_wasi: bool,
-    /// `describe()`, with `source` filled and `param_values` the defaults.
+    /// `describe()`, with `source` filled and `param_values` the scalar
+    /// defaults (table parameters have none).
     pub info: ModelInfo,
 }
 
@@ -37,11 +40,12 @@ impl Host {
         let sha = sha256_hex(bytes);
         let ctx = Ctx { path: display_path, sha: &sha };
         let pre = self.prepare(bytes, &ctx, None)?;
-        let kind = KINDS.iter().find(|k| k.interface == pre.export.interface).ok_or_else(|| ctx.err(LoadErrorKind::WrongWorld, format!("exports {}, which no slot takes", pre.export.full)))?;
+        let kind = kind_of_interface(&pre.export.interface).ok_or_else(|| ctx.err(LoadErrorKind::WrongWorld, format!("exports {}, which no slot takes", pre.export.full)))?;
         let mut inst = Instance::new(&self.engine, pre.needs_wasi, self.budget);
         let mut info = (kind.describe)(pre.adapter, pre.pre.clone(), &mut inst, &ctx)?;
-        check_channels(&info, &ctx)?;
-        finish_info(&mut info, bytes, display_path, &sha, &pre.export, kind.world, &[]);
+        check_description(&info, &ctx)?;
+        let defaults = info.params.iter().filter_map(|p| Some((p.name.clone(), vehron_core::ParamValue::Scalar(p.default_value?)))).collect();
+        finish_info(&mut info, bytes, display_path, &sha, &pre.export, kind.def.wit_world, defaults);
         self.remember(&pre.component, &sha, pre.code);
         Ok(Inspection {
             path: display_path.to_string(),
@@ -49,7 +53,8 @@ impl Host {
             size_bytes: bytes.len() as u64,
             package: pre.export.package.clone(),
             version: pre.export.version.clone(),
-            world: kind.world.to_string(),
+            slot: kind.def.name.to_string(),
+            world: kind.def.wit_world.to_string(),
             interface: pre.export.full.clone(),
             exports: pre.exports,
             imports: pre.imports,

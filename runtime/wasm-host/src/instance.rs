@@ -76,6 +76,14 @@ impl Instance {
         })
     }
 
+    /// Instantiation under the load budget. `Err((message, trapped))`:
+    /// an error that is not a trap (nor a limit) is the component's
+    /// exports not having the world's types, which wasmtime finds here.
+    pub fn instantiate_load<R>(&mut self, f: impl FnOnce(&mut Store<State>) -> wasmtime::Result<R>) -> Result<R, (String, bool)> {
+        let mut trapped = true;
+        self.call_load(|s| f(s).inspect_err(|e| trapped = e.downcast_ref::<Trap>().is_some() || e.chain().any(|c| c.downcast_ref::<MemoryLimitExceeded>().is_some()))).map_err(|m| (m, trapped))
+    }
+
     /// A per-step call.
     #[inline]
     pub fn call<R>(&mut self, f: impl FnOnce(&mut Store<State>) -> wasmtime::Result<R>) -> Result<R, SlotError> {

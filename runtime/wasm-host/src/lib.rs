@@ -1,11 +1,14 @@
-//! Runs battery and HVAC models shipped as sandboxed WebAssembly components.
+//! Runs battery, HVAC and traction-motor models shipped as sandboxed
+//! WebAssembly components.
 //!
 //! One [`Host`] per process owns the wasmtime `Engine` (configured for
 //! determinism and limits), the linkers and the compiled-code cache.
-//! [`Host::load_battery`] / [`Host::load_hvac`] check a component against
-//! the WIT (`wit/since_v0.1.0`, package `vehron:models@0.1.x`) *before*
-//! instantiating it, then give back a slot implementing
-//! [`vehron_core::slots::BatteryModel`] / [`vehron_core::slots::HvacModel`].
+//! [`Host::load_battery`] / [`Host::load_hvac`] / [`Host::load_motor`]
+//! check a component against the WIT (`wit/since_v0.1.0` and
+//! `wit/since_v0.2.0`, [`SUPPORTED_RANGE`]) and its parameters against
+//! what it declares *before* its `init` runs, then give back a slot
+//! implementing the core slot trait. Each slot kind is described once, by
+//! its `vehron_core::SlotDef`.
 //!
 //! The pieces, one concern each:
 //! * [`limits`]: size caps checked before compiling ([`MAX_COMPONENT_BYTES`],
@@ -14,18 +17,24 @@
 //!   advances a virtual clock instead of blocking);
 //! * `cache`: the compiled-code cache, verified before use;
 //! * `load`: the checks from bytes to a prepared component;
-//! * `slot` + `since_v0_1_0`: slot kinds and the adapter per WIT version;
+//! * `slot` + `since_v0_1_0` / `since_v0_2_0`: slot kinds and the adapter
+//!   per WIT version;
+//! * `description`, `params`: what `describe` says and what the YAML
+//!   gives, checked;
 //! * `instance`: calls into a guest and traps put into words;
 //! * `inspect`, `models`: what callers get back.
 
 mod cache;
+mod description;
 mod error;
 mod inspect;
 mod instance;
 pub mod limits;
 mod load;
 mod models;
+mod params;
 pub mod since_v0_1_0;
+pub mod since_v0_2_0;
 mod slot;
 mod wasi;
 
@@ -37,25 +46,28 @@ use std::thread::JoinHandle;
 use std::time::Duration;
 
 use sha2::{Digest, Sha256};
-use vehron_core::slots::{BatterySetup, HvacSetup};
+use vehron_core::slots::{BatterySetup, HvacSetup, MotorSetup, SlotDef};
+use vehron_core::ParamValue;
 use wasmtime::component::Linker;
 use wasmtime::{Config, Engine};
 
 pub use cache::{cache_info, clear_cache, CacheInfo, MAX_CACHE_BYTES};
+pub use description::{MAX_NAME_CHARS, MAX_PROVENANCE_CHARS, MAX_UNIT_CHARS};
 pub use error::{LoadError, LoadErrorKind};
 pub use inspect::Inspection;
 pub use limits::*;
-pub use models::{WasmBattery, WasmHvac};
+pub use models::{WasmBattery, WasmHvac, WasmMotor};
 pub use wasi::{CapturedOutput, FIXED_WALL_CLOCK_S, MONOTONIC_START_NS, MONOTONIC_STEP_NS};
 
 use cache::CodeCache;
 use instance::State;
 use since_v0_1_0 as v010;
+use since_v0_2_0 as v020;
 
 /// The WIT package the host speaks.
 pub const WIT_PACKAGE: &str = "vehron:models";
 /// Human-readable supported range, used in refusals.
-pub const SUPPORTED_RANGE: &str = "vehron:models@>=0.1.0, <0.2.0";
+pub const SUPPORTED_RANGE: &str = "vehron:models@>=0.1.0, <0.3.0";
 /// The wasmtime release the host is built with (part of the cache key).
 pub const WASMTIME_VERSION: &str = "48.0.11";
 
@@ -163,7 +175,9 @@ impl Host {
         let mut wasi_linker: Linker<State> = Linker::new(&engine);
         // `types` is a type-only interface; a component may still import it.
         for l in [&mut plain_linker, &mut wasi_linker] {
-            l.instance(v010::TYPES_INTERFACE).map_err(|e| format!("wasm linker: {e}"))?;
+            for types in [v010::TYPES_INTERFACE, v020::TYPES_INTERFACE] {
+                l.instance(types).map_err(|e| format!("wasm linker: {e}"))?;
+            }
         }
         wasi::add_to_linker(&mut wasi_linker).map_err(|e| format!("wasm linker (WASI): {e}"))?;
 
@@ -235,19 +249,29 @@ fn spawn_epoch_ticker(engine: &Engine, stop: &Arc<AtomicBool>) -> Result<JoinHan
 }
 
 /// Same as [`Host::load_battery`].
-pub fn load_battery(host: &Host, bytes: &[u8], display_path: &str, setup: &BatterySetup, params: &[(String, f64)]) -> Result<WasmBattery, LoadError> {
+pub fn load_battery(host: &Host, bytes: &[u8], display_path: &str, setup: &BatterySetup, params: &[(String, ParamValue)]) -> Result<WasmBattery, LoadError> {
     host.load_battery(bytes, display_path, setup, params)
 }
 
 /// Same as [`Host::load_hvac`].
-pub fn load_hvac(host: &Host, bytes: &[u8], display_path: &str, setup: &HvacSetup, params: &[(String, f64)]) -> Result<WasmHvac, LoadError> {
+pub fn load_hvac(host: &Host, bytes: &[u8], display_path: &str, setup: &HvacSetup, params: &[(String, ParamValue)]) -> Result<WasmHvac, LoadError> {
     host.load_hvac(bytes, display_path, setup, params)
+}
+
+/// Same as [`Host::load_motor`].
+pub fn load_motor(host: &Host, bytes: &[u8], display_path: &str, setup: &MotorSetup, params: &[(String, ParamValue)]) -> Result<WasmMotor, LoadError> {
+    host.load_motor(bytes, display_path, setup, params)
+}
+
+/// The slot kinds this host fills, in `vehron_core::SLOTS` order.
+pub fn slot_defs() -> impl Iterator<Item = &'static SlotDef> {
+    slot::KINDS.iter().map(|k| &k.def)
 }
 
 /// Inspect with a throw-away host (default compiled-code cache). A caller
 /// that already has a [`Host`] should use [`Host::inspect`].
 pub fn inspect(bytes: &[u8], display_path: &str) -> Result<Inspection, LoadError> {
-    let host = Host::new().map_err(|m| LoadError { kind: LoadErrorKind::Instantiate, path: display_path.into(), sha256: Some(sha256_hex(bytes)), message: m })?;
+    let host = Host::new().map_err(|m| LoadError { kind: LoadErrorKind::HostStart, path: display_path.into(), sha256: Some(sha256_hex(bytes)), message: m })?;
     host.inspect(bytes, display_path)
 }
 
@@ -264,13 +288,22 @@ mod unit {
         sync::<Host>();
         send::<WasmBattery>();
         send::<WasmHvac>();
+        send::<WasmMotor>();
+    }
+
+    #[test]
+    fn kinds_follow_the_core_slot_definitions() {
+        let host: Vec<SlotDef> = slot_defs().copied().collect();
+        assert_eq!(host, vehron_core::slots::SLOTS.to_vec());
     }
 
     #[test]
     fn versions() {
         assert!(version_supported("0.1.0"));
         assert!(version_supported("0.1.7"));
-        assert!(!version_supported("0.2.0"));
+        assert!(version_supported("0.2.0"));
+        assert!(version_supported("0.2.3"));
+        assert!(!version_supported("0.3.0"));
         assert!(!version_supported("1.0.0"));
         assert!(!version_supported("0.1.0-rc1"));
         assert!(!version_supported(""));

@@ -5,13 +5,15 @@
 
 use std::time::{Duration, Instant};
 
-use vehron_core::slots::{ModelInfo, ModelSource};
+use vehron_core::slots::{ModelInfo, ModelSource, SlotDef};
+use vehron_core::ParamValue;
 use wasmtime::component::{Component, InstancePre};
 
+use crate::description::description_problem;
 use crate::error::{Ctx, LoadError, LoadErrorKind};
 use crate::instance::{Instance, State};
 use crate::limits;
-use crate::slot::{self, Loaded, SlotKind, WitAdapter, KINDS};
+use crate::slot::{self, kind_of_interface, Loaded, SlotKind, WitAdapter, KINDS};
 use crate::{sha256_hex, CodeSource, Host, LoadStats, SUPPORTED_RANGE, WIT_PACKAGE};
 
 /// `ns:pkg/iface@version`, split.
@@ -35,7 +37,7 @@ pub(crate) fn parse_name(name: &str) -> Option<ExportName> {
     Some(ExportName { full: name.to_string(), package: package.to_string(), interface: interface.to_string(), version: version.to_string() })
 }
 
-/// `>=0.1.0, <0.2.0` today: a version some adapter binds.
+/// [`SUPPORTED_RANGE`]: a version some adapter binds.
 pub(crate) fn version_supported(v: &str) -> bool {
     WitAdapter::for_version(v).is_some()
 }
@@ -57,7 +59,7 @@ pub(crate) struct Prepared {
 impl Host {
     /// Every check up to (not including) instantiation. `slot`: the
     /// interface the caller needs, `None` to take whichever kind it is.
-    pub(crate) fn prepare(&self, bytes: &[u8], ctx: &Ctx<'_>, slot: Option<&str>) -> Result<Prepared, LoadError> {
+    pub(crate) fn prepare(&self, bytes: &[u8], ctx: &Ctx<'_>, slot: Option<&SlotDef>) -> Result<Prepared, LoadError> {
         check_magic(bytes, ctx)?;
         limits::check_size(bytes).map_err(|m| ctx.err(LoadErrorKind::TooLarge, m))?;
         let t = Instant::now();
@@ -67,10 +69,10 @@ impl Host {
         let exports: Vec<String> = ty.exports(&self.engine).map(|(n, _)| n.to_string()).collect();
         let imports: Vec<String> = ty.imports(&self.engine).map(|(n, _)| n.to_string()).collect();
         let (export, adapter) = find_export(&exports, ctx)?;
-        if let Some(iface) = slot {
-            if export.interface != iface {
-                let needs = format!("{WIT_PACKAGE}/{iface}@{}", adapter.bound_version());
-                return Err(ctx.err(LoadErrorKind::WrongWorld, format!("exports {} but the {iface} slot needs {needs}", export.full)));
+        if let Some(def) = slot {
+            if export.interface != def.wit_interface {
+                let needs = format!("{WIT_PACKAGE}/{}@{}", def.wit_interface, adapter.bound_version().max(since(def)));
+                return Err(ctx.err(LoadErrorKind::WrongWorld, format!("exports {} but the {} slot needs {needs}", export.full, def.name)));
             }
         }
         let needs_wasi = check_imports(&imports, ctx)?;
@@ -79,24 +81,26 @@ impl Host {
     }
 
     /// Loads a component of kind `S` and runs its `describe` and `init`.
-    pub(crate) fn load_slot<S: SlotKind>(&self, bytes: &[u8], display_path: &str, setup: &S::Setup, params: &[(String, f64)]) -> Result<Loaded<S>, LoadError> {
+    /// `params` are checked against the model's declarations first.
+    pub(crate) fn load_slot<S: SlotKind>(&self, bytes: &[u8], display_path: &str, setup: &S::Setup, params: &[(String, ParamValue)]) -> Result<Loaded<S>, LoadError> {
         let t0 = Instant::now();
         let sha = sha256_hex(bytes);
         let ctx = Ctx { path: display_path, sha: &sha };
-        let pre = self.prepare(bytes, &ctx, Some(S::INTERFACE))?;
+        let pre = self.prepare(bytes, &ctx, Some(&S::DEF))?;
         let mut inst = Instance::new(&self.engine, pre.needs_wasi, self.budget);
         let (guest, _) = slot::instantiate::<S>(pre.adapter, pre.pre.clone(), &mut inst, &ctx)?;
         let mut info = inst.call_load(|s| guest.describe(s)).map_err(|e| ctx.err(LoadErrorKind::Trap, format!("describe trapped: {e}")))?;
-        check_channels(&info, &ctx)?;
-        match inst.call_load(|s| guest.init(s, setup, params)) {
-            Ok(Ok(())) => {}
+        check_description(&info, &ctx)?;
+        let resolved = crate::params::resolve(&info.params, params, pre.adapter).map_err(|m| ctx.err(LoadErrorKind::BadParams, m))?;
+        let initial = match inst.call_load(|s| guest.init(s, setup, params)) {
+            Ok(Ok(initial)) => initial,
             Ok(Err(m)) => return Err(ctx.err(LoadErrorKind::GuestInit, format!("init failed: {m}"))),
             Err(e) => return Err(ctx.err(LoadErrorKind::Trap, format!("init trapped: {e}"))),
-        }
-        finish_info(&mut info, bytes, display_path, &sha, &pre.export, S::WORLD, params);
+        };
+        finish_info(&mut info, bytes, display_path, &sha, &pre.export, S::DEF.wit_world, resolved);
         let code = self.remember(&pre.component, &sha, pre.code);
         let stats = LoadStats { code, code_time: pre.code_time, total_time: t0.elapsed() };
-        Ok(Loaded { inst, guest, info, stats })
+        Ok(Loaded { inst, guest, info, stats, initial, calls: 0 })
     }
 
     /// Compiled code for `bytes`: from the cache when it holds a verified
@@ -127,21 +131,37 @@ impl Host {
     }
 }
 
+/// The first version that has a slot, e.g. `0.2.0` for the motor.
+fn since(def: &SlotDef) -> &'static str {
+    if def.since_minor >= 2 {
+        crate::since_v0_2_0::VERSION
+    } else {
+        crate::since_v0_1_0::VERSION
+    }
+}
+
 /// Our export among a component's exports, and the adapter of its version.
 fn find_export(exports: &[String], ctx: &Ctx<'_>) -> Result<(ExportName, WitAdapter), LoadError> {
-    let ours: Vec<ExportName> = exports.iter().filter_map(|e| parse_name(e)).filter(|p| p.package == WIT_PACKAGE && KINDS.iter().any(|k| k.interface == p.interface)).collect();
+    let ours: Vec<ExportName> = exports.iter().filter_map(|e| parse_name(e)).filter(|p| p.package == WIT_PACKAGE && kind_of_interface(&p.interface).is_some()).collect();
     let Some(first) = ours.first() else {
         let list = if exports.is_empty() { "nothing".to_string() } else { exports.join(", ") };
-        let kinds = KINDS.iter().map(|k| k.interface).collect::<Vec<_>>().join(" or ");
+        let kinds = KINDS.iter().map(|k| k.def.wit_interface).collect::<Vec<_>>().join(", ");
         return Err(ctx.err(LoadErrorKind::WrongWorld, format!("exports {list}, not a {WIT_PACKAGE} {kinds} interface (supported: {SUPPORTED_RANGE})")));
     };
     let Some(adapter) = WitAdapter::for_version(&first.version) else {
         let v = if first.version.is_empty() { "(unversioned)".to_string() } else { first.version.clone() };
         return Err(ctx.err(
             LoadErrorKind::UnsupportedVersion,
-            format!("exports {}, built against an unsupported version {WIT_PACKAGE}@{v} of the WIT (supported: {SUPPORTED_RANGE}); rebuild the model against wit/since_v0.1.0", first.full),
+            format!("exports {}, built against an unsupported version {WIT_PACKAGE}@{v} of the WIT (supported: {SUPPORTED_RANGE}); rebuild the model against wit/since_v0.2.0", first.full),
         ));
     };
+    let def = kind_of_interface(&first.interface).map(|k| k.def).expect("filtered above");
+    if adapter.minor() < def.since_minor {
+        return Err(ctx.err(
+            LoadErrorKind::WrongWorld,
+            format!("exports {}, but the {} slot is new in {WIT_PACKAGE}@{}; rebuild the model against wit/since_v0.2.0 (world {})", first.full, def.name, since(&def), def.wit_world),
+        ));
+    }
     if ours.len() > 1 {
         return Err(ctx.err(
             LoadErrorKind::WrongWorld,
@@ -176,32 +196,21 @@ fn check_imports(imports: &[String], ctx: &Ctx<'_>) -> Result<bool, LoadError> {
     Ok(needs_wasi)
 }
 
-/// Channel names become CSV column names (`battery.NAME`): each must be
-/// unique, non-empty, and free of separators, quotes, whitespace and
-/// control characters.
-pub(crate) fn check_channels(info: &ModelInfo, ctx: &Ctx<'_>) -> Result<(), LoadError> {
-    let bad = |m: String| {
-        Err(ctx.err(LoadErrorKind::BadChannels, format!("describe declares {m}; channel names become CSV columns, so each must be unique and use no comma, quote, whitespace or control character")))
-    };
-    for (i, c) in info.channels.iter().enumerate() {
-        if c.name.is_empty() {
-            return bad(format!("channel {} with an empty name", i + 1));
-        }
-        if let Some(ch) = c.name.chars().find(|ch| matches!(ch, ',' | '"' | '\'' | ';') || ch.is_whitespace() || ch.is_control()) {
-            return bad(format!("channel {:?} containing {ch:?}", c.name));
-        }
-        if info.channels[..i].iter().any(|d| d.name == c.name) {
-            return bad(format!("channel {:?} twice", c.name));
-        }
+/// Refuses a description whose names, units or provenance the host cannot
+/// use (see `description.rs`).
+pub(crate) fn check_description(info: &ModelInfo, ctx: &Ctx<'_>) -> Result<(), LoadError> {
+    match description_problem(info) {
+        None => Ok(()),
+        Some(m) => Err(ctx.err(LoadErrorKind::InvalidDescription, format!("invalid description from describe: {m}"))),
     }
-    Ok(())
 }
 
 fn check_magic(bytes: &[u8], ctx: &Ctx<'_>) -> Result<(), LoadError> {
     if bytes.len() < 8 || &bytes[0..4] != b"\0asm" {
-        return Err(
-            ctx.err(LoadErrorKind::NotWasm, "is not a WebAssembly file (no \\0asm header); a model must be a WebAssembly component (.wasm) exporting vehron:models/battery or vehron:models/hvac")
-        );
+        return Err(ctx.err(
+            LoadErrorKind::NotWasm,
+            "is not a WebAssembly file (no \\0asm header); a model must be a WebAssembly component (.wasm) exporting a vehron:models slot interface (battery, hvac or motor)",
+        ));
     }
     match bytes[4..8] {
         [1, 0, 0, 0] => Err(ctx.err(
@@ -213,22 +222,11 @@ fn check_magic(bytes: &[u8], ctx: &Ctx<'_>) -> Result<(), LoadError> {
     }
 }
 
-pub(crate) fn finish_info(info: &mut ModelInfo, bytes: &[u8], path: &str, sha: &str, export: &ExportName, world: &str, params: &[(String, f64)]) {
+/// Fills what the host knows of a loaded model: where it came from and
+/// the parameter values its `init` worked with.
+pub(crate) fn finish_info(info: &mut ModelInfo, bytes: &[u8], path: &str, sha: &str, export: &ExportName, world: &str, param_values: Vec<(String, ParamValue)>) {
     info.kind = "wasm".into();
     info.source =
         Some(ModelSource { path: path.to_string(), size_bytes: bytes.len() as u64, sha256: sha.to_string(), wit_package: format!("{}@{}", export.package, export.version), world: world.to_string() });
-    let mut values: Vec<(String, vehron_core::ParamValue)> = info
-        .params
-        .iter()
-        .filter_map(|p| {
-            let v = params.iter().rev().find(|(n, _)| *n == p.name).map(|(_, v)| *v).or(p.default_value)?;
-            Some((p.name.clone(), vehron_core::ParamValue::Scalar(v)))
-        })
-        .collect();
-    for (n, v) in params {
-        if !values.iter().any(|(m, _)| m == n) {
-            values.push((n.clone(), vehron_core::ParamValue::Scalar(*v)));
-        }
-    }
-    info.param_values = values;
+    info.param_values = param_values;
 }

@@ -1,18 +1,26 @@
 //! Adapter for guests built against `vehron:models@0.1.x`
-//! (`wit/since_v0.1.0`). One module per supported WIT version, Zed-style:
-//! a later `since_v0_2_0.rs` would add its own bindings and conversions
-//! and a [`crate::slot::WitAdapter`] variant; the rest of the host stays
-//! as it is.
+//! (`wit/since_v0.1.0`). One module per supported WIT version, Zed-style
+//! (`since_v0_2_0.rs` is the next): its own bindings and conversions to
+//! the core records, and a [`crate::slot::WitAdapter`] variant.
+//!
+//! What 0.1 lacks is filled in as "unknown": no provenance; scalar
+//! parameters only (the host refuses a table before `init`); a 0.1
+//! battery has no rest state or limits of its own (`WasmBattery` reports
+//! the setup's rest state with both limits `f64::MAX`, so the engine does
+//! not bound the first window, as before 0.2); channel values come from a
+//! second guest call, `channels()`, after each `step`, as the 0.1
+//! contract says.
 //!
 //! The two worlds are generated separately because each `bindgen!` emits
 //! one world struct.
 
-use vehron_core::slots as core;
+use vehron_core::slots::{self as core, SlotError};
+use vehron_core::ParamValue;
 use wasmtime::component::InstancePre;
 use wasmtime::Store;
 
 use crate::instance::State;
-use crate::slot::{Battery, Guest, GuestPre, Hvac};
+use crate::slot::{fill_channels, Battery, Guest, GuestPre, Hvac};
 
 /// The exact WIT version the bindings are generated from (wasmtime
 /// matches semver-compatible 0.1.x exports against it).
@@ -61,8 +69,9 @@ macro_rules! types_conv {
             }
         }
 
-        fn $params(p: &[(String, f64)]) -> Vec<$world::vehron::models::types::Param> {
-            p.iter().map(|(n, v)| $world::vehron::models::types::Param { name: n.clone(), value: *v }).collect()
+        /// Scalars only: tables were refused before `init`.
+        fn $params(p: &[(String, ParamValue)]) -> Vec<$world::vehron::models::types::Param> {
+            p.iter().filter_map(|(n, v)| Some($world::vehron::models::types::Param { name: n.clone(), value: v.as_scalar()? })).collect()
         }
     };
 }
@@ -88,17 +97,32 @@ macro_rules! world_adapter {
                 self.$getter().call_describe(store).map($info)
             }
 
-            fn init(&self, store: &mut Store<State>, setup: &<$kind as crate::slot::SlotKind>::Setup, params: &[(String, f64)]) -> wasmtime::Result<Result<(), String>> {
-                self.$getter().call_init(store, $setup(setup), &$params(params))
+            fn init(
+                &self,
+                store: &mut Store<State>,
+                setup: &<$kind as crate::slot::SlotKind>::Setup,
+                params: &[(String, ParamValue)],
+            ) -> wasmtime::Result<Result<Option<<$kind as crate::slot::SlotKind>::Output>, String>> {
+                Ok(self.$getter().call_init(store, $setup(setup), &$params(params))?.map(|()| None))
             }
 
+            /// `step`, then (when the model declares any) `channels`.
             #[inline]
-            fn step(&self, store: &mut Store<State>, input: &<$kind as crate::slot::SlotKind>::Input) -> wasmtime::Result<Result<<$kind as crate::slot::SlotKind>::Output, String>> {
-                Ok(self.$getter().call_step(store, $input(input))?.map($output))
-            }
-
-            fn channels(&self, store: &mut Store<State>) -> wasmtime::Result<Vec<f64>> {
-                self.$getter().call_channels(store)
+            fn step(
+                &self,
+                store: &mut Store<State>,
+                input: &<$kind as crate::slot::SlotKind>::Input,
+                channels: &mut [f64],
+            ) -> wasmtime::Result<Result<<$kind as crate::slot::SlotKind>::Output, SlotError>> {
+                let out = match self.$getter().call_step(&mut *store, $input(input))? {
+                    Ok(o) => $output(o),
+                    Err(m) => return Ok(Err(SlotError::Guest(m))),
+                };
+                if channels.is_empty() {
+                    return Ok(Ok(out));
+                }
+                let values = self.$getter().call_channels(store)?;
+                Ok(fill_channels(&values, channels).map(|()| out))
             }
         }
     };

@@ -28,15 +28,17 @@ fn ecm_battery_loads_and_runs() {
     let init = m.initial();
     assert_eq!(init.soc, 0.8);
     assert_eq!(init.current_a, 0.0);
+    // A 0.1 battery states no limits: "unknown", the first window unbounded.
+    assert_eq!((init.max_discharge_power_w, init.max_charge_power_w), (f64::MAX, f64::MAX));
     let mut soc = 0.8;
+    let mut ch = vec![0.0; info.channels.len()];
     for i in 0..600 {
-        let o = m.step(&battery_input(demand(i))).unwrap();
+        let o = m.step(&battery_input(demand(i)), &mut ch).unwrap();
         assert!(o.soc > 0.0 && o.soc < 1.0);
         soc = o.soc;
     }
     assert!(soc != 0.8);
-    let mut ch = vec![0.0; info.channels.len()];
-    m.channels(&mut ch).unwrap();
+    assert_eq!(m.calls(), 600);
     assert!(ch.iter().all(|v| v.is_finite()));
     assert!(ch.iter().any(|v| *v != 0.0), "{ch:?}");
 }
@@ -45,10 +47,12 @@ fn ecm_battery_loads_and_runs() {
 fn ecm_params_are_passed_and_checked() {
     let host = host();
     let (b, p) = guest(ECM);
-    let m = host.load_battery(&b, &p, &battery_setup(), &[("c1_f".into(), 9000.0)]).unwrap();
+    let m = host.load_battery(&b, &p, &battery_setup(), &[scalar("c1_f", 9000.0)]).unwrap();
     assert!(m.info().param_values.contains(&("c1_f".to_string(), vehron_core::ParamValue::Scalar(9000.0))));
-    let e = host.load_battery(&b, &p, &battery_setup(), &[("nope".into(), 1.0)]).err().unwrap();
-    assert!(e.to_string().contains("unknown parameter 'nope'"), "{e}");
+    // Refused by the host before init, naming what the model declares.
+    let e = host.load_battery(&b, &p, &battery_setup(), &[scalar("nope", 1.0)]).err().unwrap();
+    assert_eq!(e.kind, vehron_wasm_host::LoadErrorKind::BadParams, "{e}");
+    assert!(e.to_string().contains("unknown parameter `nope`; the model declares: r0_ohm, r1_ohm, c1_f"), "{e}");
 }
 
 #[test]
@@ -58,14 +62,14 @@ fn heat_pump_hvac_loads_and_runs() {
     let mut m = host.load_hvac(&b, &p, &hvac_setup(), &[]).unwrap();
     assert_eq!(m.info().kind, "wasm");
     let mut cabin = 283.15;
+    let mut ch = vec![0.0; m.info().channels.len()];
     for _ in 0..600 {
-        let o = m.step(&hvac_input(cabin)).unwrap();
+        let o = m.step(&hvac_input(cabin), &mut ch).unwrap();
         assert!(o.electrical_power_w >= 0.0);
         cabin = o.cabin_temp_k;
     }
     assert!(cabin > 283.15, "cabin {cabin}");
-    let mut ch = vec![0.0; m.info().channels.len()];
-    m.channels(&mut ch).unwrap();
+    assert!(ch.iter().all(|v| v.is_finite()), "{ch:?}");
 }
 
 #[test]
@@ -77,12 +81,10 @@ fn two_fresh_instances_are_bit_identical() {
     let mut ca = vec![0.0; a.info().channels.len()];
     let mut cc = ca.clone();
     for i in 0..2000 {
-        let x = a.step(&battery_input(demand(i))).unwrap();
-        let y = c.step(&battery_input(demand(i))).unwrap();
+        let x = a.step(&battery_input(demand(i)), &mut ca).unwrap();
+        let y = c.step(&battery_input(demand(i)), &mut cc).unwrap();
         let bits = |o: &vehron_core::slots::BatteryOutput| [o.current_a, o.terminal_voltage_v, o.soc, o.ocv_v, o.loss_power_w, o.max_discharge_power_w, o.max_charge_power_w].map(f64::to_bits);
         assert_eq!(bits(&x), bits(&y), "step {i}");
-        a.channels(&mut ca).unwrap();
-        c.channels(&mut cc).unwrap();
         assert_eq!(ca.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), cc.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
     }
     // And a second host gives the same bits as the first.
@@ -90,7 +92,7 @@ fn two_fresh_instances_are_bit_identical() {
     let mut d = host2.load_battery(&b, &p, &battery_setup(), &[]).unwrap();
     let mut e = host.load_battery(&b, &p, &battery_setup(), &[]).unwrap();
     for i in 0..100 {
-        assert_eq!(d.step(&battery_input(demand(i))).unwrap().soc.to_bits(), e.step(&battery_input(demand(i))).unwrap().soc.to_bits());
+        assert_eq!(bstep(&mut d, &battery_input(demand(i))).unwrap().soc.to_bits(), bstep(&mut e, &battery_input(demand(i))).unwrap().soc.to_bits());
     }
 }
 
@@ -111,7 +113,7 @@ fn second_load_comes_from_the_cache() {
     let mut m3 = host2.load_battery(&b, &p, &battery_setup(), &[]).unwrap();
     assert_eq!(m3.load_stats().code, CodeSource::Cache);
     eprintln!("cold {:?}, cached {:?}, cached (new host) {:?}", m1.load_stats(), m2.load_stats(), m3.load_stats());
-    m3.step(&battery_input(1000.0)).unwrap();
+    bstep(&mut m3, &battery_input(1000.0)).unwrap();
     // A corrupt cache file is ignored and rewritten.
     std::fs::write(&files[0], b"corrupt").unwrap();
     let m4 = host2.load_battery(&b, &p, &battery_setup(), &[]).unwrap();
@@ -152,7 +154,7 @@ fn ns_per_call() {
     for i in 0..n {
         let mut inp = battery_input(if i % 2 == 0 { 20_000.0 } else { -20_000.0 });
         inp.dt_s = 0.1;
-        acc += m.step(&inp).unwrap().soc;
+        acc += bstep(&mut m, &inp).unwrap().soc;
     }
     let ns = t.elapsed().as_nanos() as f64 / n as f64;
     println!("ECM step: {ns:.0} ns/call ({acc})");

@@ -26,7 +26,7 @@ fn load_err(host: &Host, name: &str) -> LoadError {
 /// The control case loads and steps on this host.
 fn assert_host_still_works(host: &Host) {
     let mut b = load(host, "battery_well_behaved.wasm").expect("well-behaved fixture loads");
-    let o = b.step(&battery_input(10_000.0)).expect("well-behaved step");
+    let o = bstep(&mut b, &battery_input(10_000.0)).expect("well-behaved step");
     assert!(o.current_a > 0.0 && o.soc < 0.8, "{o:?}");
 }
 
@@ -70,15 +70,20 @@ fn fixture_not_wasm_and_core_module() {
 }
 
 #[test]
+fn a_component_claiming_0_2_0_with_the_0_1_shapes_is_refused_by_type() {
+    let e = load_err(&host(), "battery_wit_0_2_0.wasm");
+    assert_eq!(e.kind, LoadErrorKind::WrongWorld, "{e}");
+    assert!(e.to_string().contains("does not match vehron:models/battery@0.2.0"), "{e}");
+}
+
+#[test]
 fn unsupported_versions_are_refused_before_instantiation() {
     let host = host();
-    for (f, v) in [("battery_wit_0_2_0.wasm", "0.2.0"), ("battery_wit_1_0_0.wasm", "1.0.0")] {
-        let e = load_err(&host, f);
-        assert_eq!(e.kind, LoadErrorKind::UnsupportedVersion, "{e}");
-        let s = e.to_string();
-        assert!(s.contains(&format!("vehron:models/battery@{v}")), "{s}");
-        assert!(s.contains("supported: vehron:models@>=0.1.0, <0.2.0"), "{s}");
-    }
+    let e = load_err(&host, "battery_wit_1_0_0.wasm");
+    assert_eq!(e.kind, LoadErrorKind::UnsupportedVersion, "{e}");
+    let s = e.to_string();
+    assert!(s.contains("vehron:models/battery@1.0.0"), "{s}");
+    assert!(s.contains("supported: vehron:models@>=0.1.0, <0.3.0"), "{s}");
     assert_host_still_works(&host);
 }
 
@@ -101,11 +106,11 @@ fn init_error_is_the_guests_own_message() {
     let e = load_err(&host, "battery_init_error.wasm");
     assert_eq!(e.kind, LoadErrorKind::GuestInit, "{e}");
     assert!(e.to_string().contains("cell voltage out of range"), "{e}");
-    // Unknown parameter: refused by the guest's init.
+    // Unknown parameter: refused by the host before the guest's init.
     let (b, p) = fixture("battery_well_behaved.wasm");
-    let e = host.load_battery(&b, &p, &battery_setup(), &[("bogus".into(), 1.0)]).err().unwrap();
-    assert_eq!(e.kind, LoadErrorKind::GuestInit, "{e}");
-    assert!(e.to_string().contains("unknown parameter 'bogus'"), "{e}");
+    let e = host.load_battery(&b, &p, &battery_setup(), &[scalar("bogus", 1.0)]).err().unwrap();
+    assert_eq!(e.kind, LoadErrorKind::BadParams, "{e}");
+    assert!(e.to_string().contains("unknown parameter `bogus`"), "{e}");
     assert_host_still_works(&host);
 }
 
@@ -114,14 +119,12 @@ fn infinite_loop_runs_out_of_fuel_and_the_instance_dies() {
     let host = host();
     let mut b = load(&host, "battery_infinite_loop.wasm").unwrap();
     let t = std::time::Instant::now();
-    let m = trap_msg(b.step(&battery_input(1000.0)));
+    let m = trap_msg(bstep(&mut b, &battery_input(1000.0)));
     assert!(m.contains("ran out of fuel (infinite loop?)"), "{m}");
     assert!(t.elapsed().as_secs_f64() < 2.0);
     assert!(b.is_dead());
-    let m = trap_msg(b.step(&battery_input(1000.0)));
+    let m = trap_msg(bstep(&mut b, &battery_input(1000.0)));
     assert_eq!(m, "instance is unusable after an earlier trap");
-    let mut ch = [0.0; 0];
-    assert!(matches!(b.channels(&mut ch), Ok(()) | Err(SlotError::Trap(_))));
     assert_host_still_works(&host);
 }
 
@@ -129,9 +132,9 @@ fn infinite_loop_runs_out_of_fuel_and_the_instance_dies() {
 fn memory_hog_hits_the_memory_limit() {
     let host = host();
     let mut b = load(&host, "battery_memory_hog.wasm").unwrap();
-    let m = trap_msg(b.step(&battery_input(1000.0)));
+    let m = trap_msg(bstep(&mut b, &battery_input(1000.0)));
     assert!(m.contains("exceeded the 64 MiB memory limit"), "{m}");
-    assert_eq!(trap_msg(b.step(&battery_input(1.0))), "instance is unusable after an earlier trap");
+    assert_eq!(trap_msg(bstep(&mut b, &battery_input(1.0))), "instance is unusable after an earlier trap");
     assert_host_still_works(&host);
 }
 
@@ -139,7 +142,7 @@ fn memory_hog_hits_the_memory_limit() {
 fn panic_with_wasi_reports_stderr() {
     let host = host();
     let mut b = load(&host, "battery_panic_stderr.wasm").unwrap();
-    let m = trap_msg(b.step(&battery_input(1000.0)));
+    let m = trap_msg(bstep(&mut b, &battery_input(1000.0)));
     assert!(m.starts_with("panicked: "), "{m}");
     assert!(m.contains("fixture panic: cell 7 thermal runaway"), "{m}");
     let cap = b.captured_output();
@@ -151,7 +154,7 @@ fn panic_with_wasi_reports_stderr() {
 fn panic_without_wasi_is_an_unreachable_trap() {
     let host = host();
     let mut b = load(&host, "battery_panic_trap.wasm").unwrap();
-    let m = trap_msg(b.step(&battery_input(1000.0)));
+    let m = trap_msg(bstep(&mut b, &battery_input(1000.0)));
     assert!(m.contains("unreachable"), "{m}");
     assert!(m.contains("Guest>::step"), "function names from the backtrace: {m}");
     assert_eq!(b.captured_output(), Default::default());
@@ -162,12 +165,12 @@ fn panic_without_wasi_is_an_unreachable_trap() {
 fn nan_and_out_of_range_outputs_are_bad_output() {
     let host = host();
     let mut b = load(&host, "battery_nan_current.wasm").unwrap();
-    match b.step(&battery_input(1000.0)) {
+    match bstep(&mut b, &battery_input(1000.0)) {
         Err(SlotError::BadOutput(m)) => assert!(m.contains("current-a is NaN"), "{m}"),
         other => panic!("{other:?}"),
     }
     let mut b = load(&host, "battery_soc_out_of_range.wasm").unwrap();
-    match b.step(&battery_input(1000.0)) {
+    match bstep(&mut b, &battery_input(1000.0)) {
         Err(SlotError::BadOutput(m)) => assert!(m.contains("soc is 1.7"), "{m}"),
         other => panic!("{other:?}"),
     }
@@ -208,7 +211,7 @@ fn all_hostile_fixtures_on_one_host() {
     }
     for f in ["battery_infinite_loop.wasm", "battery_memory_hog.wasm", "battery_panic_stderr.wasm", "battery_panic_trap.wasm", "battery_nan_current.wasm", "battery_soc_out_of_range.wasm"] {
         let mut b = load(&host, f).unwrap();
-        assert!(b.step(&battery_input(5000.0)).is_err(), "{f}");
+        assert!(bstep(&mut b, &battery_input(5000.0)).is_err(), "{f}");
     }
     assert_host_still_works(&host);
 }
@@ -217,7 +220,7 @@ fn all_hostile_fixtures_on_one_host() {
 fn stack_overflow_in_linear_memory_is_called_so() {
     let host = host();
     let mut b = load(&host, "battery_stack_overflow.wasm").unwrap();
-    let m = trap_msg(b.step(&battery_input(1000.0)));
+    let m = trap_msg(bstep(&mut b, &battery_input(1000.0)));
     assert!(m.starts_with("stack overflow"), "{m}");
     assert_host_still_works(&host);
 }
@@ -229,7 +232,7 @@ fn epoch_deadline_stops_a_guest_that_fuel_would_not() {
     let budget = Budget { step_fuel: u64::MAX / 2, call_deadline: std::time::Duration::from_millis(200), ..Budget::default() };
     let host = host().with_budget(budget);
     let mut b = load(&host, "battery_infinite_loop.wasm").unwrap();
-    let m = trap_msg(b.step(&battery_input(1000.0)));
+    let m = trap_msg(bstep(&mut b, &battery_input(1000.0)));
     assert_eq!(m, "wall-clock deadline of 200 ms exceeded");
     assert!(b.is_dead());
 }
@@ -237,9 +240,11 @@ fn epoch_deadline_stops_a_guest_that_fuel_would_not() {
 #[test]
 fn bad_channel_names_are_refused_at_load() {
     let host = host();
-    for (f, needle) in [("battery_channels_repeated.wasm", "channel \"v\" twice"), ("battery_channel_with_comma.wasm", "channel \"a,b\" containing ','")] {
+    for (f, needle) in
+        [("battery_channels_repeated.wasm", "channels[2] name \"v\" is declared twice"), ("battery_channel_with_comma.wasm", "channels[1] name \"a,b\" is not 1 to 64 characters of [a-z0-9_]")]
+    {
         let e = load_err(&host, f);
-        assert_eq!(e.kind, LoadErrorKind::BadChannels, "{e}");
+        assert_eq!(e.kind, LoadErrorKind::InvalidDescription, "{e}");
         assert!(e.to_string().contains(needle), "{e}");
     }
 }
@@ -251,9 +256,8 @@ fn sleeping_c_guest_advances_its_virtual_clock_only() {
     let mut b = load(&host, "battery_c_sleeper.wasm").expect("nanosleep(1000 s) in init returns, the clock moved 1000 s");
     let mut ch = [0.0];
     for _ in 0..3 {
-        b.step(&battery_input(1000.0)).unwrap();
+        vehron_core::slots::BatteryModel::step(&mut b, &battery_input(1000.0), &mut ch).unwrap();
     }
-    b.channels(&mut ch).unwrap();
     assert!(ch[0] >= 3000.0, "{ch:?}");
     assert!(t.elapsed().as_secs() < 60, "{:?}", t.elapsed());
 }

@@ -20,8 +20,8 @@ fn c_rint_battery_runs_in_the_wasi_sandbox_and_matches_the_rust_rint() {
     let (rb, rp) = fixture("battery_well_behaved.wasm");
     let mut r = host.load_battery(&rb, &rp, &battery_setup(), &[]).unwrap();
     for k in 0..3000 {
-        let x = c.step(&battery_input(demand(k))).unwrap();
-        let y = r.step(&battery_input(demand(k))).unwrap();
+        let x = bstep(&mut c, &battery_input(demand(k))).unwrap();
+        let y = bstep(&mut r, &battery_input(demand(k))).unwrap();
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0);
         assert!(close(x.soc, y.soc) && close(x.current_a, y.current_a), "step {k}: C {x:?} vs Rust {y:?}");
     }
@@ -40,14 +40,12 @@ fn go_thermostat_hvac_runs_and_is_deterministic() {
     let mut cha = vec![0.0; a.info().channels.len()];
     let mut chc = cha.clone();
     for k in 0..2000 {
-        let x = a.step(&hvac_input(ta)).unwrap_or_else(|e| panic!("step {k}: {e}; output {:?}", a.captured_output()));
-        let y = c.step(&hvac_input(tc)).unwrap();
+        let x = a.step(&hvac_input(ta), &mut cha).unwrap_or_else(|e| panic!("step {k}: {e}; output {:?}", a.captured_output()));
+        let y = c.step(&hvac_input(tc), &mut chc).unwrap();
         assert_eq!(x.electrical_power_w.to_bits(), y.electrical_power_w.to_bits(), "step {k}");
         assert_eq!(x.cabin_temp_k.to_bits(), y.cabin_temp_k.to_bits(), "step {k}");
         ta = x.cabin_temp_k;
         tc = y.cabin_temp_k;
-        a.channels(&mut cha).unwrap();
-        c.channels(&mut chc).unwrap();
         assert_eq!(cha, chc);
     }
     assert!(ta > 283.15, "cabin {ta}");

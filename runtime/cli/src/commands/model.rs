@@ -1,17 +1,18 @@
 //! `vehron model inspect|check`.
 
-use crate::args::{ModelCommand, Slot};
+use crate::args::ModelCommand;
 use crate::error::CliError;
 use crate::report::shown;
 use crate::{packaged, slots};
 use std::path::Path;
 use std::time::Instant;
-use vehron_core::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup};
+use vehron_core::slots::{ModelInfo, MotorInput, MotorModel, MotorOutput, MotorSetup, SlotDef, SlotError, SLOTS};
+use vehron_core::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup, ParamShape};
 
 pub fn model(m: ModelCommand) -> Result<(), CliError> {
     match m {
         ModelCommand::Inspect { file } => inspect(&file),
-        ModelCommand::Check { file, slot } => check(&file, slot),
+        ModelCommand::Check { file, slot } => check(&file, &slot),
     }
 }
 
@@ -48,19 +49,39 @@ fn inspect(file: &Path) -> Result<(), CliError> {
     println!("sha256     {}", i.sha256);
     println!("size       {} bytes", i.size_bytes);
     println!("world      {}:{}@{} ({})", i.package, i.world, i.version, i.interface);
+    println!("slot       {} (WIT {}@{})", i.slot, i.package, i.version);
     println!("model      {} {} — {}", shown(&i.info.name), shown(&i.info.version), shown(&i.info.description));
+    match &i.info.provenance {
+        Some(p) => println!("provenance {}; licence {}{}", shown(&p.author), shown(&p.license), p.url.as_deref().map_or_else(String::new, |u| format!("; {}", shown(u)))),
+        None => println!("provenance (not stated: WIT {} has no provenance)", i.version),
+    }
     println!("wasi       {}", if i.uses_wasi { "imports WASI (runs in the locked-down deterministic WASI context)" } else { "none" });
     println!("exports    {}", i.exports.join(", "));
     println!("imports    {}", if i.imports.is_empty() { "(none)".to_string() } else { i.imports.join(", ") });
-    println!("parameters");
-    for p in &i.info.params {
-        let default = p.default_value.map_or_else(|| "(table)".to_string(), |v| v.to_string());
-        println!("  {:<24} {:>12} {:<6} {}", shown(&p.name), default, shown(&p.unit), shown(&p.description));
-    }
+    print_params(&i.info);
     if !i.info.channels.is_empty() {
         println!("channels   {}", i.info.channels.iter().map(|c| format!("{} [{}]", shown(&c.name), shown(&c.unit))).collect::<Vec<_>>().join(", "));
     }
     Ok(())
+}
+
+/// One line per parameter: a scalar with its default, a table with its
+/// axes (names and units, in order) and whether the YAML must give it.
+fn print_params(info: &ModelInfo) {
+    println!("parameters");
+    for p in &info.params {
+        match &p.shape {
+            ParamShape::Scalar => {
+                let default = p.default_value.map_or_else(|| "-".to_string(), |v| v.to_string());
+                println!("  {:<24} {:>12} {:<6} {}", shown(&p.name), default, shown(&p.unit), shown(&p.description));
+            }
+            ParamShape::Table(axes) => {
+                let over = axes.iter().map(|a| format!("{} [{}]", shown(&a.name), shown(&a.unit))).collect::<Vec<_>>().join(" × ");
+                let need = if p.required { "required" } else { "optional" };
+                println!("  {:<24} {:>12} {:<6} {} (table over {over}; {need})", shown(&p.name), "(table)", shown(&p.unit), shown(&p.description));
+            }
+        }
+    }
 }
 
 /// A reference pack and cabin for the standard load profile.
@@ -79,51 +100,121 @@ fn battery_setup() -> BatterySetup {
     }
 }
 
-fn check(file: &Path, slot: Slot) -> Result<(), CliError> {
+/// A reference 150 kW traction motor.
+fn motor_setup() -> MotorSetup {
+    MotorSetup {
+        peak_power_w: 150e3,
+        peak_torque_nm: 310.0,
+        max_speed_rads: 1500.0,
+        base_speed_rads: 480.0,
+        max_regen_power_w: 80e3,
+        max_regen_torque_nm: 200.0,
+        inverter_efficiency: 0.97,
+        ambient_temp_k: 298.15,
+        dt_s: 0.1,
+    }
+}
+
+/// What a standard drive of one slot kind reports: steps run and the load time.
+type Drive = Result<(usize, std::time::Duration), CliError>;
+
+/// Loads a component into one slot kind and drives it.
+type DriveFn = fn(&vehron_wasm_host::Host, &[u8], &str) -> Drive;
+
+/// The standard drive of each slot kind, by slot definition.
+const DRIVES: [(&SlotDef, DriveFn); 3] = [(&vehron_core::slots::BATTERY_SLOT, drive_battery), (&vehron_core::slots::HVAC_SLOT, drive_hvac), (&vehron_core::slots::MOTOR_SLOT, drive_motor)];
+
+fn check(file: &Path, slot: &str) -> Result<(), CliError> {
     let (bytes, display) = read(file)?;
+    let def = SLOTS.iter().find(|d| d.name == slot).ok_or_else(|| CliError::input(format!("no slot named {slot}"), None))?;
+    let drive = DRIVES.iter().find(|(d, _)| d.name == def.name).map(|(_, f)| *f).ok_or_else(|| CliError::run(format!("no standard drive for the {slot} slot")))?;
     let host = slots::new_host().map_err(CliError::run)?;
-    let fail = |step: usize, e: vehron_core::SlotError| CliError::run(format!("{display}: step {step} of the standard profile: {e}"));
     let t0 = Instant::now();
-    let (steps, load_ms) = match slot {
-        Slot::Battery => {
-            let mut b = host.load_battery(&bytes, &display, &battery_setup(), &[]).map_err(|e| CliError::input(e.to_string(), None))?;
-            let load = t0.elapsed();
-            // 20 kW, -15 kW regen, 0 W rest, 250 kW beyond peak, in a loop.
-            let profile = [20e3, -15e3, 0.0, 250e3];
-            let mut extra = vec![0.0; b.info().channels.len()];
-            for k in 0..4000 {
-                let input = BatteryInput { dt_s: 0.5, power_demand_w: profile[(k / 100) % 4], ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
-                let o = BatteryModel::step(&mut b, &input, &mut extra).map_err(|e| fail(k, e))?;
-                vehron_core::slots::check_battery_output(&o).map_err(|e| fail(k, e))?;
-            }
-            (4000, load)
+    let (steps, load) = drive(&host, &bytes, &display)?;
+    let total = t0.elapsed() - load;
+    println!("ok: {display} passed {steps} steps of the standard {slot} profile; outputs finite and in range");
+    println!("load {:.1} ms, {:.0} ns per step (including the output check)", load.as_secs_f64() * 1e3, total.as_secs_f64() * 1e9 / steps as f64);
+    Ok(())
+}
+
+fn refused(e: vehron_wasm_host::LoadError) -> CliError {
+    CliError::input(e.to_string(), None)
+}
+
+fn failed(display: &str, step: usize, e: SlotError) -> CliError {
+    CliError::run(format!("{display}: step {step} of the standard profile: {e}"))
+}
+
+fn drive_battery(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Drive {
+    let t0 = Instant::now();
+    let mut b = host.load_battery(bytes, display, &battery_setup(), &[]).map_err(refused)?;
+    let load = t0.elapsed();
+    // 20 kW, -15 kW regen, 0 W rest, 250 kW beyond peak, in a loop.
+    let profile = [20e3, -15e3, 0.0, 250e3];
+    let mut extra = vec![0.0; b.info().channels.len()];
+    for k in 0..4000 {
+        let input = BatteryInput { dt_s: 0.5, power_demand_w: profile[(k / 100) % 4], ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
+        let o = BatteryModel::step(&mut b, &input, &mut extra).map_err(|e| failed(display, k, e))?;
+        vehron_core::slots::check_battery_output(&o).map_err(|e| failed(display, k, e))?;
+    }
+    Ok((4000, load))
+}
+
+fn drive_hvac(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Drive {
+    let setup = HvacSetup { cabin_temp_init_k: 263.15, setpoint_k: 295.15, ambient_temp_k: 263.15, dt_s: 2.0 };
+    let t0 = Instant::now();
+    let mut h = host.load_hvac(bytes, display, &setup, &[]).map_err(refused)?;
+    let load = t0.elapsed();
+    let mut extra = vec![0.0; h.info().channels.len()];
+    let mut cabin = 263.15;
+    for k in 0..4000 {
+        let ambient = if k < 2000 { 263.15 } else { 308.15 };
+        let input =
+            HvacInput { dt_s: 2.0, ambient_temp_k: ambient, cabin_temp_k: cabin, vehicle_speed_ms: 15.0, solar_irradiance_wm2: if k < 2000 { 0.0 } else { 800.0 }, occupants: 2, setpoint_k: 295.15 };
+        let o = HvacModel::step(&mut h, &input, &mut extra).map_err(|e| failed(display, k, e))?;
+        vehron_core::slots::check_hvac_output(&o).map_err(|e| failed(display, k, e))?;
+        cabin = o.cabin_temp_k;
+    }
+    Ok((4000, load))
+}
+
+/// Speeds from standstill to the rated maximum × torque requests from
+/// full regen to beyond peak, both quadrants: every output passes the
+/// slot's check and respects the envelope it states.
+fn drive_motor(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Drive {
+    let setup = motor_setup();
+    let t0 = Instant::now();
+    let mut m = host.load_motor(bytes, display, &setup, &[]).map_err(refused)?;
+    let load = t0.elapsed();
+    let mut extra = vec![0.0; m.info().channels.len()];
+    let torques = [-250.0, -120.0, -20.0, 0.0, 20.0, 120.0, 250.0, 400.0];
+    let mut k = 0;
+    for s in 0..=60 {
+        let speed = setup.max_speed_rads * f64::from(s) / 60.0;
+        for t in torques {
+            let input = MotorInput { dt_s: setup.dt_s, speed_rads: speed, torque_request_nm: t, dc_bus_voltage_v: 400.0, motor_temp_k: 330.0, coolant_temp_k: 310.0, ambient_temp_k: 298.15 };
+            let o = MotorModel::step(&mut m, &input, &mut extra).map_err(|e| failed(display, k, e))?;
+            vehron_core::slots::check_motor_output(&o, t).map_err(|e| failed(display, k, e))?;
+            check_envelope(&o, t).map_err(|e| failed(display, k, e))?;
+            k += 1;
         }
-        Slot::Hvac => {
-            let setup = HvacSetup { cabin_temp_init_k: 263.15, setpoint_k: 295.15, ambient_temp_k: 263.15, dt_s: 2.0 };
-            let mut h = host.load_hvac(&bytes, &display, &setup, &[]).map_err(|e| CliError::input(e.to_string(), None))?;
-            let load = t0.elapsed();
-            let mut extra = vec![0.0; h.info().channels.len()];
-            let mut cabin = 263.15;
-            for k in 0..4000 {
-                let ambient = if k < 2000 { 263.15 } else { 308.15 };
-                let input = HvacInput {
-                    dt_s: 2.0,
-                    ambient_temp_k: ambient,
-                    cabin_temp_k: cabin,
-                    vehicle_speed_ms: 15.0,
-                    solar_irradiance_wm2: if k < 2000 { 0.0 } else { 800.0 },
-                    occupants: 2,
-                    setpoint_k: 295.15,
-                };
-                let o = HvacModel::step(&mut h, &input, &mut extra).map_err(|e| fail(k, e))?;
-                vehron_core::slots::check_hvac_output(&o).map_err(|e| fail(k, e))?;
-                cabin = o.cabin_temp_k;
-            }
-            (4000, load)
-        }
-    };
-    let total = t0.elapsed() - load_ms;
-    println!("ok: {display} passed {steps} steps of the standard {slot:?} profile; outputs finite and in range");
-    println!("load {:.1} ms, {:.0} ns per step (including the output check)", load_ms.as_secs_f64() * 1e3, total.as_secs_f64() * 1e9 / steps as f64);
+    }
+    Ok((k, load))
+}
+
+/// The delivered torque lies within the envelope the model states, and
+/// DC power has the sign of the quadrant (losses come from the bus).
+fn check_envelope(o: &MotorOutput, request_nm: f64) -> Result<(), SlotError> {
+    let tol = 1e-9 * o.max_motoring_torque_nm.max(o.max_generating_torque_nm).max(1.0);
+    if o.torque_nm > o.max_motoring_torque_nm + tol || -o.torque_nm > o.max_generating_torque_nm + tol {
+        return Err(SlotError::BadOutput(format!("torque-nm {} lies outside the stated envelope (-{} ..= {})", o.torque_nm, o.max_generating_torque_nm, o.max_motoring_torque_nm)));
+    }
+    let within = request_nm.clamp(-o.max_generating_torque_nm, o.max_motoring_torque_nm);
+    if (o.torque_nm - within).abs() > tol.max(1e-6 * within.abs()) {
+        return Err(SlotError::BadOutput(format!("torque-nm {} for a request of {request_nm} N·m within an envelope that allows {within}", o.torque_nm)));
+    }
+    if o.torque_nm > 0.0 && o.dc_power_w <= 0.0 {
+        return Err(SlotError::BadOutput(format!("dc-power-w {} while motoring; expected > 0", o.dc_power_w)));
+    }
     Ok(())
 }

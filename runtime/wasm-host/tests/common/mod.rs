@@ -1,7 +1,7 @@
 #![allow(dead_code)]
 use std::path::PathBuf;
 
-use vehron_core::slots::{BatteryInput, BatterySetup, HvacInput, HvacSetup};
+use vehron_core::slots::{BatteryInput, BatteryModel, BatteryOutput, BatterySetup, HvacInput, HvacModel, HvacOutput, HvacSetup, MotorSetup, SlotError};
 use vehron_wasm_host::Host;
 
 pub const BUILD_CMD: &str = "cargo run --release --locked --manifest-path guest-models/Cargo.toml -p vehron-guest-build -- all";
@@ -72,4 +72,36 @@ pub fn hvac_input(cabin: f64) -> HvacInput {
 pub fn demand(i: usize) -> f64 {
     let t = i as f64;
     30_000.0 * (t * 0.05).sin() + 5_000.0 * (t * 0.31).cos()
+}
+
+/// One battery step with a channel buffer of the declared size.
+pub fn bstep(m: &mut impl BatteryModel, input: &BatteryInput) -> Result<BatteryOutput, SlotError> {
+    let mut ch = vec![0.0; m.info().channels.len()];
+    m.step(input, &mut ch)
+}
+
+/// One HVAC step with a channel buffer of the declared size.
+pub fn hstep(m: &mut impl HvacModel, input: &HvacInput) -> Result<HvacOutput, SlotError> {
+    let mut ch = vec![0.0; m.info().channels.len()];
+    m.step(input, &mut ch)
+}
+
+/// A scalar parameter as the loader gives it.
+pub fn scalar(name: &str, v: f64) -> (String, vehron_core::ParamValue) {
+    (name.to_string(), vehron_core::ParamValue::Scalar(v))
+}
+
+/// A 150 kW / 310 N·m traction motor.
+pub fn motor_setup() -> MotorSetup {
+    MotorSetup {
+        peak_power_w: 150e3,
+        peak_torque_nm: 310.0,
+        max_speed_rads: 1500.0,
+        base_speed_rads: 480.0,
+        max_regen_power_w: 80e3,
+        max_regen_torque_nm: 200.0,
+        inverter_efficiency: 0.97,
+        ambient_temp_k: 298.15,
+        dt_s: 0.1,
+    }
 }

@@ -12,3 +12,4 @@ mod package;
 mod physics;
 mod recorder;
 mod wasm;
+mod wasm_v0_2;

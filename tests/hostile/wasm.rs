@@ -103,7 +103,10 @@ fn repeated_or_unsafe_channel_names_are_refused() {
     {
         let t = tempfile::tempdir().unwrap();
         case(t.path(), &fixture(file));
-        run_case(t.path(), "out", &[]).assert_refused().assert_stderr_contains(needle).assert_stderr_contains("CSV columns");
+        // The model's own description is at fault: a model failure, exit 1.
+        let r = run_case(t.path(), "out", &[]);
+        assert_eq!(r.code, Some(1), "{file}: {}", r.stderr);
+        r.assert_no_panic().assert_stderr_contains(needle).assert_stderr_contains("CSV columns");
         assert!(entries(t.path()).is_empty(), "{file}: a refused component was cached");
     }
 }
@@ -211,7 +214,8 @@ fn swapped_cache_entry_is_not_run() {
 fn cache_is_private_and_holds_only_accepted_components() {
     let t = tempfile::tempdir().unwrap();
     case(t.path(), &fixture("battery_init_error.wasm"));
-    run_case(t.path(), "out", &[]).assert_refused();
+    // The model's init failed: exit 1 (a model failure, not bad input).
+    assert_eq!(run_case(t.path(), "out", &[]).assert_no_panic().code, Some(1));
     assert!(entries(t.path()).is_empty(), "a component refused at init was cached");
     case(t.path(), &shipped("rint_c_battery.wasm"));
     run_case(t.path(), "out", &[]).assert_ok();

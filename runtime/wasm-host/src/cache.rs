@@ -13,12 +13,16 @@
 //!   files owned by the current user; new ones are written to a temp file
 //!   created exclusively (`create_new`, no symlink follow) and renamed;
 //! * only components that loaded are cached; the cache is capped at
-//!   [`MAX_CACHE_BYTES`], oldest entries evicted first.
+//!   [`MAX_CACHE_BYTES`], oldest entries evicted first;
+//! * an entry is read, hashed and deserialised once per process: the
+//!   checked `Component` is kept in memory for later loads of the same
+//!   component, which therefore never re-read (or re-trust) the file.
 
 use std::fs::{File, OpenOptions};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Mutex;
 
 use sha2::{Digest, Sha256};
 use wasmtime::component::Component;
@@ -37,10 +41,18 @@ const TEMP_PREFIX: &str = ".tmp-";
 static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
 
 /// An opened, checked cache directory.
-#[derive(Debug)]
 pub(crate) struct CodeCache {
     dir: PathBuf,
     settings_hash: String,
+    /// Components this process took from (or wrote to) the cache, by the
+    /// component's sha256: later loads reuse the checked code.
+    checked: Mutex<Vec<(String, Component)>>,
+}
+
+impl std::fmt::Debug for CodeCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CodeCache").field("dir", &self.dir).finish_non_exhaustive()
+    }
 }
 
 /// What `vehron cache info` prints.
@@ -57,7 +69,7 @@ impl CodeCache {
     pub fn open(dir: &Path, settings_hash: &str) -> Result<CodeCache, String> {
         create_private_dir(dir).map_err(|e| format!("cannot create the compiled-code cache {}: {e}", dir.display()))?;
         check_private_dir(dir)?;
-        Ok(CodeCache { dir: dir.to_path_buf(), settings_hash: settings_hash.to_string() })
+        Ok(CodeCache { dir: dir.to_path_buf(), settings_hash: settings_hash.to_string(), checked: Mutex::new(Vec::new()) })
     }
 
     fn entry_path(&self, sha: &str) -> PathBuf {
@@ -74,9 +86,27 @@ impl CodeCache {
         format!("{MAGIC}\ncomponent {sha}\nwasmtime {WASMTIME_VERSION}\nengine {}\ncode {} {}\n", self.settings_hash, payload.len(), sha256_hex(payload))
     }
 
-    /// The cached code of component `sha`, if an entry exists and checks
-    /// out; a bad entry is removed.
+    /// The cached code of component `sha`: already checked by this
+    /// process, or from an entry that exists and checks out (a bad entry
+    /// is removed).
     pub fn load(&self, engine: &Engine, sha: &str) -> Option<Component> {
+        if let Some(c) = self.checked.lock().ok().and_then(|v| v.iter().find(|(s, _)| s == sha).map(|(_, c)| c.clone())) {
+            return Some(c);
+        }
+        let component = self.load_entry(engine, sha)?;
+        self.remember(sha, &component);
+        Some(component)
+    }
+
+    fn remember(&self, sha: &str, component: &Component) {
+        if let Ok(mut v) = self.checked.lock() {
+            if !v.iter().any(|(s, _)| s == sha) {
+                v.push((sha.to_string(), component.clone()));
+            }
+        }
+    }
+
+    fn load_entry(&self, engine: &Engine, sha: &str) -> Option<Component> {
         let path = self.entry_path(sha);
         let bytes = read_entry(&path)?;
         let payload = self.verified_payload(&bytes, sha);
@@ -112,6 +142,7 @@ impl CodeCache {
         if self.write_entry(&self.entry_path(sha), header.as_bytes(), &payload).is_err() {
             return false;
         }
+        self.remember(sha, component);
         evict_to(&self.dir, MAX_CACHE_BYTES);
         true
     }
@@ -309,10 +340,11 @@ mod tests {
         assert!(c.store(&component, "aaaa"));
         assert!(c.load(&engine, "aaaa").is_some());
         std::fs::copy(c.entry_path("aaaa"), c.entry_path("bbbb")).unwrap();
+        let c = open(t.path());
         assert!(c.load(&engine, "bbbb").is_none());
         assert!(!c.entry_path("bbbb").exists(), "the bad entry is removed");
         // Same component, other engine settings: not this host's code.
-        let other = CodeCache { dir: c.dir.clone(), settings_hash: "other".into() };
+        let other = CodeCache { dir: c.dir.clone(), settings_hash: "other".into(), checked: Mutex::new(Vec::new()) };
         std::fs::copy(c.entry_path("aaaa"), other.entry_path("aaaa")).unwrap();
         assert!(other.load(&engine, "aaaa").is_none());
     }
@@ -327,7 +359,9 @@ mod tests {
         let mut bytes = std::fs::read(&p).unwrap();
         *bytes.last_mut().unwrap() ^= 1;
         std::fs::write(&p, bytes).unwrap();
-        assert!(c.load(&engine, "aaaa").is_none());
+        // This process keeps the code it checked; a new one checks the file.
+        assert!(c.load(&engine, "aaaa").is_some());
+        assert!(open(t.path()).load(&engine, "aaaa").is_none());
     }
 
     #[test]

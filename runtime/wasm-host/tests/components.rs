@@ -114,11 +114,15 @@ fn second_load_comes_from_the_cache() {
     assert_eq!(m3.load_stats().code, CodeSource::Cache);
     eprintln!("cold {:?}, cached {:?}, cached (new host) {:?}", m1.load_stats(), m2.load_stats(), m3.load_stats());
     bstep(&mut m3, &battery_input(1000.0)).unwrap();
-    // A corrupt cache file is ignored and rewritten.
+    // A corrupt cache file: the host that checked the entry keeps its
+    // code; a new host ignores the file and rewrites it.
     std::fs::write(&files[0], b"corrupt").unwrap();
-    let m4 = host2.load_battery(&b, &p, &battery_setup(), &[]).unwrap();
+    assert_eq!(host2.load_battery(&b, &p, &battery_setup(), &[]).unwrap().load_stats().code, CodeSource::Cache);
+    let host3 = Host::new().unwrap().with_cache_dir(Some(dir.path().to_path_buf()));
+    let m4 = host3.load_battery(&b, &p, &battery_setup(), &[]).unwrap();
     assert_eq!(m4.load_stats().code, CodeSource::Compiled);
-    let m5 = host2.load_battery(&b, &p, &battery_setup(), &[]).unwrap();
+    let host4 = Host::new().unwrap().with_cache_dir(Some(dir.path().to_path_buf()));
+    let m5 = host4.load_battery(&b, &p, &battery_setup(), &[]).unwrap();
     assert_eq!(m5.load_stats().code, CodeSource::Cache);
 }
 

@@ -12,7 +12,8 @@ use std::process::Command;
 use std::time::Instant;
 use vehron_cli::slots::Slots;
 use vehron_config::{parse_vehicle, Filesystem, TestcaseConfig, VehicleConfig};
-use vehron_core::{BatteryInput, BatteryModel, BatterySetup};
+use vehron_core::slots::{MotorInput, MotorModel, MotorSetup};
+use vehron_core::{BatteryInput, BatteryModel, BatterySetup, HvacSetup};
 use vehron_engine::plan::native_battery;
 use vehron_engine::Simulation;
 use vehron_wasm_host::Host;
@@ -130,7 +131,12 @@ fn main() {
         ambient_temp_k: 296.15,
         dt_s: 0.5,
     };
-    for (name, file) in [("Rust ECM battery step (wasm)", &ecm), ("C Rint battery step (wasm)", &rint_c)] {
+    // The 0.2 test guests, when the fixtures are built (one call per
+    // window, channels in the result).
+    let fixture = |name: &str| Some(root().join("guest-models/out/fixtures").join(name)).filter(|p| p.is_file()).map(|p| p.display().to_string());
+    let mut batteries = vec![("Rust ECM battery step (wasm)", ecm.clone()), ("C Rint battery step (wasm)", rint_c.clone())];
+    batteries.extend(fixture("v0_2_battery_table.wasm").map(|f| ("Rint battery step, WIT 0.2 test guest (wasm)", f)));
+    for (name, file) in &batteries {
         let bytes = std::fs::read(file).unwrap();
         let mut b = host.load_battery(&bytes, file, &setup, &[]).unwrap();
         let mut ch = vec![0.0; b.info().channels.len()];
@@ -144,6 +150,32 @@ fn main() {
             }
         });
         out(format!("| {name} | {:.0} |", secs / n as f64 * 1e9));
+    }
+    if let Some(file) = fixture("v0_2_motor.wasm") {
+        let bytes = std::fs::read(&file).unwrap();
+        let setup = MotorSetup {
+            peak_power_w: 150e3,
+            peak_torque_nm: 300.0,
+            max_speed_rads: 1675.0,
+            base_speed_rads: 500.0,
+            max_regen_power_w: 75e3,
+            max_regen_torque_nm: 150.0,
+            inverter_efficiency: 0.97,
+            ambient_temp_k: 296.15,
+            dt_s: 0.1,
+        };
+        let mut m = host.load_motor(&bytes, &file, &setup, &[]).unwrap();
+        let mut ch = vec![0.0; m.info().channels.len()];
+        let input = MotorInput { dt_s: 0.1, speed_rads: 600.0, torque_request_nm: 120.0, dc_bus_voltage_v: 400.0, motor_temp_k: 330.0, coolant_temp_k: 310.0, ambient_temp_k: 296.15 };
+        let n = 200_000;
+        let secs = time(5, || {
+            for k in 0..n {
+                let mut i = input;
+                i.torque_request_nm = if k % 2 == 0 { 120.0 } else { -60.0 };
+                std::hint::black_box(MotorModel::step(&mut m, &i, &mut ch).unwrap());
+            }
+        });
+        out(format!("| motor step, WIT 0.2 test guest (wasm) | {:.0} |", secs / n as f64 * 1e9));
     }
     {
         let mut b = native_battery(&cases[1].1, &setup).unwrap();
@@ -163,14 +195,28 @@ fn main() {
     out(String::new());
     out("| component load | ms |".into());
     out("|---|---|".into());
+    let hvac_setup = HvacSetup { cabin_temp_init_k: 283.15, setpoint_k: 295.15, ambient_temp_k: 273.15, dt_s: 0.5 };
     for file in [&ecm, &go] {
         let bytes = std::fs::read(file).unwrap();
+        let load = |h: &Host| match file == &go {
+            true => h.load_hvac(&bytes, file, &hvac_setup, &[]).map(|_| ()),
+            false => h.load_battery(&bytes, file, &setup, &[]).map(|_| ()),
+        };
         let fresh = Host::new().unwrap().with_cache_dir(Some(cache.clone()));
-        let secs = time(11, || {
-            std::hint::black_box(fresh.load_battery(&bytes, file, &setup, &[]).ok());
-        });
+        load(&fresh).expect("loads");
+        let secs = time(11, || std::hint::black_box(load(&fresh)).unwrap());
         let name = Path::new(file.as_str()).file_name().unwrap().to_string_lossy().into_owned();
         out(format!("| {name}, cached (second and later loads) | {:.2} |", secs * 1e3));
+        // The first load in a new process: the entry is read, hashed and
+        // deserialised (the host's own start-up is not counted).
+        let mut first = Vec::new();
+        for _ in 0..11 {
+            let h = Host::new().unwrap().with_cache_dir(Some(cache.clone()));
+            let t = Instant::now();
+            load(&h).unwrap();
+            first.push(t.elapsed().as_secs_f64());
+        }
+        out(format!("| {name}, cached (first load of a process) | {:.2} |", median(first) * 1e3));
     }
 
     out(String::new());

@@ -61,14 +61,17 @@ pub struct LoadError {
     pub kind: LoadErrorKind,
     pub path: String,
     pub sha256: Option<String>,
+    /// The model's own name and version, once `describe` gave them.
+    pub model: Option<String>,
     pub message: String,
 }
 
 impl fmt::Display for LoadError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match &self.sha256 {
-            Some(h) => write!(f, "model {} (sha256 {h}): {}", self.path, self.message),
-            None => write!(f, "model {}: {}", self.path, self.message),
+        let about: Vec<String> = self.model.iter().cloned().chain(self.sha256.iter().map(|h| format!("sha256 {h}"))).collect();
+        match about.is_empty() {
+            true => write!(f, "model {}: {}", self.path, self.message),
+            false => write!(f, "model {} ({}): {}", self.path, about.join(", "), self.message),
         }
     }
 }
@@ -96,8 +99,15 @@ pub(crate) struct Ctx<'a> {
 
 impl Ctx<'_> {
     pub fn err(&self, kind: LoadErrorKind, message: impl Into<String>) -> LoadError {
-        LoadError { kind, path: self.path.to_string(), sha256: Some(self.sha.to_string()), message: message.into() }
+        LoadError { kind, path: self.path.to_string(), sha256: Some(self.sha.to_string()), model: None, message: message.into() }
     }
+}
+
+/// `` `name` version `` of a described model, for messages (its text made
+/// safe for a terminal and cut short).
+pub(crate) fn model_label(info: &vehron_core::slots::ModelInfo) -> String {
+    use vehron_core::text::{excerpt, terminal};
+    format!("`{}` {}", terminal(&excerpt(&info.name, 64)), terminal(&excerpt(&info.version, 32)))
 }
 
 /// The memory limiter's own error, so a trap can be recognised.

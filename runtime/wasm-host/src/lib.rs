@@ -271,7 +271,7 @@ pub fn slot_defs() -> impl Iterator<Item = &'static SlotDef> {
 /// Inspect with a throw-away host (default compiled-code cache). A caller
 /// that already has a [`Host`] should use [`Host::inspect`].
 pub fn inspect(bytes: &[u8], display_path: &str) -> Result<Inspection, LoadError> {
-    let host = Host::new().map_err(|m| LoadError { kind: LoadErrorKind::HostStart, path: display_path.into(), sha256: Some(sha256_hex(bytes)), message: m })?;
+    let host = Host::new().map_err(|m| LoadError { kind: LoadErrorKind::HostStart, path: display_path.into(), sha256: Some(sha256_hex(bytes)), model: None, message: m })?;
     host.inspect(bytes, display_path)
 }
 

@@ -91,11 +91,13 @@ impl Host {
         let (guest, _) = slot::instantiate::<S>(pre.adapter, pre.pre.clone(), &mut inst, &ctx)?;
         let mut info = inst.call_load(|s| guest.describe(s)).map_err(|e| ctx.err(LoadErrorKind::Trap, format!("describe trapped: {e}")))?;
         check_description(&info, &ctx)?;
-        let resolved = crate::params::resolve(&info.params, params, pre.adapter).map_err(|m| ctx.err(LoadErrorKind::BadParams, m))?;
+        // From here on, errors also name the model as it described itself.
+        let named = |e: LoadError| LoadError { model: Some(crate::error::model_label(&info)), ..e };
+        let resolved = crate::params::resolve(&info.params, params, pre.adapter).map_err(|m| named(ctx.err(LoadErrorKind::BadParams, m)))?;
         let initial = match inst.call_load(|s| guest.init(s, setup, params)) {
             Ok(Ok(initial)) => initial,
-            Ok(Err(m)) => return Err(ctx.err(LoadErrorKind::GuestInit, format!("init failed: {m}"))),
-            Err(e) => return Err(ctx.err(LoadErrorKind::Trap, format!("init trapped: {e}"))),
+            Ok(Err(m)) => return Err(named(ctx.err(LoadErrorKind::GuestInit, format!("init failed: {m}")))),
+            Err(e) => return Err(named(ctx.err(LoadErrorKind::Trap, format!("init trapped: {e}")))),
         };
         finish_info(&mut info, bytes, display_path, &sha, &pre.export, S::DEF.wit_world, resolved);
         let code = self.remember(&pre.component, &sha, pre.code);

@@ -150,5 +150,5 @@ impl Host {
 
 fn model_error(info: &ModelInfo, path: &str, message: String) -> LoadError {
     let sha256 = info.source.as_ref().map(|s| s.sha256.clone());
-    LoadError { kind: crate::LoadErrorKind::GuestInit, path: path.to_string(), sha256, message }
+    LoadError { kind: crate::LoadErrorKind::GuestInit, path: path.to_string(), sha256, model: Some(crate::error::model_label(info)), message }
 }

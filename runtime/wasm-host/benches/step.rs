@@ -72,6 +72,10 @@ fn fixture(name: &str) -> Option<Vec<u8>> {
 }
 
 fn main() {
+    // `VEHRON_BENCH_ONLY=v0_2`: only the 0.2 guests (for a profiler).
+    if std::env::var("VEHRON_BENCH_ONLY").as_deref() == Ok("v0_2") {
+        return v0_2_only();
+    }
     let setup = BatterySetup { dt_s: 0.1, ..common::battery_setup() };
     let ecm = component("ecm_2rc_battery.wasm");
     let cache = tempfile::tempdir().unwrap();
@@ -133,6 +137,15 @@ fn main() {
             g.load_stats().total_time.as_secs_f64() * 1e3,
             g.load_stats().code_time.as_secs_f64() * 1e3,
         );
+        // A new host (as a new process): the entry is read, hashed, deserialised.
+        let h2 = Host::new().unwrap().with_cache_dir(Some(cache.path().to_path_buf()));
+        let g2 = h2.load_hvac(&go, "go", &hsetup, &[]).unwrap();
+        println!(
+            "Go thermostat cached load, first in a new host: {:.2} ms (read+check+deserialize {:.2} ms, {:?})",
+            g2.load_stats().total_time.as_secs_f64() * 1e3,
+            g2.load_stats().code_time.as_secs_f64() * 1e3,
+            g2.load_stats().code
+        );
         let (ns, _) = hvac_ns_per_call(&mut g, n);
         println!("Go thermostat step: {ns:.0} ns/call");
     }
@@ -142,4 +155,23 @@ fn main() {
     let mut h = host.load_hvac(&hp, "hp", &hsetup, &[]).unwrap();
     let (ns, cabin) = hvac_ns_per_call(&mut h, n);
     println!("heat-pump step: {ns:.0} ns/call  [cabin {cabin:.3} K]");
+}
+
+/// The 0.2 battery and motor windows alone, longer, for a profiler.
+fn v0_2_only() {
+    let host = Host::new().unwrap().with_cache_dir(None);
+    let setup = BatterySetup { dt_s: 0.1, ..common::battery_setup() };
+    let n = 3_000_000;
+    if let Some(b) = fixture("v0_2_battery_table.wasm") {
+        let mut r = host.load_battery(&b, "rint-0.2", &setup, &[]).unwrap();
+        println!("Rint 0.2 fixture window: {:.0} ns/call", battery_ns_per_call(&mut r, n).0);
+    }
+    if let Some(b) = fixture("battery_well_behaved.wasm") {
+        let mut r = host.load_battery(&b, "rint-0.1", &setup, &[]).unwrap();
+        println!("Rint 0.1 fixture window: {:.0} ns/call", battery_ns_per_call(&mut r, n).0);
+    }
+    if let Some(b) = fixture("v0_2_motor.wasm") {
+        let mut m = host.load_motor(&b, "motor", &common::motor_setup(), &[]).unwrap();
+        println!("motor 0.2 fixture window: {:.0} ns/call", motor_ns_per_call(&mut m, n).0);
+    }
 }

@@ -45,6 +45,9 @@ pub(crate) struct Instance {
     pub dead: bool,
     pipes: Option<Pipes>,
     budget: Budget,
+    /// `deadline_ticks(budget.call_deadline)`, computed once: the u128
+    /// division behind it cost tens of ns on every step call.
+    call_ticks: u64,
 }
 
 impl Instance {
@@ -59,7 +62,7 @@ impl Instance {
         let mut store = Store::new(engine, state);
         store.limiter(|s| &mut s.limits);
         store.epoch_deadline_trap();
-        Instance { store, dead: false, pipes, budget }
+        Instance { store, dead: false, pipes, budget, call_ticks: deadline_ticks(budget.call_deadline) }
     }
 
     /// A load-time call: large budget, error converted to text (with the
@@ -91,7 +94,7 @@ impl Instance {
             return Err(SlotError::Trap(DEAD.into()));
         }
         let _ = self.store.set_fuel(self.budget.step_fuel);
-        self.store.set_epoch_deadline(deadline_ticks(self.budget.call_deadline));
+        self.store.set_epoch_deadline(self.call_ticks);
         match f(&mut self.store) {
             Ok(r) => Ok(r),
             Err(e) => {

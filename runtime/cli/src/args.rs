@@ -144,6 +144,12 @@ pub struct SchemaArgs {
     pub kind: SchemaKind,
 }
 
+/// `--slot` values from the core slot definitions, each described by the
+/// WIT world a component must export for it.
+fn slot_names() -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(vehron_core::slots::SLOTS.map(|d| clap::builder::PossibleValue::new(d.name).help(d.wit_world)))
+}
+
 #[derive(Subcommand, Debug)]
 pub enum ModelCommand {
     /// World, version, exports, imports, declared parameters and sha256.
@@ -156,7 +162,7 @@ pub enum ModelCommand {
         /// A component file, or a packaged model by name.
         file: PathBuf,
         /// Which slot the component is for (one of the slot kinds).
-        #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(vehron_core::slots::SLOTS.map(|d| d.name)))]
+        #[arg(long, value_parser = slot_names())]
         slot: String,
     },
 }

@@ -15,3 +15,4 @@ mod physics;
 mod recorder;
 mod tables;
 mod wasm;
+mod wasm_v0_2;

@@ -97,14 +97,16 @@ fn a_bad_csv_table_is_refused_at_its_line_before_any_run() {
 }
 
 #[test]
-fn a_wasm_motor_loads_but_the_native_engine_refuses_to_run_it() {
+fn a_battery_component_named_as_the_motor_is_refused_naming_the_motor_slot() {
     let t = tempfile::tempdir().unwrap();
     std::fs::copy(crate::common::repo().join("resources/models/rint_c_battery.wasm"), t.path().join("motor.wasm")).unwrap();
     let vehicle = BARE_VEHICLE.replace("motor:\n", "motor:\n  model: wasm\n  wasm_file: motor.wasm\n");
     write(t.path(), "v.yaml", &vehicle);
     vehron(t.path(), &["validate", "v.yaml"], DEADLINE).assert_ok();
     let (r, package) = run_pair(t.path(), &vehicle);
-    r.assert_refused().assert_stderr_contains("v.yaml:15:3: motor.wasm_file: this engine runs only the native motor models");
+    r.assert_refused()
+        .assert_stderr_contains("v.yaml:15:3: motor.wasm_file: model motor.wasm")
+        .assert_stderr_contains("exports vehron:models/battery@0.1.0 but the motor slot needs vehron:models/motor@0.2.0");
     assert!(package.is_none());
 }
 
@@ -116,6 +118,6 @@ fn a_table_for_a_numbers_only_component_is_refused_naming_the_key() {
     write(t.path(), "v.yaml", &vehicle);
     write(t.path(), "t.yaml", TESTCASE);
     let r = vehron(t.path(), &["run", "--vehicle", "v.yaml", "--testcase", "t.yaml", "--output", "out"], DEADLINE);
-    r.assert_refused().assert_stderr_contains("battery.params.ocv_v is a table: table parameters need a vehron:models@0.2.0 model");
+    r.assert_refused().assert_stderr_contains("parameter `ocv_v` is a table; table parameters need a vehron:models@0.2.0 model (this one is built against 0.1.0)");
     assert!(visible_dirs(&t.path().join("out")).is_empty(), "nothing written for bad input");
 }

@@ -98,10 +98,15 @@ fn guest_stack_overflow_is_called_a_stack_overflow() {
 
 #[test]
 fn repeated_or_unsafe_channel_names_are_refused() {
-    for (file, needle) in [("battery_channels_repeated.wasm", "channel \"v\" twice"), ("battery_channel_with_comma.wasm", "channel \"a,b\" containing ','")] {
+    for (file, needle) in
+        [("battery_channels_repeated.wasm", "channels[2] name \"v\" is declared twice"), ("battery_channel_with_comma.wasm", "channels[1] name \"a,b\" is not 1 to 64 characters of [a-z0-9_]")]
+    {
         let t = tempfile::tempdir().unwrap();
         case(t.path(), &fixture(file));
-        run_case(t.path(), "out", &[]).assert_refused().assert_stderr_contains(needle).assert_stderr_contains("CSV columns");
+        // The model's own description is at fault: a model failure, exit 1.
+        let r = run_case(t.path(), "out", &[]);
+        assert_eq!(r.code, Some(1), "{file}: {}", r.stderr);
+        r.assert_no_panic().assert_stderr_contains(needle).assert_stderr_contains("CSV columns");
         assert!(entries(t.path()).is_empty(), "{file}: a refused component was cached");
     }
 }
@@ -209,7 +214,8 @@ fn swapped_cache_entry_is_not_run() {
 fn cache_is_private_and_holds_only_accepted_components() {
     let t = tempfile::tempdir().unwrap();
     case(t.path(), &fixture("battery_init_error.wasm"));
-    run_case(t.path(), "out", &[]).assert_refused();
+    // The model's init failed: exit 1 (a model failure, not bad input).
+    assert_eq!(run_case(t.path(), "out", &[]).assert_no_panic().code, Some(1));
     assert!(entries(t.path()).is_empty(), "a component refused at init was cached");
     case(t.path(), &shipped("rint_c_battery.wasm"));
     run_case(t.path(), "out", &[]).assert_ok();

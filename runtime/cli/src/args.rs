@@ -144,12 +144,10 @@ pub struct SchemaArgs {
     pub kind: SchemaKind,
 }
 
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
-pub enum Slot {
-    /// The battery-model world.
-    Battery,
-    /// The hvac-model world.
-    Hvac,
+/// `--slot` values from the core slot definitions, each described by the
+/// WIT world a component must export for it.
+fn slot_names() -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(vehron_core::slots::SLOTS.map(|d| clap::builder::PossibleValue::new(d.name).help(d.wit_world)))
 }
 
 #[derive(Subcommand, Debug)]
@@ -163,9 +161,9 @@ pub enum ModelCommand {
     Check {
         /// A component file, or a packaged model by name.
         file: PathBuf,
-        /// Which slot the component is for.
-        #[arg(long)]
-        slot: Slot,
+        /// Which slot the component is for (one of the slot kinds).
+        #[arg(long, value_parser = slot_names())]
+        slot: String,
     },
 }
 

@@ -3,11 +3,11 @@
 
 use std::cell::OnceCell;
 use std::sync::atomic::{AtomicBool, Ordering};
-use vehron_config::{BatteryChoice, HvacChoice, VehicleConfig};
+use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
 use vehron_core::{BatteryModel, BatterySetup, HvacModel, HvacSetup, MotorModel, MotorSetup};
 use vehron_engine::plan::{native_battery, native_hvac, native_motor, SlotFactory};
-use vehron_wasm_host::Host;
+use vehron_wasm_host::{Host, LoadError};
 
 /// Set by `--no-cache`: every host of this process runs without the
 /// compiled-code cache.
@@ -58,31 +58,57 @@ impl Slots {
     fn host(&self) -> Result<&Host, SlotLoadError> {
         self.host.get_or_init(new_host).as_ref().map_err(|e| SlotLoadError::host(format!("cannot start the WebAssembly host: {e}")))
     }
-}
 
-impl SlotFactory for Slots {
-    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
+    /// The battery slot, with a typed error whose kind decides the exit code.
+    pub fn load_battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
         if let BatteryChoice::Wasm(w) = &v.battery_choice {
-            let bytes = v.wasm_bytes("battery_model").expect("the loader read the component");
-            let params = vehron_config::scalar_params("battery", &v.battery.params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
-            let b = self.host()?.load_battery(bytes, &w.display, setup, &params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
+            let bytes = v.wasm_bytes(vehron_core::slots::BATTERY_SLOT.input_role).expect("the loader read the component");
+            let b = self.host()?.load_battery(bytes, &w.display, setup, &v.battery.params).map_err(|e| located(&w.named_at, &e))?;
             return Ok(Box::new(b));
         }
         Ok(native_battery(v, setup).expect("a native choice"))
     }
 
-    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, SlotLoadError> {
+    /// The HVAC slot, likewise.
+    pub fn load_hvac(&self, v: &VehicleConfig, setup: &HvacSetup) -> Result<Box<dyn HvacModel>, SlotLoadError> {
         if let HvacChoice::Wasm(w) = &v.hvac_choice {
-            let bytes = v.wasm_bytes("hvac_model").expect("the loader read the component");
-            let params = vehron_config::scalar_params("hvac", &v.hvac.params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
-            let h = self.host()?.load_hvac(bytes, &w.display, setup, &params).map_err(|e| SlotLoadError::input(format!("{}: {e}", w.named_at)))?;
+            let bytes = v.wasm_bytes(vehron_core::slots::HVAC_SLOT.input_role).expect("the loader read the component");
+            let h = self.host()?.load_hvac(bytes, &w.display, setup, &v.hvac.params).map_err(|e| located(&w.named_at, &e))?;
             return Ok(Box::new(h));
         }
         Ok(native_hvac(v).expect("a native choice"))
     }
 
+    /// The traction-motor slot, likewise.
+    pub fn load_motor(&self, v: &VehicleConfig, setup: &MotorSetup) -> Result<Box<dyn MotorModel>, SlotLoadError> {
+        if let MotorChoice::Wasm(w) = &v.motor_choice {
+            let bytes = v.wasm_bytes(vehron_core::slots::MOTOR_SLOT.input_role).expect("the loader read the component");
+            let m = self.host()?.load_motor(bytes, &w.display, setup, &v.motor.params).map_err(|e| located(&w.named_at, &e))?;
+            return Ok(Box::new(m));
+        }
+        Ok(native_motor(v, setup).expect("a native choice"))
+    }
+}
+
+/// A host refusal, prefixed with where the YAML named the component; the
+/// kind (input, model, host) is kept.
+fn located(named_at: &str, e: &LoadError) -> SlotLoadError {
+    let mut typed = e.slot_error();
+    typed.message = format!("{named_at}: {}", typed.message);
+    typed
+}
+
+impl SlotFactory for Slots {
+    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
+        self.load_battery(v, setup)
+    }
+
+    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, SlotLoadError> {
+        self.load_hvac(v, setup)
+    }
+
     fn motor(&self, v: &VehicleConfig, setup: &MotorSetup) -> Result<Box<dyn MotorModel>, SlotLoadError> {
-        native_motor(v, setup).ok_or_else(|| SlotLoadError::input("a WebAssembly motor needs the wasm host's motor slot, which this build does not have yet"))
+        self.load_motor(v, setup)
     }
 }
 

@@ -103,18 +103,6 @@ fn value_json(v: &ParamValue) -> Json {
     }
 }
 
-/// Scalars only, for a model interface that takes numbers; a table is
-/// refused naming the key and the interface that accepts it.
-pub fn scalar_params(slot: &str, params: &[(String, ParamValue)]) -> Result<Vec<(String, f64)>, String> {
-    params
-        .iter()
-        .map(|(k, v)| match v {
-            ParamValue::Scalar(x) => Ok((k.clone(), *x)),
-            ParamValue::Table(_) => Err(format!("{slot}.params.{k} is a table: table parameters need a vehron:models@0.2.0 model")),
-        })
-        .collect()
-}
-
 /// Where a slot's tables are read from.
 pub(crate) struct ParamFiles<'a> {
     pub files: &'a dyn FileSource,

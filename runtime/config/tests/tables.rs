@@ -58,15 +58,6 @@ fn a_csv_table_is_an_input_of_the_vehicle() {
 }
 
 #[test]
-fn tables_refuse_a_scalar_only_model_interface() {
-    let v = load(INLINE, MOTOR).unwrap();
-    let e = scalar_params("battery", &v.battery.params).unwrap_err();
-    assert_eq!(e, "battery.params.ocv_v is a table: table parameters need a vehron:models@0.2.0 model");
-    let scalars = scalar_params("battery", &v.battery.params[..1]).unwrap();
-    assert_eq!(scalars, [("c1_f".to_string(), 9000.0)]);
-}
-
-#[test]
 fn the_motor_slot_takes_a_component_and_params() {
     let motor = "motor:\n  model: wasm\n  wasm_file: motor.wasm\n  params:\n    k_t: 0.5\n  peak_power_kw: 150\n  peak_torque_nm: 300\n  max_speed_rpm: 15000\n";
     let v = load("    c1_f: 9000\n", motor).unwrap();

@@ -9,7 +9,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use vehron_core::slots::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup};
+use vehron_core::slots::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup, MotorInput, MotorModel};
 use vehron_wasm_host::Host;
 
 #[path = "../tests/common/mod.rs"]
@@ -33,7 +33,49 @@ fn hvac_ns_per_call(h: &mut impl HvacModel, n: u32) -> (f64, f64) {
     (t.elapsed().as_nanos() as f64 / f64::from(n), cabin)
 }
 
+/// ns per battery window (one step, channels included) over `n` calls,
+/// alternating ±20 kW; also a checksum so the loop is not elided.
+fn battery_ns_per_call(m: &mut impl BatteryModel, n: u32) -> (f64, f64) {
+    let mut ch = vec![0.0; m.info().channels.len()];
+    let t = Instant::now();
+    let mut acc = 0.0;
+    for i in 0..n {
+        let inp = BatteryInput { dt_s: 0.1, power_demand_w: if i % 2 == 0 { 20_000.0 } else { -20_000.0 }, ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
+        acc += m.step(&inp, &mut ch).unwrap().soc;
+    }
+    (t.elapsed().as_nanos() as f64 / f64::from(n), acc)
+}
+
+/// ns per motor window over `n` calls sweeping speed and both quadrants.
+fn motor_ns_per_call(m: &mut impl MotorModel, n: u32) -> (f64, f64) {
+    let mut ch = vec![0.0; m.info().channels.len()];
+    let t = Instant::now();
+    let mut acc = 0.0;
+    for i in 0..n {
+        let inp = MotorInput {
+            dt_s: 0.1,
+            speed_rads: f64::from(i % 1000) * 0.9,
+            torque_request_nm: if i % 2 == 0 { 150.0 } else { -80.0 },
+            dc_bus_voltage_v: 400.0,
+            motor_temp_k: 330.0,
+            coolant_temp_k: 310.0,
+            ambient_temp_k: 298.15,
+        };
+        acc += m.step(&inp, &mut ch).unwrap().dc_power_w;
+    }
+    (t.elapsed().as_nanos() as f64 / f64::from(n), acc)
+}
+
+/// A fixture's bytes, when the fixtures are built.
+fn fixture(name: &str) -> Option<Vec<u8>> {
+    std::fs::read(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../guest-models/out/fixtures").join(name)).ok()
+}
+
 fn main() {
+    // `VEHRON_BENCH_ONLY=v0_2`: only the 0.2 guests (for a profiler).
+    if std::env::var("VEHRON_BENCH_ONLY").as_deref() == Ok("v0_2") {
+        return v0_2_only();
+    }
     let setup = BatterySetup { dt_s: 0.1, ..common::battery_setup() };
     let ecm = component("ecm_2rc_battery.wasm");
     let cache = tempfile::tempdir().unwrap();
@@ -56,31 +98,27 @@ fn main() {
     let mut m = warm;
     let n = 1_000_000;
     for round in 0..3 {
-        let t = Instant::now();
-        let mut acc = 0.0;
-        for i in 0..n {
-            let inp = BatteryInput { dt_s: 0.1, power_demand_w: if i % 2 == 0 { 20_000.0 } else { -20_000.0 }, ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
-            acc += m.step(&inp).unwrap().soc;
-        }
-        let ns = t.elapsed().as_nanos() as f64 / n as f64;
-        println!("ECM step (round {round}): {ns:.0} ns/call  [checksum {acc:.6}]");
+        let (ns, acc) = battery_ns_per_call(&mut m, n);
+        println!("ECM 0.1 window, step + channels (round {round}): {ns:.0} ns/call  [checksum {acc:.6}]");
     }
-    let mut ch = vec![0.0; m.info().channels.len()];
-    let t = Instant::now();
-    for _ in 0..n {
-        m.channels(&mut ch).unwrap();
-    }
-    println!("ECM channels ({} values): {:.0} ns/call", ch.len(), t.elapsed().as_nanos() as f64 / n as f64);
 
     // A trivial Rint guest (mostly call overhead), when the fixtures exist.
-    if let Ok(rint) = std::fs::read(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../guest-models/out/fixtures/battery_well_behaved.wasm")) {
+    if let Some(rint) = fixture("battery_well_behaved.wasm") {
         let mut r = host.load_battery(&rint, "rint", &setup, &[]).unwrap();
-        let t = Instant::now();
-        for i in 0..n {
-            let inp = BatteryInput { dt_s: 0.1, power_demand_w: if i % 2 == 0 { 20_000.0 } else { -20_000.0 }, ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
-            r.step(&inp).unwrap();
+        println!("Rint 0.1 fixture window: {:.0} ns/call", battery_ns_per_call(&mut r, n).0);
+    }
+    if let Some(b) = fixture("v0_2_battery_table.wasm") {
+        let table = vehron_core::Table { axes: vec![vehron_core::TableAxis { name: "soc".into(), unit: "1".into(), points: vec![0.0, 0.5, 1.0] }], values: vec![0.09, 0.08, 0.07] };
+        let mut r = host.load_battery(&b, "rint-0.2", &setup, &[("r0_ohm".into(), vehron_core::ParamValue::Table(table))]).unwrap();
+        for round in 0..3 {
+            println!("Rint 0.2 fixture window, channels in the result (round {round}): {:.0} ns/call", battery_ns_per_call(&mut r, n).0);
         }
-        println!("Rint fixture step: {:.0} ns/call", t.elapsed().as_nanos() as f64 / n as f64);
+    }
+    if let Some(b) = fixture("v0_2_motor.wasm") {
+        let mut mo = host.load_motor(&b, "motor", &common::motor_setup(), &[]).unwrap();
+        for round in 0..3 {
+            println!("motor 0.2 fixture window (round {round}): {:.0} ns/call", motor_ns_per_call(&mut mo, n).0);
+        }
     }
 
     // The Go thermostat (WASI sandbox), when built.
@@ -99,6 +137,15 @@ fn main() {
             g.load_stats().total_time.as_secs_f64() * 1e3,
             g.load_stats().code_time.as_secs_f64() * 1e3,
         );
+        // A new host (as a new process): the entry is read, hashed, deserialised.
+        let h2 = Host::new().unwrap().with_cache_dir(Some(cache.path().to_path_buf()));
+        let g2 = h2.load_hvac(&go, "go", &hsetup, &[]).unwrap();
+        println!(
+            "Go thermostat cached load, first in a new host: {:.2} ms (read+check+deserialize {:.2} ms, {:?})",
+            g2.load_stats().total_time.as_secs_f64() * 1e3,
+            g2.load_stats().code_time.as_secs_f64() * 1e3,
+            g2.load_stats().code
+        );
         let (ns, _) = hvac_ns_per_call(&mut g, n);
         println!("Go thermostat step: {ns:.0} ns/call");
     }
@@ -108,4 +155,23 @@ fn main() {
     let mut h = host.load_hvac(&hp, "hp", &hsetup, &[]).unwrap();
     let (ns, cabin) = hvac_ns_per_call(&mut h, n);
     println!("heat-pump step: {ns:.0} ns/call  [cabin {cabin:.3} K]");
+}
+
+/// The 0.2 battery and motor windows alone, longer, for a profiler.
+fn v0_2_only() {
+    let host = Host::new().unwrap().with_cache_dir(None);
+    let setup = BatterySetup { dt_s: 0.1, ..common::battery_setup() };
+    let n = 3_000_000;
+    if let Some(b) = fixture("v0_2_battery_table.wasm") {
+        let mut r = host.load_battery(&b, "rint-0.2", &setup, &[]).unwrap();
+        println!("Rint 0.2 fixture window: {:.0} ns/call", battery_ns_per_call(&mut r, n).0);
+    }
+    if let Some(b) = fixture("battery_well_behaved.wasm") {
+        let mut r = host.load_battery(&b, "rint-0.1", &setup, &[]).unwrap();
+        println!("Rint 0.1 fixture window: {:.0} ns/call", battery_ns_per_call(&mut r, n).0);
+    }
+    if let Some(b) = fixture("v0_2_motor.wasm") {
+        let mut m = host.load_motor(&b, "motor", &common::motor_setup(), &[]).unwrap();
+        println!("motor 0.2 fixture window: {:.0} ns/call", motor_ns_per_call(&mut m, n).0);
+    }
 }

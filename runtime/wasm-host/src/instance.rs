@@ -45,6 +45,9 @@ pub(crate) struct Instance {
     pub dead: bool,
     pipes: Option<Pipes>,
     budget: Budget,
+    /// `deadline_ticks(budget.call_deadline)`, computed once: the u128
+    /// division behind it cost tens of ns on every step call.
+    call_ticks: u64,
 }
 
 impl Instance {
@@ -59,7 +62,7 @@ impl Instance {
         let mut store = Store::new(engine, state);
         store.limiter(|s| &mut s.limits);
         store.epoch_deadline_trap();
-        Instance { store, dead: false, pipes, budget }
+        Instance { store, dead: false, pipes, budget, call_ticks: deadline_ticks(budget.call_deadline) }
     }
 
     /// A load-time call: large budget, error converted to text (with the
@@ -76,6 +79,14 @@ impl Instance {
         })
     }
 
+    /// Instantiation under the load budget. `Err((message, trapped))`:
+    /// an error that is not a trap (nor a limit) is the component's
+    /// exports not having the world's types, which wasmtime finds here.
+    pub fn instantiate_load<R>(&mut self, f: impl FnOnce(&mut Store<State>) -> wasmtime::Result<R>) -> Result<R, (String, bool)> {
+        let mut trapped = true;
+        self.call_load(|s| f(s).inspect_err(|e| trapped = e.downcast_ref::<Trap>().is_some() || e.chain().any(|c| c.downcast_ref::<MemoryLimitExceeded>().is_some()))).map_err(|m| (m, trapped))
+    }
+
     /// A per-step call.
     #[inline]
     pub fn call<R>(&mut self, f: impl FnOnce(&mut Store<State>) -> wasmtime::Result<R>) -> Result<R, SlotError> {
@@ -83,7 +94,7 @@ impl Instance {
             return Err(SlotError::Trap(DEAD.into()));
         }
         let _ = self.store.set_fuel(self.budget.step_fuel);
-        self.store.set_epoch_deadline(deadline_ticks(self.budget.call_deadline));
+        self.store.set_epoch_deadline(self.call_ticks);
         match f(&mut self.store) {
             Ok(r) => Ok(r),
             Err(e) => {

@@ -20,6 +20,10 @@ use crate::toolchain;
 pub(crate) struct Manifest {
     guest: GuestSection,
     build: BuildSection,
+    /// One entry per component the guest's source builds (one per WIT
+    /// version it supports). Without it, `[guest]` names the one output.
+    #[serde(default)]
+    output: Vec<OutputSection>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -27,19 +31,36 @@ pub(crate) struct Manifest {
 struct GuestSection {
     /// The model name its `describe` reports.
     name: String,
-    /// The WIT world it implements, e.g. `battery-model`.
-    world: String,
-    /// File name of the component in the output folder.
-    output: String,
+    /// The WIT world it implements, e.g. `battery-model` (single-output form).
+    world: Option<String>,
+    /// File name of the component in the output folder (single-output form).
+    output: Option<String>,
     /// Copy it to `resources/models/` (and list it in that README).
     #[serde(default)]
     ship: bool,
     /// WIT folder, relative to the guest folder (default: the repository's
-    /// `wit/since_v0.1.0`).
+    /// `wit/since_v0.1.0`; single-output form).
     wit: Option<PathBuf>,
 }
 
+/// `[[output]]`: one component of a guest, for one WIT version.
 #[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct OutputSection {
+    /// The WIT package folder under the repository's `wit/`, e.g.
+    /// `since_v0.2.0`.
+    wit: String,
+    world: String,
+    /// File name of the component in the output folder.
+    file: String,
+    /// Cargo builds: the package with this version's bindings (default:
+    /// `[build].package`).
+    package: Option<String>,
+    /// Overrides `[guest].ship` for this output.
+    ship: Option<bool>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
 #[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
 enum BuildSection {
     /// A package of the guest workspace, built by cargo.
@@ -72,7 +93,7 @@ fn default_adapter_none() -> Adapter {
 }
 
 /// A program the build command needs, and how to install it.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Requirement {
     tool: String,
@@ -89,6 +110,9 @@ pub struct Guest {
     pub output: String,
     pub ship: bool,
     pub wit: PathBuf,
+    /// The WIT package version, e.g. `0.2.0` (`{wit_version}` in a build
+    /// command).
+    pub wit_version: String,
     build: BuildSection,
 }
 
@@ -124,19 +148,10 @@ pub fn discover(layout: &Layout) -> Result<Vec<Guest>> {
         let text = std::fs::read_to_string(&path)?;
         let m = parse_manifest(&text)
             .with_context(|| format!("invalid guest manifest {}", layout.display_rel(&path)))?;
-        let wit = match &m.guest.wit {
-            Some(rel) => dir.join(rel),
-            None => layout.wit.clone(),
-        };
-        guests.push(Guest {
-            name: m.guest.name,
-            world: m.guest.world,
-            output: m.guest.output,
-            ship: m.guest.ship,
-            wit,
-            build: m.build,
-            dir,
-        });
+        guests.extend(
+            outputs(layout, &dir, m)
+                .with_context(|| format!("invalid guest manifest {}", layout.display_rel(&path)))?,
+        );
     }
     let mut outputs: Vec<&str> = guests.iter().map(|g| g.output.as_str()).collect();
     outputs.sort_unstable();
@@ -144,6 +159,67 @@ pub fn discover(layout: &Layout) -> Result<Vec<Guest>> {
         bail!("two guest manifests write the same output file {}", w[0]);
     }
     Ok(guests)
+}
+
+/// One `Guest` per output of a manifest: the `[[output]]` list, or the
+/// single output `[guest]` names.
+fn outputs(layout: &Layout, dir: &Path, m: Manifest) -> Result<Vec<Guest>> {
+    let Manifest {
+        guest,
+        build,
+        output,
+    } = m;
+    if output.is_empty() {
+        let (Some(world), Some(file)) = (guest.world, guest.output) else {
+            bail!("give [guest] world and output, or an [[output]] list");
+        };
+        let wit = match &guest.wit {
+            Some(rel) => dir.join(rel),
+            None => layout.wit.clone(),
+        };
+        return Ok(vec![Guest {
+            dir: dir.to_path_buf(),
+            name: guest.name,
+            world,
+            output: file,
+            ship: guest.ship,
+            wit_version: wit_version_of(&wit),
+            wit,
+            build,
+        }]);
+    }
+    if guest.world.is_some() || guest.output.is_some() || guest.wit.is_some() {
+        bail!("with an [[output]] list, [guest] takes no world, output or wit");
+    }
+    output
+        .into_iter()
+        .map(|o| {
+            let wit = layout.repo.join("wit").join(&o.wit);
+            if !wit.is_dir() {
+                bail!("[[output]] {}: no WIT folder wit/{}", o.file, o.wit);
+            }
+            let mut build = build.clone();
+            if let (Some(p), BuildSection::Cargo { package, .. }) = (o.package, &mut build) {
+                *package = p;
+            }
+            Ok(Guest {
+                dir: dir.to_path_buf(),
+                name: guest.name.clone(),
+                world: o.world,
+                output: o.file,
+                ship: o.ship.unwrap_or(guest.ship),
+                wit_version: wit_version_of(&wit),
+                wit,
+                build,
+            })
+        })
+        .collect()
+}
+
+/// `0.2.0` for a folder named `since_v0.2.0` (its name otherwise).
+fn wit_version_of(wit: &Path) -> String {
+    let name = wit.file_name().unwrap_or_default().to_string_lossy();
+    name.strip_prefix("since_v").unwrap_or(&name).to_string()
 }
 
 /// Builds `guest`, componentises it, checks it against its world and
@@ -232,10 +308,11 @@ fn run_build_command(
         }
     };
     let _ = std::fs::remove_file(&core);
-    let vars: [(&str, OsString); 5] = [
+    let vars: [(&str, OsString); 6] = [
         ("core", core.clone().into()),
         ("core_dir", core_dir.into()),
         ("wit", guest.wit.clone().into()),
+        ("wit_version", guest.wit_version.clone().into()),
         ("world", guest.world.clone().into()),
         ("repo", layout.repo.clone().into()),
     ];

@@ -32,6 +32,7 @@ struct Entry {
     file: String,
     model: String,
     world: String,
+    wit_version: String,
     source: String,
     imports: Vec<String>,
     sha256: String,
@@ -48,6 +49,7 @@ fn entries(layout: &Layout, shipped: &[&Guest], out: &Path) -> Result<Vec<Entry>
                 file: g.output.clone(),
                 model: g.name.clone(),
                 world: g.world.clone(),
+                wit_version: g.wit_version.clone(),
                 source: layout.display_rel(&g.dir),
                 imports: interface.imports,
                 sha256: sha256_hex(&bytes),
@@ -62,8 +64,8 @@ fn readme(entries: &[Entry], rustc: &str) -> String {
         "# Prebuilt models\n\n\
          WebAssembly components built from `guest-models/` by `vehron-guest-build`.\n\
          This file is generated with them: do not edit it by hand.\n\n\
-         | file | model | world | source | imports | sha256 | bytes |\n\
-         |---|---|---|---|---|---|---|\n",
+         | file | model | world | WIT | source | imports | sha256 | bytes |\n\
+         |---|---|---|---|---|---|---|---|\n",
     );
     for e in entries {
         let imports = if e.imports.is_empty() {
@@ -77,8 +79,8 @@ fn readme(entries: &[Entry], rustc: &str) -> String {
         };
         let _ = writeln!(
             s,
-            "| `{}` | {} | `{}` | `{}/` | {} | `{}` | {} |",
-            e.file, e.model, e.world, e.source, imports, e.sha256, e.bytes
+            "| `{}` | {} | `{}` | `vehron:models@{}` | `{}/` | {} | `{}` | {} |",
+            e.file, e.model, e.world, e.wit_version, e.source, imports, e.sha256, e.bytes
         );
     }
     let with_wasi: Vec<&str> = entries
@@ -94,7 +96,9 @@ fn readme(entries: &[Entry], rustc: &str) -> String {
     let _ = write!(
         s,
         "\n`vehron:models/types` is a type-only interface (records, no functions); \
-         {wasi}.\n\n\
+         {wasi}. The WIT column is the package a file implements; a `*_v0_2.wasm` \
+         file is the `vehron:models@0.2.0` build of the same model source as the \
+         0.1.0 file without the suffix.\n\n\
          Rebuild them (and this file) from the repository root:\n\n    {REBUILD}\n\n\
          Check that the files here are byte-identical to a fresh build (CI does):\n\n    {CHECK}\n\n\
          Built with {rustc}; the output depends on the compiler version. Every other tool \

@@ -156,3 +156,54 @@ fn every_guest_manifest_in_the_checkout_parses() {
         "{names:?}"
     );
 }
+
+#[test]
+fn one_guest_builds_one_output_per_wit_version() {
+    let guests = crate::guests::discover(&Layout::of_this_checkout()).unwrap();
+    let ecm: Vec<(&str, &str, &str)> = guests
+        .iter()
+        .filter(|g| g.name == "ecm-2rc-rust")
+        .map(|g| (g.output.as_str(), g.wit_version.as_str(), g.world.as_str()))
+        .collect();
+    assert_eq!(
+        ecm,
+        [
+            ("ecm_2rc_battery.wasm", "0.1.0", "battery-model"),
+            ("ecm_2rc_battery_v0_2.wasm", "0.2.0", "battery-model")
+        ]
+    );
+    let motor = guests.iter().find(|g| g.output == "traction_motor.wasm").unwrap();
+    assert_eq!((motor.wit_version.as_str(), motor.world.as_str(), motor.ship), ("0.2.0", "motor-model", true));
+    assert!(motor.wit.ends_with("wit/since_v0.2.0"), "{}", motor.wit.display());
+}
+
+#[test]
+fn an_output_list_excludes_the_single_output_keys_and_needs_a_real_wit() {
+    let layout = Layout::of_this_checkout();
+    let dir = tempfile::tempdir().unwrap();
+    let write = |text: &str| {
+        let guest = dir.path().join("g");
+        std::fs::create_dir_all(&guest).unwrap();
+        std::fs::write(guest.join("guest.toml"), text).unwrap();
+        let probe = Layout {
+            guests: dir.path().to_path_buf(),
+            ..layout.clone()
+        };
+        crate::guests::discover(&probe).map_err(|e| format!("{e:#}"))
+    };
+    let base = "[build]\nkind = \"command\"\ncommand = [\"./b.sh\", \"{core}\", \"{wit_version}\"]\nadapter = \"none\"\n";
+    let both = format!(
+        "[guest]\nname = \"x\"\nworld = \"battery-model\"\n{base}\
+         [[output]]\nwit = \"since_v0.2.0\"\nworld = \"battery-model\"\nfile = \"x.wasm\"\n"
+    );
+    let err = write(&both).unwrap_err();
+    assert!(err.contains("with an [[output]] list, [guest] takes no world, output or wit"), "{err}");
+    let missing = format!(
+        "[guest]\nname = \"x\"\n{base}[[output]]\nwit = \"since_v9.9.9\"\nworld = \"battery-model\"\nfile = \"x.wasm\"\n"
+    );
+    let err = write(&missing).unwrap_err();
+    assert!(err.contains("no WIT folder wit/since_v9.9.9"), "{err}");
+    let neither = format!("[guest]\nname = \"x\"\n{base}");
+    let err = write(&neither).unwrap_err();
+    assert!(err.contains("give [guest] world and output, or an [[output]] list"), "{err}");
+}

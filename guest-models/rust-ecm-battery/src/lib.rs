@@ -9,7 +9,7 @@
 //! The component imports nothing (no WASI): it is a pure function of its
 //! parameters, its state and its inputs.
 
-pub mod model;
+#[allow(unexpected_cfgs)] pub mod model;
 pub mod params;
 
 #[cfg(test)]

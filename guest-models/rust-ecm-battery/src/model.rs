@@ -5,6 +5,11 @@
 //! `Ecm2Rc::step` turns a power demand into a `StepOutput`.
 
 use crate::params::{EcmParams, PackSetup};
+// The vehron:models@0.2.0 build (../v0_2) compiles this file with the
+// `tables` feature; the 0.1.0 build compiles it without, byte for byte as
+// before the tables existed.
+#[cfg(feature = "tables")]
+use crate::tables::EcmTables;
 
 /// What the host asks of the pack over one step (the fields of the WIT
 /// `battery-input` the physics needs; the others are only checked).
@@ -53,6 +58,8 @@ pub struct Ecm2Rc {
     /// run, so the two `exp` are computed once (they cost more than the
     /// rest of the step in wasm).
     alphas: std::cell::Cell<(f64, f64, f64)>,
+    #[cfg(feature = "tables")]
+    tables: EcmTables,
 }
 
 impl Ecm2Rc {
@@ -66,6 +73,8 @@ impl Ecm2Rc {
             v_rc1_v: 0.0,
             v_rc2_v: 0.0,
             alphas: std::cell::Cell::new((f64::NAN, 0.0, 0.0)),
+            #[cfg(feature = "tables")]
+            tables: EcmTables::default(),
         }
     }
 
@@ -82,6 +91,10 @@ impl Ecm2Rc {
     pub fn ocv(&self, soc: f64) -> f64 {
         let p = &self.params;
         let s = soc.clamp(0.0, 1.0);
+        #[cfg(feature = "tables")]
+        if let Some(table) = &self.tables.ocv_v {
+            return table.at(s);
+        }
         let span = p.ocv_full_v - p.ocv_empty_v;
         p.ocv_empty_v + span * s + p.ocv_shape_gain * span * (4.0 * (s - 0.5)).tanh()
     }
@@ -182,6 +195,44 @@ impl Ecm2Rc {
             (e + r * i_c) * i_c
         };
         (discharge, charge)
+    }
+}
+
+#[cfg(feature = "tables")]
+impl Ecm2Rc {
+    /// The pack with its OCV and/or R0 given as tables.
+    pub fn with_tables(mut self, tables: EcmTables) -> Self {
+        self.tables = tables;
+        self
+    }
+
+    /// Sets R0 for the next step from the R0 table at the pack temperature
+    /// and the present SoC; without a table R0 stays the scalar one. The RC
+    /// branches keep the resistances resolved at `init`.
+    pub fn update_r0(&mut self, pack_temp_k: f64) {
+        if let Some(table) = &self.tables.r0_ohm {
+            self.params.r0_ohm = table.at(pack_temp_k, self.soc);
+        }
+    }
+
+    /// The pack at rest before the first step: no current, the terminals at
+    /// the OCV, and the limits of a first step of `setup.dt_s`.
+    pub fn rest(&self) -> StepOutput {
+        let src = self.source(self.setup.dt_s);
+        let (max_discharge_power_w, max_charge_power_w) = self.power_limits(&src);
+        StepOutput {
+            current_a: 0.0,
+            terminal_voltage_v: src.ocv_v,
+            soc: self.soc,
+            ocv_v: src.ocv_v,
+            loss_power_w: 0.0,
+            max_discharge_power_w,
+            max_charge_power_w,
+        }
+    }
+
+    pub fn setup(&self) -> &PackSetup {
+        &self.setup
     }
 }
 

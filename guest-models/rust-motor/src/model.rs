@@ -1,0 +1,144 @@
+//! The traction motor of the native `runtime/models/src/motor.rs`, written
+//! again for the guest (the guest workspace cannot depend on the runtime):
+//! a torque envelope (constant torque to the base speed, constant power
+//! above, separate generating limits), the analytical efficiency
+//! `η = η_base − 0.06 (1 − λ_T) − 0.03 λ_ω` clipped to [η_min, η_max] or a
+//! bilinear efficiency map, an optional fixed regen efficiency, and the
+//! inverter. Every expression is written in the native order so the two
+//! agree bit for bit.
+
+/// The rating from the vehicle file and the model's parameters, SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Motor {
+    pub peak_power_w: f64,
+    pub peak_torque_nm: f64,
+    pub max_speed_rad_per_s: f64,
+    pub base_speed_rad_per_s: f64,
+    pub regen_power_w: f64,
+    pub regen_torque_nm: f64,
+    pub inverter_efficiency: f64,
+    pub base_efficiency: f64,
+    pub min_efficiency: f64,
+    pub max_efficiency: f64,
+    /// Replaces the efficiency while generating, when set.
+    pub regen_efficiency: Option<f64>,
+    pub map: Option<EfficiencyMap>,
+}
+
+/// Efficiency over speed (rad/s) × torque (N·m), row-major by speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EfficiencyMap {
+    pub speeds_rad_per_s: Vec<f64>,
+    pub torques_nm: Vec<f64>,
+    pub efficiency: Vec<f64>,
+}
+
+/// One operating point (mirror of the WIT `motor-output`, plus the
+/// quantities the channels report).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Operating {
+    pub torque_nm: f64,
+    pub efficiency: f64,
+    /// + drawn while motoring, − fed back while generating.
+    pub dc_power_w: f64,
+    pub motor_loss_w: f64,
+    pub inverter_loss_w: f64,
+    pub max_motoring_torque_nm: f64,
+    pub max_generating_torque_nm: f64,
+    /// Shaft power, W (negative when generating).
+    pub shaft_power_w: f64,
+    /// Motoring shaft power asked beyond the envelope, W (>= 0).
+    pub unmet_shaft_power_w: f64,
+}
+
+impl Motor {
+    /// Torque limit at speed `w` for motoring or generating.
+    pub fn torque_limit_nm(&self, w: f64, generating: bool) -> f64 {
+        let (t, p) = if generating {
+            (self.regen_torque_nm, self.regen_power_w)
+        } else {
+            (self.peak_torque_nm, self.peak_power_w)
+        };
+        if w <= self.base_speed_rad_per_s { t } else { t.min(p / w) }
+    }
+
+    /// Analytical efficiency: η_base − 0.06 (1 − λ_T) − 0.03 λ_ω, clipped.
+    pub fn analytical_efficiency(&self, torque_nm: f64, w: f64) -> f64 {
+        let lt = (torque_nm.abs() / self.peak_torque_nm).min(1.0);
+        let lw = (w / self.max_speed_rad_per_s).min(1.0);
+        (self.base_efficiency - 0.06 * (1.0 - lt) - 0.03 * lw).clamp(self.min_efficiency, self.max_efficiency)
+    }
+
+    /// The motor and inverter at shaft speed `speed` for a torque request.
+    pub fn step(&self, torque_request_nm: f64, speed_rad_per_s: f64) -> Operating {
+        let w = speed_rad_per_s.clamp(0.0, self.max_speed_rad_per_s);
+        let generating = torque_request_nm < 0.0;
+        let limit = self.torque_limit_nm(w, generating);
+        let t = if generating { torque_request_nm.max(-limit) } else { torque_request_nm.min(limit) };
+        let p_mech = t * w;
+        let mut eta = match &self.map {
+            Some(m) => m.lookup(w, t).clamp(self.min_efficiency, self.max_efficiency),
+            None => self.analytical_efficiency(t, w),
+        };
+        if generating {
+            if let Some(e) = self.regen_efficiency {
+                eta = e;
+            }
+        }
+        let unmet = if generating { 0.0 } else { (torque_request_nm - t) * w };
+        let (dc, motor_loss, inverter_loss) = if p_mech > 0.0 {
+            let p_elec = p_mech / eta;
+            let p_dc = p_elec / self.inverter_efficiency;
+            (p_dc, p_elec - p_mech, p_dc - p_elec)
+        } else {
+            // Generating (or standing still): as the native model, the
+            // losses of the regen path are the motor's, the inverter's are
+            // folded into η (the vehicle's regen_efficiency covers both),
+            // and what reaches the bus is the shaft power less them.
+            let motor_loss = -p_mech * (1.0 - eta);
+            (p_mech + motor_loss, motor_loss, 0.0)
+        };
+        Operating {
+            torque_nm: t,
+            efficiency: eta,
+            dc_power_w: dc,
+            motor_loss_w: motor_loss,
+            inverter_loss_w: inverter_loss,
+            max_motoring_torque_nm: self.torque_limit_nm(w, false),
+            max_generating_torque_nm: self.torque_limit_nm(w, true),
+            shaft_power_w: p_mech,
+            unmet_shaft_power_w: unmet,
+        }
+    }
+}
+
+impl EfficiencyMap {
+    /// Bilinear interpolation, clamped to the grid's edges. Torque is
+    /// looked up by magnitude unless the map itself has negative torques
+    /// (the native rule).
+    pub fn lookup(&self, speed_rad_per_s: f64, torque_nm: f64) -> f64 {
+        let t = if self.torques_nm[0] >= 0.0 { torque_nm.abs() } else { torque_nm };
+        let (i, fx) = bracket(&self.speeds_rad_per_s, speed_rad_per_s);
+        let (j, fy) = bracket(&self.torques_nm, t);
+        let nt = self.torques_nm.len();
+        let e = |a: usize, b: usize| self.efficiency[a * nt + b];
+        let lo = e(i, j) + (e(i, j + 1) - e(i, j)) * fy;
+        let hi = e(i + 1, j) + (e(i + 1, j + 1) - e(i + 1, j)) * fy;
+        lo + (hi - lo) * fx
+    }
+}
+
+/// Index of the cell containing `x` and the fraction across it (the
+/// native `bracket`; axes have at least 2 points, checked at `init`).
+fn bracket(axis: &[f64], x: f64) -> (usize, f64) {
+    let n = axis.len();
+    if x <= axis[0] {
+        return (0, 0.0);
+    }
+    if x >= axis[n - 1] {
+        return (n - 2, 1.0);
+    }
+    let i = axis.partition_point(|a| *a <= x) - 1;
+    let i = i.min(n - 2);
+    (i, (x - axis[i]) / (axis[i + 1] - axis[i]))
+}

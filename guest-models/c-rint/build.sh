@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Build the rint-c core module (wasm32-wasi preview 1, reactor).
 #
-#   guest-models/c-rint/build.sh OUT_DIR     -> OUT_DIR/rint-c.core.wasm
-#   guest-models/c-rint/build.sh FILE.wasm   -> FILE.wasm
+#   guest-models/c-rint/build.sh OUT_DIR [WIT_VERSION]     -> OUT_DIR/rint-c.core.wasm
+#   guest-models/c-rint/build.sh FILE.wasm [WIT_VERSION]   -> FILE.wasm
+#
+# WIT_VERSION is 0.1.0 (default: rint.c with gen/) or 0.2.0 (rint_v0_2.c
+# with gen/v0_2/); the physics (rint_model.h, rint_step.inc) is shared.
 #
 # Needs Debian's clang-16, lld-16, wasi-libc, libclang-rt-16-dev-wasm32.
 # The bindings in gen/ are committed; regenerate them with gen-bindings.sh
@@ -13,10 +16,15 @@
 # gives the same bytes).
 set -euo pipefail
 
-if [ $# -ne 1 ]; then
-    echo "usage: $0 OUT_DIR | $0 FILE.wasm" >&2
+if [ $# -lt 1 ] || [ $# -gt 2 ]; then
+    echo "usage: $0 OUT_DIR|FILE.wasm [0.1.0|0.2.0]" >&2
     exit 2
 fi
+case "${2:-0.1.0}" in
+    0.1.0) GLUE=rint.c; GEN=gen ;;
+    0.2.0) GLUE=rint_v0_2.c; GEN=gen/v0_2 ;;
+    *) echo "error: no bindings for WIT version '$2' (have 0.1.0, 0.2.0)" >&2; exit 2 ;;
+esac
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 # OUT_DIR -> OUT_DIR/rint-c.core.wasm; a path ending in .wasm is the file
 # itself (what vehron-guest-build's {core} passes).
@@ -56,7 +64,7 @@ CFLAGS=(
     -fdebug-prefix-map="$HERE"=.
     -fmacro-prefix-map="$HERE"=.
     -fno-ident
-    -I"$HERE/gen"
+    -I"$HERE/$GEN"
 )
 LDFLAGS=(
     -Wl,--strip-all
@@ -67,6 +75,6 @@ cd "$HERE"
 # Relative source paths, so nothing of the checkout location is recorded.
 export SOURCE_DATE_EPOCH=0
 "$CC" "${CFLAGS[@]}" "${LDFLAGS[@]}" \
-    rint.c gen/battery_model.c gen/battery_model_component_type.o \
+    "$GLUE" "$GEN/battery_model.c" "$GEN/battery_model_component_type.o" \
     -o "$OUTFILE"
 echo "built $OUTFILE ($(wc -c < "$OUTFILE") bytes)"

@@ -2,10 +2,9 @@
 // vehron:models/battery-model@0.1.0), written against the C bindings that
 // wit-bindgen 0.63 generates into gen/.
 //
-// Equations: guest-models/SPEC.md, sections "Current from a power demand"
-// and "Rint". Every floating-point expression below is written in the same
-// order as the Rust reference so that, with -ffp-contract=off and no
-// -ffast-math, the results are bit-for-bit those of Rust's f64.
+// This file is the 0.1.0 glue; the physics (guest-models/SPEC.md, "Current
+// from a power demand" and "Rint") is in rint_model.h and rint_step.inc,
+// shared with the 0.2.0 glue rint_v0_2.c.
 //
 // Memory ownership follows the canonical ABI as wit-bindgen's C generator
 // sets it up: arguments (the params list and its strings) are owned by us
@@ -70,23 +69,11 @@ static bool unknown_param(const battery_model_string_t *name, battery_model_stri
     return false;
 }
 
-static const char *check_setup(const setup_t *s) {
-    const double v[] = {s->capacity_ah, s->nominal_voltage_v, s->internal_resistance_ohm,
-                        s->soc_init, s->soc_min, s->soc_max, s->max_charge_current_a,
-                        s->max_discharge_current_a, s->ambient_temp_k, s->dt_s};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
-        if (!is_finite(v[i])) return "battery setup contains a non-finite value";
-    if (!(s->capacity_ah > 0.0)) return "capacity_ah must be > 0";
-    if (!(s->nominal_voltage_v > 0.0)) return "nominal_voltage_v must be > 0";
-    if (!(s->internal_resistance_ohm >= 0.0)) return "internal_resistance_ohm must be >= 0";
-    if (!(s->soc_min >= 0.0 && s->soc_min <= s->soc_max && s->soc_max <= 1.0))
-        return "need 0 <= soc_min <= soc_max <= 1";
-    if (!(s->soc_init >= 0.0 && s->soc_init <= 1.0)) return "soc_init must be in [0, 1]";
-    if (!(s->max_charge_current_a >= 0.0)) return "max_charge_current_a must be >= 0";
-    if (!(s->max_discharge_current_a >= 0.0)) return "max_discharge_current_a must be >= 0";
-    if (!(s->dt_s > 0.0)) return "dt_s must be > 0";
-    return NULL;
-}
+// Setup checks and the limits (at this point of the file, so the 0.1.0
+// build keeps its function and data order, and so its bytes).
+#define RINT_MAX_DISCHARGE max_discharge_power_w
+#define RINT_MAX_CHARGE max_charge_power_w
+#include "rint_model.h"
 
 bool exports_vehron_models_battery_init(setup_t *setup,
                                         exports_vehron_models_battery_list_param_t *params,
@@ -132,67 +119,7 @@ bool exports_vehron_models_battery_step(input_t *in, output_t *out, battery_mode
         return false;
     }
 
-    const setup_t *s = &S.setup;
-    const double e = s->nominal_voltage_v;
-    const double r = s->internal_resistance_ohm;
-    const double q_as = S.q_as;
-    double soc = S.soc;
-
-    // Current from the power demand: P = (E - R*I)*I, stable root.
-    double i;
-    const double disc = e * e - 4.0 * r * p;
-    if (disc < 0.0) {
-        i = e / (2.0 * r); // beyond max power: deliver the peak
-    } else {
-        i = 2.0 * p / (e + __builtin_sqrt(disc));
-    }
-
-    // 1. current limits
-    if (i > s->max_discharge_current_a) i = s->max_discharge_current_a;
-    if (i < -s->max_charge_current_a) i = -s->max_charge_current_a;
-    // 2. SoC gating
-    if (soc <= s->soc_min && i > 0.0) i = 0.0;
-    if (soc >= s->soc_max && i < 0.0) i = 0.0;
-    // 3. SoC headroom within the step
-    if (i > 0.0) {
-        const double lim = (soc - s->soc_min) * q_as / dt;
-        if (i > lim) i = lim;
-    } else if (i < 0.0) {
-        const double lim = (soc - s->soc_max) * q_as / dt;
-        if (i < lim) i = lim;
-    }
-
-    // SoC update, clamp only removes rounding.
-    soc = soc - i * dt / q_as;
-    if (soc < s->soc_min) soc = s->soc_min;
-    if (soc > s->soc_max) soc = s->soc_max;
-    S.soc = soc;
-
-    const double v = e - r * i;
-    const double loss = r * i * i;
-    S.loss_w = loss;
-
-    // Limits at the SoC after this step (what the pack can do from now on).
-    double max_dis = 0.0;
-    if (soc > s->soc_min) {
-        double id = s->max_discharge_current_a;
-        const double peak = e / (2.0 * r);
-        if (peak < id) id = peak;
-        max_dis = (e - r * id) * id;
-    }
-    double max_chg = 0.0;
-    if (soc < s->soc_max) {
-        const double ic = s->max_charge_current_a;
-        max_chg = (e + r * ic) * ic;
-    }
-
-    out->current_a = i;
-    out->terminal_voltage_v = v;
-    out->soc = soc;
-    out->ocv_v = e;
-    out->loss_power_w = loss;
-    out->max_discharge_power_w = max_dis;
-    out->max_charge_power_w = max_chg;
+#include "rint_step.inc"
     return true;
 }
 

@@ -1,4 +1,4 @@
-//go:build wasip1
+//go:build wasip1 && !vehron_wit_v0_2
 
 // Hand-written canonical-ABI glue for the world vehron:models/hvac-model@0.1.0
 // (no third-party Go modules are available, so no wit-bindgen-go).

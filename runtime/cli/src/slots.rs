@@ -94,15 +94,13 @@ fn located(named_at: &str, e: &LoadError) -> SlotLoadError {
     typed
 }
 
-// The engine's factory trait still returns text; the typed error's
-// message is what it prints.
 impl SlotFactory for Slots {
-    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, String> {
-        self.load_battery(v, setup).map_err(|e| e.message)
+    fn battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
+        self.load_battery(v, setup)
     }
 
-    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, String> {
-        self.load_hvac(v, setup).map_err(|e| e.message)
+    fn hvac(&self, v: &VehicleConfig, setup: &HvacSetup, _occupants: u32) -> Result<Box<dyn HvacModel>, SlotLoadError> {
+        self.load_hvac(v, setup)
     }
 }
 

@@ -4,8 +4,9 @@
 //! above, separate generating limits), the analytical efficiency
 //! `η = η_base − 0.06 (1 − λ_T) − 0.03 λ_ω` clipped to [η_min, η_max] or a
 //! bilinear efficiency map, an optional fixed regen efficiency, and the
-//! inverter. Every expression is written in the native order so the two
-//! agree bit for bit.
+//! inverter, with the generating quadrant of the native motor slot
+//! (`runtime/models/src/motor_slot.rs`). Every expression is written in the
+//! native order so the two agree bit for bit.
 
 /// The rating from the vehicle file and the model's parameters, SI.
 #[derive(Debug, Clone, PartialEq)]
@@ -91,12 +92,12 @@ impl Motor {
             let p_dc = p_elec / self.inverter_efficiency;
             (p_dc, p_elec - p_mech, p_dc - p_elec)
         } else {
-            // Generating (or standing still): as the native model, the
-            // losses of the regen path are the motor's, the inverter's are
-            // folded into η (the vehicle's regen_efficiency covers both),
-            // and what reaches the bus is the shaft power less them.
-            let motor_loss = -p_mech * (1.0 - eta);
-            (p_mech + motor_loss, motor_loss, 0.0)
+            // Generating (or no shaft power): the native motor slot's rule.
+            // The motor loses (1 - η) of the shaft power, the inverter
+            // passes η_inv of the rest to the bus and loses the remainder.
+            let fed_back_w = -p_mech * eta * self.inverter_efficiency;
+            let inverter_loss = fed_back_w * (1.0 - self.inverter_efficiency) / self.inverter_efficiency;
+            (-fed_back_w, -p_mech * (1.0 - eta), inverter_loss)
         };
         Operating {
             torque_nm: t,

@@ -82,7 +82,8 @@ fn energy_balances_in_both_quadrants() {
     }
     let regen = m.step(-150.0, 600.0);
     assert_eq!(regen.efficiency, 0.854);
-    assert_eq!(regen.dc_power_w, -150.0 * 600.0 + 150.0 * 600.0 * (1.0 - 0.854));
+    assert_eq!(regen.dc_power_w, -(150.0 * 600.0 * 0.854 * 0.97));
+    assert!((regen.inverter_loss_w - 150.0 * 600.0 * 0.854 * 0.03).abs() < 1e-9);
 }
 
 #[test]

@@ -117,11 +117,7 @@ fn run(v: &VehicleConfig, t: &TestcaseConfig) -> RunResult {
 /// Every number in a `{:?}` rendering, in order, and the text between
 /// them (field names, enum variants), which must match exactly.
 fn tokens(debug: &str) -> Vec<Result<f64, String>> {
-    debug
-        .split(|c: char| c.is_whitespace() || matches!(c, ',' | '{' | '}' | '(' | ')' | '[' | ']' | ':'))
-        .filter(|s| !s.is_empty())
-        .map(|s| s.parse::<f64>().map_err(|_| s.to_string()))
-        .collect()
+    debug.split(|c: char| c.is_whitespace() || matches!(c, ',' | '{' | '}' | '(' | ')' | '[' | ']' | ':')).filter(|s| !s.is_empty()).map(|s| s.parse::<f64>().map_err(|_| s.to_string())).collect()
 }
 
 /// `a` and `b` render the same shape with every number within 1e-9
@@ -234,7 +230,8 @@ fn every_motor_output_agrees(label: &str, v: &VehicleConfig, custom: &Custom, na
     }
     let mut channels = vec![0.0; wasm.info().channels.len()];
     for (speed, torque) in points {
-        let input = vehron_core::MotorInput { dt_s: setup.dt_s, speed_rads: speed, torque_request_nm: torque, dc_bus_voltage_v: 700.0, motor_temp_k: 320.0, coolant_temp_k: 310.0, ambient_temp_k: 296.15 };
+        let input =
+            vehron_core::MotorInput { dt_s: setup.dt_s, speed_rads: speed, torque_request_nm: torque, dc_bus_voltage_v: 700.0, motor_temp_k: 320.0, coolant_temp_k: 310.0, ambient_temp_k: 296.15 };
         let (a, b) = (wasm.step(&input, &mut channels).unwrap(), native.step(&input, &mut []).unwrap());
         assert_close(label, &format!("motor output at {speed} rad/s, {torque} N·m"), &format!("{a:?}"), &format!("{b:?}"));
         assert_eq!(channels[0].to_bits(), (a.torque_nm * speed.clamp(0.0, setup.max_speed_rads)).to_bits(), "{label}: shaft_power channel");
@@ -302,4 +299,54 @@ fn a_cold_r0_table_costs_energy_and_reported_heat_warms_the_pack() {
     // the scalar one, so more loss.
     assert!(quiet.ledger.battery_loss_j > warm.ledger.battery_loss_j * 1.05, "{} vs {}", quiet.ledger.battery_loss_j, warm.ledger.battery_loss_j);
     assert_ne!(heated.last().t_batt_k, quiet.last().t_batt_k, "the model's heat feeds the pack temperature");
+}
+
+/// The numbers inside the first `[...]` after `key` in `text`.
+fn numbers_after(text: &str, key: &str) -> Vec<f64> {
+    let rest = &text[text.find(key).unwrap_or_else(|| panic!("{key} in the vehicle file"))..];
+    let inner = &rest[rest.find('[').unwrap() + 1..rest.find(']').unwrap()];
+    inner.split(',').map(|x| x.trim().parse().unwrap()).collect()
+}
+
+/// The staged vehicle's tables: the inline OCV and the R0 grid CSV
+/// (`temperature[K]\soc[1],<soc points>` then one row per temperature).
+fn staged_tables() -> Vec<(String, ParamValue)> {
+    let dir = root().join("guest-models/vehicles");
+    let yaml = std::fs::read_to_string(dir.join("case_a_wasm_tables_motor.yaml")).unwrap();
+    let ocv_block = &yaml[yaml.find("ocv_table_v:").unwrap()..];
+    let ocv = Table { axes: vec![axis("soc", "1", numbers_after(ocv_block, "points:"))], values: numbers_after(ocv_block, "values:") };
+    let csv = std::fs::read_to_string(dir.join("case_a_r0_table.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header[0], "temperature[K]\\soc[1]");
+    let socs = header[1..].iter().map(|x| x.parse().unwrap()).collect();
+    let (mut temps, mut values) = (Vec::new(), Vec::new());
+    for line in lines {
+        let cells: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        temps.push(cells[0]);
+        values.extend(&cells[1..]);
+    }
+    let r0 = Table { axes: vec![axis("temperature", "K", temps), axis("soc", "1", socs)], values };
+    assert!(ocv.shape_problem().is_none() && r0.shape_problem().is_none());
+    vec![("c1_f".into(), ParamValue::Scalar(9000.0)), ("report_heat".into(), ParamValue::Scalar(1.0)), ("ocv_table_v".into(), ParamValue::Table(ocv)), ("r0_table_ohm".into(), ParamValue::Table(r0))]
+}
+
+/// The staged case_a_wasm_tables_motor vehicle, short of the config
+/// layer's reading of its table and motor keys: its body is
+/// case_a_wasm_ecm_heat_pump.yaml's, the tables and the motor are given
+/// to the slots here. A cold WLTC runs to the end with closed books.
+#[test]
+fn the_table_battery_and_the_motor_slot_run_case_a() {
+    let v = vehron_config::load_vehicle(&root().join("resources/vehicles/case_a_wasm_ecm_heat_pump.yaml"), &fs()).unwrap();
+    let t = cold_wltc();
+    let motor = vec![("regen_efficiency".to_string(), ParamValue::Scalar(0.854))];
+    let custom = Custom { battery: Some((model("ecm_2rc_battery_v0_2.wasm"), staged_tables())), motor: Some((model("traction_motor.wasm"), motor)), ..Custom::new() };
+    let tables = run_with(&v, &t, &custom);
+    let scalar = run(&v, &t);
+    let [a, b] = tables.ledger.balance_residuals();
+    assert!(a < 1e-9 && b < 1e-9, "{a:e} {b:e}");
+    assert_eq!(tables.steps, scalar.steps);
+    assert!(tables.extra_columns.iter().any(|c| c == "motor.shaft_power_W"), "{:?}", tables.extra_columns);
+    // At -7 °C the table's R0 is about 2.4 × the scalar 0.1 ohm.
+    assert!(tables.ledger.battery_loss_j > 1.5 * scalar.ledger.battery_loss_j, "{} vs {}", tables.ledger.battery_loss_j, scalar.ledger.battery_loss_j);
 }

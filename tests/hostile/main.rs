@@ -7,6 +7,7 @@
 #[allow(dead_code)] // each module uses a different part of it
 mod common;
 mod files;
+mod guests_v0_2;
 mod limits;
 mod names;
 mod package;

@@ -1,0 +1,55 @@
+//! The shipped `vehron:models@0.2.0` example models through the real
+//! binary: `model inspect` shows their WIT version, provenance and table
+//! parameters, and `model check` passes them (the conformance with their
+//! native twins is `tests/conformance_v0_2.rs`).
+
+use crate::common::*;
+use std::time::Duration;
+
+const DEADLINE: Duration = Duration::from_secs(300);
+
+fn shipped(name: &str) -> String {
+    let p = repo().join("resources/models").join(name);
+    assert!(p.is_file(), "{} is missing: build the guests with `cargo run --release --locked --manifest-path guest-models/Cargo.toml -p vehron-guest-build -- all`", p.display());
+    p.display().to_string()
+}
+
+const PROVENANCE: &str = "provenance VEHRON-rs example models; licence Apache-2.0 OR MIT";
+
+#[test]
+fn inspect_shows_the_0_2_examples_with_provenance_and_their_tables() {
+    let t = tempfile::tempdir().unwrap();
+    let cases: [(&str, &str, &[&str]); 5] = [
+        (
+            "ecm_2rc_battery_v0_2.wasm",
+            "battery",
+            &["ecm-2rc-rust 0.2.0", "report_heat", "ocv_table_v", "table over soc [1]; optional", "r0_table_ohm", "table over temperature [K] × soc [1]; optional", "v_rc1 [V]"],
+        ),
+        ("rint_c_battery_v0_2.wasm", "battery", &["rint-c 0.2.0", "loss [W]"]),
+        ("heat_pump_hvac_v0_2.wasm", "hvac", &["heat-pump-rust 0.2.0", "carnot_fraction", "cop [1]"]),
+        ("thermostat_go_hvac_v0_2.wasm", "hvac", &["thermostat-go", "cop_heating"]),
+        ("traction_motor.wasm", "motor", &["traction-motor-rust 0.2.0", "efficiency_map", "table over speed [rad/s] × torque [N*m]; optional", "shaft_power [W]"]),
+    ];
+    for (file, slot, needles) in cases {
+        let r = vehron(t.path(), &["model", "inspect", &shipped(file)], DEADLINE);
+        r.assert_ok();
+        let slot_line = format!("slot       {slot} (WIT vehron:models@0.2.0)");
+        for needle in needles.iter().copied().chain([PROVENANCE, slot_line.as_str()]) {
+            assert!(r.stdout.contains(needle), "{file}: missing {needle:?} in\n{}", r.stdout);
+        }
+    }
+    // The 0.1.0 builds are still shipped beside them, and still 0.1.0.
+    let r = vehron(t.path(), &["model", "inspect", &shipped("ecm_2rc_battery.wasm")], DEADLINE);
+    r.assert_ok();
+    assert!(r.stdout.contains("(WIT vehron:models@0.1.0)"), "{}", r.stdout);
+}
+
+#[test]
+fn check_passes_the_0_2_battery_and_hvac_examples() {
+    let t = tempfile::tempdir().unwrap();
+    for (file, slot) in [("ecm_2rc_battery_v0_2.wasm", "battery"), ("rint_c_battery_v0_2.wasm", "battery"), ("heat_pump_hvac_v0_2.wasm", "hvac"), ("thermostat_go_hvac_v0_2.wasm", "hvac")] {
+        let r = vehron(t.path(), &["model", "check", &shipped(file), "--slot", slot], DEADLINE);
+        r.assert_ok();
+        assert!(r.stdout.contains(&format!("passed 4000 steps of the standard {slot} profile")), "{file}: {}", r.stdout);
+    }
+}

@@ -10,6 +10,7 @@ mod files;
 mod guests_v0_2;
 mod limits;
 mod names;
+mod outputs;
 mod package;
 mod physics;
 mod recorder;

@@ -28,34 +28,10 @@ fn num(x: f64) -> Value {
     json!(x)
 }
 
-/// The energy terms in Wh, in the order of the breakdown.
+/// The energy terms in Wh, in the order of the breakdown
+/// ([`ENERGY_TERMS`](crate::energy_terms::ENERGY_TERMS)).
 pub fn energy_terms_wh(l: &EnergyLedger) -> Vec<(&'static str, f64)> {
-    let wh = |j: f64| j / vehron_core::J_PER_WH;
-    vec![
-        ("aero", wh(l.aero_j)),
-        ("rolling", wh(l.rolling_j)),
-        ("grade", wh(l.grade_j)),
-        ("inertia", wh(l.inertia_j)),
-        ("inertia_accel", wh(l.inertia_accel_j)),
-        ("wheel_traction", wh(l.wheel_traction_j)),
-        ("wheel_braking", wh(l.wheel_braking_j)),
-        ("drive", wh(l.drive_j)),
-        ("regen", wh(l.regen_j)),
-        ("regen_refused", wh(l.regen_refused_j)),
-        ("aux", wh(l.aux_j)),
-        ("hvac", wh(l.hvac_j)),
-        ("charge", wh(l.charge_j)),
-        ("charger_input", wh(l.charger_input_j)),
-        ("unserved", wh(l.unserved_j)),
-        ("battery_terminal", wh(l.battery_terminal_j)),
-        ("battery_loss", wh(l.battery_loss_j)),
-        ("transmission_loss", wh(l.transmission_loss_j)),
-        ("motor_loss", wh(l.motor_loss_j)),
-        ("inverter_loss", wh(l.inverter_loss_j)),
-        ("friction_brake", wh(l.friction_brake_j)),
-        ("regen_path_loss", wh(l.regen_path_loss_j)),
-        ("net", wh(l.net_j())),
-    ]
+    crate::energy_terms::ENERGY_TERMS.iter().map(|t| (t.key, t.wh(l))).collect()
 }
 
 /// Every warning of the run as text: configuration first, then the run's.
@@ -113,7 +89,17 @@ pub fn summary_json(inputs: &CaseInputs, run: &RunResult) -> Value {
     m.insert("energy_breakdown_wh".into(), Value::Object(e));
     let [road, dc] = l.balance_residuals();
     m.insert("balance".into(), json!({ "road_load_rel_residual": num(road), "dc_bus_rel_residual": num(dc) }));
-    m.insert("trace_shortfall".into(), json!({ "seconds": num(l.traction_short_s), "wheel_energy_wh": num(l.traction_short_j / vehron_core::J_PER_WH) }));
+    // The envelope's shortfall, and apart from it the traction the battery's
+    // stated limit cut: two causes an engineer fixes differently.
+    m.insert(
+        "trace_shortfall".into(),
+        json!({
+            "seconds": num(l.traction_short_s),
+            "wheel_energy_wh": num(l.traction_short_j / vehron_core::J_PER_WH),
+            "battery_limited_seconds": num(l.traction_limited_s),
+            "battery_limited_wheel_energy_wh": num(l.traction_limited_j / vehron_core::J_PER_WH),
+        }),
+    );
     m.insert("models".into(), Value::Array(run.modules.iter().map(module_json).collect()));
     m.insert("inputs".into(), Value::Array(all_inputs(inputs).map(input_json).collect()));
     m.insert("program_version".into(), json!(inputs.program_version));

@@ -86,12 +86,13 @@ fn param_values(params: &[(String, f64)]) -> Vec<(String, ParamValue)> {
     params.iter().map(|(n, v)| (n.clone(), ParamValue::Scalar(*v))).collect()
 }
 
-/// A host refusal, prefixed with where the YAML named the component; the
-/// kind (input, model, host) is kept.
+/// A host refusal, prefixed with where the YAML named the component. A
+/// component that cannot be loaded is bad input (exit 2), as on main and
+/// in tests/bad_input; the host's finer kind (`e.slot_error().kind`) is
+/// not used for the exit code yet (on wt/host the String-returning factory
+/// dropped it too) — the lead's call when host and engine meet.
 fn located(named_at: &str, e: &LoadError) -> SlotLoadError {
-    let mut typed = e.slot_error();
-    typed.message = format!("{named_at}: {}", typed.message);
-    typed
+    SlotLoadError::input(format!("{named_at}: {e}"))
 }
 
 impl SlotFactory for Slots {

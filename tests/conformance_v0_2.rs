@@ -67,8 +67,8 @@ fn host() -> Host {
 }
 
 /// The CLI's slots, with the battery or the motor taken from a component
-/// and parameters given here (the vehicle YAML cannot name a wasm motor or
-/// a table parameter yet).
+/// and parameters given here, so one test can vary them without a YAML
+/// file per case.
 struct Custom {
     slots: Slots,
     host: Host,
@@ -101,7 +101,7 @@ impl SlotFactory for Custom {
     fn motor(&self, v: &VehicleConfig, setup: &MotorSetup) -> Result<Box<dyn MotorModel>, SlotLoadError> {
         match &self.motor {
             Some((file, params)) => Ok(Box::new(self.host.load_motor(&std::fs::read(file).unwrap(), &file.display().to_string(), setup, params).map_err(refused)?)),
-            None => Ok(native_motor(v, setup)),
+            None => self.slots.motor(v, setup),
         }
     }
 }
@@ -194,7 +194,7 @@ fn motor_params(v: &VehicleConfig) -> Vec<(String, ParamValue)> {
         ("min_efficiency".to_string(), ParamValue::Scalar(m.min_efficiency)),
         ("max_efficiency".to_string(), ParamValue::Scalar(m.max_efficiency)),
     ];
-    if let Some(e) = m.regen_efficiency {
+    if let Some(e) = m.generating_efficiency {
         p.push(("regen_efficiency".into(), ParamValue::Scalar(e)));
     }
     if let Some(map) = &v.motor_map {
@@ -221,7 +221,7 @@ fn motor_agrees(label: &str, v: &VehicleConfig) -> RunResult {
 fn every_motor_output_agrees(label: &str, v: &VehicleConfig, custom: &Custom, native_run: &RunResult) {
     let plan = vehron_engine::plan::Plan::new(v, &wltc()).unwrap();
     let setup = plan.motor_setup;
-    let (mut wasm, mut native) = (custom.motor(v, &setup).unwrap(), native_motor(v, &setup));
+    let (mut wasm, mut native) = (custom.motor(v, &setup).unwrap(), native_motor(v, &setup).expect("a native motor"));
     let mut points: Vec<(f64, f64)> = native_run.rows.iter().map(|r| (r.bus.motor_speed_rads, r.bus.motor_torque_nm)).collect();
     for s in 0..=40 {
         for t in [-600.0, -250.0, -40.0, -1e-3, 0.0, 1e-3, 40.0, 250.0, 600.0] {
@@ -302,47 +302,17 @@ fn a_cold_r0_table_costs_energy_and_reported_heat_warms_the_pack() {
 }
 
 /// The numbers inside the first `[...]` after `key` in `text`.
-fn numbers_after(text: &str, key: &str) -> Vec<f64> {
-    let rest = &text[text.find(key).unwrap_or_else(|| panic!("{key} in the vehicle file"))..];
-    let inner = &rest[rest.find('[').unwrap() + 1..rest.find(']').unwrap()];
-    inner.split(',').map(|x| x.trim().parse().unwrap()).collect()
-}
-
-/// The staged vehicle's tables: the inline OCV and the R0 grid CSV
-/// (`temperature[K]\soc[1],<soc points>` then one row per temperature).
-fn staged_tables() -> Vec<(String, ParamValue)> {
-    let dir = root().join("guest-models/vehicles");
-    let yaml = std::fs::read_to_string(dir.join("case_a_wasm_tables_motor.yaml")).unwrap();
-    let ocv_block = &yaml[yaml.find("ocv_table_v:").unwrap()..];
-    let ocv = Table { axes: vec![axis("soc", "1", numbers_after(ocv_block, "points:"))], values: numbers_after(ocv_block, "values:") };
-    let csv = std::fs::read_to_string(dir.join("case_a_r0_table.csv")).unwrap();
-    let mut lines = csv.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(header[0], "temperature[K]\\soc[1]");
-    let socs = header[1..].iter().map(|x| x.parse().unwrap()).collect();
-    let (mut temps, mut values) = (Vec::new(), Vec::new());
-    for line in lines {
-        let cells: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
-        temps.push(cells[0]);
-        values.extend(&cells[1..]);
-    }
-    let r0 = Table { axes: vec![axis("temperature", "K", temps), axis("soc", "1", socs)], values };
-    assert!(ocv.shape_problem().is_none() && r0.shape_problem().is_none());
-    vec![("c1_f".into(), ParamValue::Scalar(9000.0)), ("report_heat".into(), ParamValue::Scalar(1.0)), ("ocv_table_v".into(), ParamValue::Table(ocv)), ("r0_table_ohm".into(), ParamValue::Table(r0))]
-}
-
-/// The staged case_a_wasm_tables_motor vehicle, short of the config
-/// layer's reading of its table and motor keys: its body is
-/// case_a_wasm_ecm_heat_pump.yaml's, the tables and the motor are given
-/// to the slots here. A cold WLTC runs to the end with closed books.
+/// The packaged case_a_wasm_tables_motor vehicle (inline OCV table, R0
+/// grid CSV, wasm motor) through the ordinary slot factory, against the
+/// same body with the scalar 0.1 ECM: a cold WLTC runs to the end with
+/// closed books, the motor's channel recorded, the cold R0 costing energy.
 #[test]
 fn the_table_battery_and_the_motor_slot_run_case_a() {
-    let v = vehron_config::load_vehicle(&root().join("resources/vehicles/case_a_wasm_ecm_heat_pump.yaml"), &fs()).unwrap();
+    let v = vehron_config::load_vehicle(&root().join("resources/vehicles/case_a_wasm_tables_motor.yaml"), &fs()).unwrap();
+    let base = vehron_config::load_vehicle(&root().join("resources/vehicles/case_a_wasm_ecm_heat_pump.yaml"), &fs()).unwrap();
     let t = cold_wltc();
-    let motor = vec![("regen_efficiency".to_string(), ParamValue::Scalar(0.854))];
-    let custom = Custom { battery: Some((model("ecm_2rc_battery_v0_2.wasm"), staged_tables())), motor: Some((model("traction_motor.wasm"), motor)), ..Custom::new() };
-    let tables = run_with(&v, &t, &custom);
-    let scalar = run(&v, &t);
+    let tables = run(&v, &t);
+    let scalar = run(&base, &t);
     let [a, b] = tables.ledger.balance_residuals();
     assert!(a < 1e-9 && b < 1e-9, "{a:e} {b:e}");
     assert_eq!(tables.steps, scalar.steps);

@@ -16,8 +16,10 @@ pub fn find(kind: &str, name: &str) -> Option<(&'static str, &'static [u8])> {
     of_kind(kind).find(|(n, _)| n.strip_suffix(".yaml") == Some(stem))
 }
 
+/// Stems of the YAML files of a kind: the vehicles or testcases one can
+/// run (a vehicle's data tables sit beside it but are not vehicles).
 pub fn stems(kind: &str) -> Vec<&'static str> {
-    of_kind(kind).map(|(n, _)| n.rsplit_once('.').map_or(n, |(s, _)| s)).collect()
+    of_kind(kind).filter_map(|(n, _)| n.strip_suffix(".yaml")).collect()
 }
 
 /// Fallback for files a config references by name: packaged drive
@@ -26,6 +28,9 @@ pub fn lookup(kind: &str, rel: &str) -> Option<(&'static str, &'static [u8])> {
     let folder = match kind {
         "drive_cycle" => "drive_cycles",
         "wasm" => "models",
+        // A vehicle's own data files (parameter tables, motor maps) are
+        // packaged beside it.
+        "param_table" | "motor_map" => "vehicles",
         _ => return None,
     };
     let name = Path::new(rel).file_name()?.to_str()?;

@@ -87,7 +87,7 @@ fn analytic_budget_is_reproduced_from_the_time_series() {
 #[test]
 fn every_packaged_vehicle_on_every_packaged_testcase_closes_its_books() {
     let dir = root().join("resources");
-    let mut vehicles: Vec<_> = std::fs::read_dir(dir.join("vehicles")).unwrap().map(|e| e.unwrap().path()).collect();
+    let mut vehicles: Vec<_> = std::fs::read_dir(dir.join("vehicles")).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|x| x == "yaml")).collect();
     let mut testcases: Vec<_> = std::fs::read_dir(dir.join("testcases")).unwrap().map(|e| e.unwrap().path()).filter(|p| !p.to_string_lossy().contains("range")).collect();
     vehicles.sort();
     testcases.sort();

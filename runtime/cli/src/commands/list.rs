@@ -4,9 +4,10 @@ use crate::packaged;
 pub fn list() -> Result<(), CliError> {
     for (title, kind) in [("Packaged vehicles", "vehicles"), ("Packaged testcases", "testcases"), ("Packaged drive cycles", "drive_cycles"), ("Packaged models", "models")] {
         println!("{title}:");
-        for (name, _) in packaged::of_kind(kind) {
-            let shown = if kind == "vehicles" || kind == "testcases" { name.trim_end_matches(".yaml") } else { name };
-            println!("  {shown}");
+        if kind == "vehicles" || kind == "testcases" {
+            packaged::stems(kind).iter().for_each(|stem| println!("  {stem}"));
+        } else {
+            packaged::of_kind(kind).for_each(|(name, _)| println!("  {name}"));
         }
         println!();
     }

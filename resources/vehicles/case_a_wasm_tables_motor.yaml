@@ -5,9 +5,7 @@
 # pump (guest-models/rust-heat-pump-hvac, 0.2.0 build) and the Rust traction
 # motor (guest-models/rust-motor), the native analytical motor's twin.
 #
-# Staged in guest-models/vehicles/ until the config layer reads table
-# parameters and `motor: model: wasm`; its home is resources/vehicles/
-# (the paths below are relative to that folder), next to case_a_r0_table.csv.
+# The R0 grid is the CSV next to this file, case_a_r0_table.csv.
 #
 # Tables (our own estimates, not measured data):
 #   ocv_table_v: a typical NMC cell OCV curve (3.30 V empty, 3.72 V at half

@@ -45,8 +45,12 @@ fn inspect_shows_the_0_2_examples_with_provenance_and_their_tables() {
 }
 
 #[test]
-fn check_passes_the_0_2_battery_and_hvac_examples() {
+fn check_passes_the_0_2_examples_of_every_slot() {
     let t = tempfile::tempdir().unwrap();
+    // The motor twin draws no DC power at standstill, as the native motor;
+    // the check used to call that a fault.
+    let r = vehron(t.path(), &["model", "check", &shipped("traction_motor.wasm"), "--slot", "motor"], DEADLINE);
+    r.assert_ok();
     for (file, slot) in [("ecm_2rc_battery_v0_2.wasm", "battery"), ("rint_c_battery_v0_2.wasm", "battery"), ("heat_pump_hvac_v0_2.wasm", "hvac"), ("thermostat_go_hvac_v0_2.wasm", "hvac")] {
         let r = vehron(t.path(), &["model", "check", &shipped(file), "--slot", slot], DEADLINE);
         r.assert_ok();

@@ -195,7 +195,7 @@ fn drive_motor(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Dr
             let input = MotorInput { dt_s: setup.dt_s, speed_rads: speed, torque_request_nm: t, dc_bus_voltage_v: 400.0, motor_temp_k: 330.0, coolant_temp_k: 310.0, ambient_temp_k: 298.15 };
             let o = MotorModel::step(&mut m, &input, &mut extra).map_err(|e| failed(display, k, e))?;
             vehron_core::slots::check_motor_output(&o, t).map_err(|e| failed(display, k, e))?;
-            check_envelope(&o, t).map_err(|e| failed(display, k, e))?;
+            check_envelope(&o, t, speed).map_err(|e| failed(display, k, e))?;
             k += 1;
         }
     }
@@ -203,8 +203,10 @@ fn drive_motor(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Dr
 }
 
 /// The delivered torque lies within the envelope the model states, and
-/// DC power has the sign of the quadrant (losses come from the bus).
-fn check_envelope(o: &MotorOutput, request_nm: f64) -> Result<(), SlotError> {
+/// DC power has the sign of the quadrant (losses come from the bus): a
+/// motor putting out shaft power draws from the bus; at standstill it may
+/// draw nothing (the native twin books no DC power without shaft power).
+fn check_envelope(o: &MotorOutput, request_nm: f64, speed_rads: f64) -> Result<(), SlotError> {
     let tol = 1e-9 * o.max_motoring_torque_nm.max(o.max_generating_torque_nm).max(1.0);
     if o.torque_nm > o.max_motoring_torque_nm + tol || -o.torque_nm > o.max_generating_torque_nm + tol {
         return Err(SlotError::BadOutput(format!("torque-nm {} lies outside the stated envelope (-{} ..= {})", o.torque_nm, o.max_generating_torque_nm, o.max_motoring_torque_nm)));
@@ -213,8 +215,11 @@ fn check_envelope(o: &MotorOutput, request_nm: f64) -> Result<(), SlotError> {
     if (o.torque_nm - within).abs() > tol.max(1e-6 * within.abs()) {
         return Err(SlotError::BadOutput(format!("torque-nm {} for a request of {request_nm} N·m within an envelope that allows {within}", o.torque_nm)));
     }
-    if o.torque_nm > 0.0 && o.dc_power_w <= 0.0 {
-        return Err(SlotError::BadOutput(format!("dc-power-w {} while motoring; expected > 0", o.dc_power_w)));
+    if o.torque_nm > 0.0 && speed_rads > 0.0 && o.dc_power_w <= 0.0 {
+        return Err(SlotError::BadOutput(format!("dc-power-w {} while motoring at {speed_rads} rad/s; expected > 0", o.dc_power_w)));
+    }
+    if o.torque_nm > 0.0 && o.dc_power_w < 0.0 {
+        return Err(SlotError::BadOutput(format!("dc-power-w {} while motoring at standstill; expected >= 0", o.dc_power_w)));
     }
     Ok(())
 }

@@ -37,6 +37,17 @@ fn vehicle(battery: &str, extra: &str) -> VehicleConfig {
     parse_vehicle(text.as_bytes(), "bench_sedan.yaml", &root().join("tests/fixtures"), &fs()).expect("bench vehicle")
 }
 
+/// The bench sedan with its `motor:` served by a component.
+fn with_wasm_motor(mut v: VehicleConfig, file: &str) -> VehicleConfig {
+    let text = std::fs::read_to_string(root().join("tests/fixtures/bench_sedan.yaml")).unwrap();
+    let text = text.replace("motor:\n", &format!("motor:\n  model: wasm\n  wasm_file: {file}\n"));
+    let w = parse_vehicle(text.as_bytes(), "bench_sedan.yaml", &root().join("tests/fixtures"), &fs()).expect("bench vehicle with a wasm motor");
+    v.motor_choice = w.motor_choice;
+    v.motor = w.motor;
+    v.inputs = w.inputs;
+    v
+}
+
 fn model(name: &str) -> String {
     let shipped = root().join("resources/models").join(name);
     let p = if shipped.is_file() { shipped } else { root().join("guest-models/out").join(name) };
@@ -81,6 +92,8 @@ fn main() {
     let rint_c = model("rint_c_battery.wasm");
     let hp = model("heat_pump_hvac.wasm");
     let go = model("thermostat_go_hvac.wasm");
+    let (ecm2, rint_c2, hp2, go2, motor2) =
+        (model("ecm_2rc_battery_v0_2.wasm"), model("rint_c_battery_v0_2.wasm"), model("heat_pump_hvac_v0_2.wasm"), model("thermostat_go_hvac_v0_2.wasm"), model("traction_motor.wasm"));
     let map = "  model: efficiency_map\n  map_file: pmsm_150kw_map.csv\n".to_string();
     let cases: Vec<(&str, VehicleConfig)> = vec![
         ("native: Rint, analytical motor, cabin HVAC", vehicle("  model: rint\n", "")),
@@ -90,6 +103,9 @@ fn main() {
         ("wasm: Rust ECM battery", vehicle(&format!("  model: wasm\n  wasm_file: {ecm}\n"), "")),
         ("wasm: Rust ECM battery + Rust heat-pump HVAC", vehicle(&format!("  model: wasm\n  wasm_file: {ecm}\n"), &format!("hvac:\n  model: wasm\n  wasm_file: {hp}\n"))),
         ("wasm: C Rint battery + Go thermostat HVAC", vehicle(&format!("  model: wasm\n  wasm_file: {rint_c}\n"), &format!("hvac:\n  model: wasm\n  wasm_file: {go}\n"))),
+        ("wasm 0.2: Rust ECM battery + Rust heat-pump HVAC", vehicle(&format!("  model: wasm\n  wasm_file: {ecm2}\n"), &format!("hvac:\n  model: wasm\n  wasm_file: {hp2}\n"))),
+        ("wasm 0.2: C Rint battery + Go thermostat HVAC", vehicle(&format!("  model: wasm\n  wasm_file: {rint_c2}\n"), &format!("hvac:\n  model: wasm\n  wasm_file: {go2}\n"))),
+        ("wasm 0.2: Rust traction motor (divisor 1), native battery and HVAC", with_wasm_motor(vehicle("  model: rint\n", ""), &motor2)),
     ];
     let mut base = 0.0;
     let mut by_name = Vec::new();
@@ -134,7 +150,12 @@ fn main() {
     // The 0.2 test guests, when the fixtures are built (one call per
     // window, channels in the result).
     let fixture = |name: &str| Some(root().join("guest-models/out/fixtures").join(name)).filter(|p| p.is_file()).map(|p| p.display().to_string());
-    let mut batteries = vec![("Rust ECM battery step (wasm)", ecm.clone()), ("C Rint battery step (wasm)", rint_c.clone())];
+    let mut batteries = vec![
+        ("Rust ECM battery step, 0.1 (wasm, step + channels: two calls)", ecm.clone()),
+        ("C Rint battery step, 0.1 (wasm)", rint_c.clone()),
+        ("Rust ECM battery step, 0.2 (wasm, one call with channels)", ecm2.clone()),
+        ("C Rint battery step, 0.2 (wasm)", rint_c2.clone()),
+    ];
     batteries.extend(fixture("v0_2_battery_table.wasm").map(|f| ("Rint battery step, WIT 0.2 test guest (wasm)", f)));
     for (name, file) in &batteries {
         let bytes = std::fs::read(file).unwrap();
@@ -151,7 +172,9 @@ fn main() {
         });
         out(format!("| {name} | {:.0} |", secs / n as f64 * 1e9));
     }
-    if let Some(file) = fixture("v0_2_motor.wasm") {
+    let mut motors: Vec<(&str, String)> = vec![("Rust traction motor step, 0.2 (wasm)", motor2.clone())];
+    motors.extend(fixture("v0_2_motor.wasm").map(|f| ("motor step, WIT 0.2 test guest (wasm)", f)));
+    for (name, file) in motors {
         let bytes = std::fs::read(&file).unwrap();
         let setup = MotorSetup {
             peak_power_w: 150e3,
@@ -175,7 +198,7 @@ fn main() {
                 std::hint::black_box(MotorModel::step(&mut m, &i, &mut ch).unwrap());
             }
         });
-        out(format!("| motor step, WIT 0.2 test guest (wasm) | {:.0} |", secs / n as f64 * 1e9));
+        out(format!("| {name} | {:.0} |", secs / n as f64 * 1e9));
     }
     {
         let mut b = native_battery(&cases[1].1, &setup).unwrap();

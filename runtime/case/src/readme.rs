@@ -69,6 +69,16 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
         let src = m.info.source.as_ref().map_or(String::new(), |src| format!("{} (sha256 {}…)", md(&src.path), md(&src.sha256[..src.sha256.len().min(12)])));
         let _ = writeln!(s, "| {} | {} | {} | {} | {} step(s) = {} s | {} |", m.slot, md(&m.info.name), md(&m.info.version), md(&m.info.kind), m.rate_divisor, every, src);
     }
+    // Who made each component that says so (WIT 0.2.0 models), so a
+    // reader of the package knows under which terms it was shared.
+    let stated: Vec<_> = run.modules.iter().filter_map(|m| m.info.provenance.as_ref().map(|p| (m, p))).collect();
+    if !stated.is_empty() {
+        let _ = writeln!(s);
+        for (m, p) in stated {
+            let url = p.url.as_ref().map_or(String::new(), |u| format!(", {}", md(u)));
+            let _ = writeln!(s, "- {} model `{}`: by {}, licence {}{url}", m.slot, md(&m.info.name), md(&p.author), md(&p.license));
+        }
+    }
 
     let _ = writeln!(s, "\n## Results\n");
     let _ = writeln!(s, "- Final distance: {:.3} km", run.distance_km());

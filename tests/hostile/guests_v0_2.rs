@@ -57,3 +57,21 @@ fn check_passes_the_0_2_examples_of_every_slot() {
         assert!(r.stdout.contains(&format!("passed 4000 steps of the standard {slot} profile")), "{file}: {}", r.stdout);
     }
 }
+
+#[test]
+fn the_packaged_table_vehicle_records_who_made_each_component() {
+    let t = tempfile::tempdir().unwrap();
+    let r = vehron(t.path(), &["run-example", "case_a_wasm_tables_motor", "midc", "--quiet", "--output", "out"], DEADLINE);
+    r.assert_ok();
+    let package = std::path::PathBuf::from(r.stdout.trim().lines().last().unwrap());
+    let package = if package.is_absolute() { package } else { t.path().join(package) };
+    let readme = std::fs::read_to_string(package.join("README.md")).unwrap();
+    for slot_model in ["battery model `ecm-2rc-rust`", "hvac model `heat-pump-rust`", "motor model `traction-motor-rust`"] {
+        assert!(readme.contains(&format!("- {slot_model}: by VEHRON-rs example models, licence Apache-2.0 OR MIT")), "{slot_model} in\n{readme}");
+    }
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(package.join("summary.json")).unwrap()).unwrap();
+    let motor = summary["models"].as_array().unwrap().iter().find(|m| m["slot"] == "motor").unwrap();
+    assert_eq!(motor["provenance"]["license"], "Apache-2.0 OR MIT");
+    assert_eq!(motor["kind"], "wasm");
+    assert!(std::fs::read_dir(package.join("inputs")).unwrap().any(|e| e.unwrap().file_name() == "case_a_r0_table.csv"), "the R0 table is among the inputs");
+}

@@ -18,7 +18,7 @@
 #     the cold) and a SoC factor (1.3 empty, 1.1 at 20 %, 1.0 mid, 1.05 full).
 #
 vehicle:
-  name: "Compact fastback sedan, 84 kWh RWD, wasm ECM with OCV/R0 tables + heat pump + motor"
+  name: "Compact fastback, 84 kWh, wasm table ECM + heat pump + motor"
   archetype: compact_fastback_sedan
   powertrain: bev
   mass_kg: 1925.0           # kerb (DIN, no driver)

@@ -175,12 +175,22 @@ fn split_title<DB: DrawingBackend>(root: &Area<DB>, name: &str, d: &PlotData) ->
         _ => "Energy budget",
     };
     let (top, body) = root.split_vertically(44);
-    let text = format!("{heading} — {}", d.title);
-    let style = TextStyle::from((FAMILY, 22).into_font().style(FontStyle::Bold))
-        .color(&BLACK)
-        .pos(plotters::style::text_anchor::Pos::new(plotters::style::text_anchor::HPos::Center, plotters::style::text_anchor::VPos::Center));
     let (w, h) = top.dim_in_pixel();
-    let r = top.draw_text(&text, &style, (w as i32 / 2, h as i32 / 2 + 4)).map_err(err);
+    let style = |size: u32| {
+        TextStyle::from((FAMILY, size).into_font().style(FontStyle::Bold))
+            .color(&BLACK)
+            .pos(plotters::style::text_anchor::Pos::new(plotters::style::text_anchor::HPos::Center, plotters::style::text_anchor::VPos::Center))
+    };
+    // A long vehicle or testcase name must not run off the picture: the
+    // title shrinks to 14 px, then loses its tail to an ellipsis.
+    let fits = |text: &str, size: u32| top.estimate_text_size(text, &style(size)).is_ok_and(|(tw, _)| tw + 24 <= w);
+    let mut text = format!("{heading} — {}", d.title);
+    let size = [22, 20, 18, 16, 14].into_iter().find(|&sz| fits(&text, sz)).unwrap_or(14);
+    while !fits(&text, size) && text.chars().count() > heading.chars().count() + 4 {
+        let keep = text.chars().count() - 2;
+        text = text.chars().take(keep).collect::<String>() + "…";
+    }
+    let r = top.draw_text(&text, &style(size), (w as i32 / 2, h as i32 / 2 + 4)).map_err(err);
     (r, body)
 }
 

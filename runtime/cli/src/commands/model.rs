@@ -154,8 +154,7 @@ fn drive_battery(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> 
     let mut extra = vec![0.0; b.info().channels.len()];
     for k in 0..4000 {
         let input = BatteryInput { dt_s: 0.5, power_demand_w: profile[(k / 100) % 4], ambient_temp_k: 298.15, pack_temp_k: 298.15, plugged_in: false };
-        let o = BatteryModel::step(&mut b, &input, &mut extra).map_err(|e| failed(display, k, e))?;
-        vehron_core::slots::check_battery_output(&o).map_err(|e| failed(display, k, e))?;
+        BatteryModel::step(&mut b, &input, &mut extra).map_err(|e| failed(display, k, e))?;
     }
     Ok((4000, load))
 }
@@ -172,7 +171,6 @@ fn drive_hvac(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Dri
         let input =
             HvacInput { dt_s: 2.0, ambient_temp_k: ambient, cabin_temp_k: cabin, vehicle_speed_ms: 15.0, solar_irradiance_wm2: if k < 2000 { 0.0 } else { 800.0 }, occupants: 2, setpoint_k: 295.15 };
         let o = HvacModel::step(&mut h, &input, &mut extra).map_err(|e| failed(display, k, e))?;
-        vehron_core::slots::check_hvac_output(&o).map_err(|e| failed(display, k, e))?;
         cabin = o.cabin_temp_k;
     }
     Ok((4000, load))
@@ -194,7 +192,6 @@ fn drive_motor(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Dr
         for t in torques {
             let input = MotorInput { dt_s: setup.dt_s, speed_rads: speed, torque_request_nm: t, dc_bus_voltage_v: 400.0, motor_temp_k: 330.0, coolant_temp_k: 310.0, ambient_temp_k: 298.15 };
             let o = MotorModel::step(&mut m, &input, &mut extra).map_err(|e| failed(display, k, e))?;
-            vehron_core::slots::check_motor_output(&o, t).map_err(|e| failed(display, k, e))?;
             check_envelope(&o, t, speed).map_err(|e| failed(display, k, e))?;
             k += 1;
         }

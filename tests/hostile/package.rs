@@ -76,8 +76,15 @@ fn a_package_folder_deleted_mid_write_fails_and_is_not_recreated() {
     let mut deleted = None;
     while deleted.is_none() && start.elapsed() < DEADLINE {
         if let Some(p) = std::fs::read_dir(&out).into_iter().flatten().flatten().map(|e| e.path()).find(|p| p.to_string_lossy().contains(".partial-")) {
-            std::fs::remove_dir_all(&p).unwrap();
-            deleted = Some(p);
+            // The run keeps creating files in it, so one pass of
+            // remove_dir_all can meet a file born after it listed the
+            // folder ("directory not empty"): try again until it is gone.
+            // NotFound means the run published it first; keep looking.
+            match remove_while_written(&p) {
+                Ok(()) => deleted = Some(p),
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+                Err(e) => panic!("could not remove {}: {e}", p.display()),
+            }
         }
         if child.try_wait().unwrap().is_some() {
             break;
@@ -109,6 +116,18 @@ fn output_inside_a_package_is_refused() {
     vehron(&pkg, &["run", "--vehicle", "vehicle.yaml", "--testcase", "testcase.yaml", "--quiet", "--output", ".."], DEADLINE).assert_ok();
     assert_eq!(common_files(&pkg), before, "the package was changed");
     assert_eq!(visible_dirs(&tmp.path().join("out")).len(), 2);
+}
+
+fn remove_while_written(p: &Path) -> std::io::Result<()> {
+    let mut last = None;
+    for _ in 0..200 {
+        match std::fs::remove_dir_all(p) {
+            Ok(()) => return Ok(()),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return if last.is_some() { Ok(()) } else { Err(e) },
+            Err(e) => last = Some(e),
+        }
+    }
+    Err(last.expect("at least one attempt failed"))
 }
 
 fn common_files(dir: &Path) -> Vec<PathBuf> {

@@ -108,7 +108,7 @@ choice! {
 
 choice! {
     /// `hvac.model`: which model fills the HVAC slot.
-    pub enum HvacKind { CabinLoad = "cabin_load", Wasm = "wasm", External = "external" }
+    pub enum HvacKind { CabinLoad = "cabin_load", Wasm = "wasm", External = "external", HeatPump = "heat_pump" }
 }
 
 choice! {

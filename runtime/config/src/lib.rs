@@ -27,6 +27,7 @@ pub mod schema;
 pub mod section_macro;
 pub mod testcase;
 pub mod text_rules;
+pub mod thermo_check;
 pub mod vehicle;
 pub mod yaml;
 

@@ -1,6 +1,6 @@
 //! Reading a vehicle file into a validated [`VehicleConfig`].
 
-use crate::choice::{BatteryKind, MotorKind};
+use crate::choice::{BatteryKind, HvacKind, MotorKind};
 use crate::diag::{ConfigError, Diagnostic, Diags};
 use crate::files::{FileSource, InputFile};
 use crate::motor_map::{parse_motor_map, MotorMap};
@@ -22,6 +22,8 @@ pub enum BatteryChoice {
 #[derive(Debug, Clone, PartialEq)]
 pub enum HvacChoice {
     CabinLoad,
+    /// The native cabin with COPs that follow the ambient temperature.
+    HeatPump,
     Wasm(WasmRef),
 }
 
@@ -135,14 +137,19 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
             None if battery.model == BatteryKind::Ecm2Rc => BatteryChoice::Ecm2Rc,
             None => BatteryChoice::Rint,
         });
-    let hvac_choice = slot_choice(&mut d, files, base_dir, sect("hvac"), "hvac", &hvac.model, &hvac.wasm_file, &hvac.external_module_path, &hvac.params, &mut inputs)
-        .map(|w| w.map_or(HvacChoice::CabinLoad, HvacChoice::Wasm));
+    let hvac_choice = slot_choice(&mut d, files, base_dir, sect("hvac"), "hvac", &hvac.model, &hvac.wasm_file, &hvac.external_module_path, &hvac.params, &mut inputs).map(|w| match w {
+        Some(w) => HvacChoice::Wasm(w),
+        None if hvac.model == HvacKind::HeatPump => HvacChoice::HeatPump,
+        None => HvacChoice::CabinLoad,
+    });
     let motor_choice = slot_choice(&mut d, files, base_dir, sect("motor"), "motor", &motor.model, &motor.wasm_file, &None, &motor.params, &mut inputs).map(|w| match w {
         Some(w) => MotorChoice::Wasm(w),
         None if motor.model == MotorKind::EfficiencyMap => MotorChoice::EfficiencyMap,
         None => MotorChoice::Analytical,
     });
     let motor_map = check_motor(&motor, &mut d, sect("motor"), files, base_dir, &mut inputs);
+    crate::thermo_check::check_derate(&motor, &mut d, sect("motor"));
+    crate::thermo_check::check_heat_pump_keys(&hvac, &mut d, sect("hvac"));
     if let (Some(lo), Some(hi)) = (charging.temp_min_charge_c, charging.temp_max_charge_c) {
         if lo >= hi {
             let pos = crate::key_pos(sect("charging"), "temp_max_charge_c");

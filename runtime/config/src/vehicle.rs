@@ -83,6 +83,10 @@ section! {
         min_efficiency: f64 = (0.70), Check::Efficiency, "", "Lower clip of motor efficiency";
         max_efficiency: f64 = (0.98), Check::Efficiency, "", "Upper clip of motor efficiency";
         inverter_efficiency: f64 = (0.97), Check::Efficiency, "", "Inverter efficiency on the traction path";
+        continuous_power_kw: Option<f64> = (None), Check::PositiveUpTo(5000.0), "kW", "Continuous motoring power P_c, at most peak_power_kw; when given, the motoring envelope falls linearly from peak to continuous as the motor temperature rises from derate_start_c to derate_end_c (native motors; null: no derating)";
+        continuous_torque_nm: Option<f64> = (None), Check::PositiveUpTo(100_000.0), "N*m", "Continuous motoring torque T_c, at most peak_torque_nm; needs continuous_power_kw (default peak_torque_nm × continuous/peak power, keeping the corner speed)";
+        derate_start_c: f64 = (120.0), Check::Range(-60.0, 400.0), "degC", "Motor temperature where derating starts (the envelope is the peak one below it); used with continuous_power_kw";
+        derate_end_c: f64 = (160.0), Check::Range(-60.0, 400.0), "degC", "Motor temperature where the envelope reaches the continuous one; must exceed derate_start_c";
     }
 }
 
@@ -98,7 +102,7 @@ section! {
 section! {
     /// `hvac:` — lumped cabin and its heating/cooling system.
     pub struct Hvac {
-        model: HvacKind = (HvacKind::CabinLoad), Check::OneOf(HvacKind::SPELLINGS), "", "cabin_load (native), or wasm";
+        model: HvacKind = (HvacKind::CabinLoad), Check::OneOf(HvacKind::SPELLINGS), "", "cabin_load (native, fixed COPs), heat_pump (native, COPs that follow the ambient temperature), or wasm";
         wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
         params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table)";
         external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
@@ -117,6 +121,12 @@ section! {
         occupant_sensible_w: f64 = (75.0), Check::PositiveUpTo(500.0), "W", "Sensible heat per occupant";
         control_tau_s: f64 = (240.0), Check::Range(1.0, 86_400.0), "s", "Time constant of the cabin control law; must also exceed the HVAC window (dt_s × hvac divisor)";
         deadband_k: f64 = (0.25), Check::Range(0.0, 20.0), "K", "Heating is allowed up to set-point + band and cooling down to set-point − band, so both act inside the band and the cabin settles on the set-point";
+        cop_heating_at_7c: f64 = (3.0), Check::Range(1.0, 10.0), "", "heat_pump: heating COP at 7 °C ambient (the EN 14511 A7 rating point)";
+        cop_heating_slope_per_k: f64 = (0.07), Check::Range(0.0, 1.0), "1/K", "heat_pump: heating COP lost per kelvin the ambient is below 7 °C (gained above it)";
+        cop_cooling_at_35c: f64 = (2.5), Check::Range(0.1, 10.0), "", "heat_pump: cooling COP at 35 °C ambient";
+        cop_cooling_slope_per_k: f64 = (0.05), Check::Range(0.0, 1.0), "1/K", "heat_pump: cooling COP lost per kelvin the ambient is above 35 °C (gained below it)";
+        cop_min: f64 = (1.0), Check::Range(0.1, 10.0), "", "heat_pump: floor of both COP lines; a heating floor below 1 is worse than the resistive heater";
+        resistive_below_c: f64 = (-20.0), Check::Range(-80.0, 60.0), "degC", "heat_pump: below this ambient the heat pump is off and a resistive heater (COP 1) heats instead";
     }
 }
 

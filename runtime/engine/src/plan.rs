@@ -7,7 +7,19 @@ use crate::route::Route;
 use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, TestcaseConfig, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
 use vehron_core::*;
-use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, motor_slot::NativeMotor, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
+use vehron_models::{
+    battery::*,
+    charger::ChargerParams,
+    dynamics::RoadLoadParams,
+    heat_pump::{HeatPump, HeatPumpParams},
+    hvac::*,
+    motor::*,
+    motor_derate::MotorDerate,
+    motor_slot::NativeMotor,
+    reducer::Reducer,
+    regen::RegenParams,
+    thermal::ThermalParams,
+};
 
 /// Brake force limit as a multiple of the drive force limit (VEHRON).
 pub const BRAKE_TO_DRIVE_FORCE: f64 = 1.8;
@@ -94,8 +106,28 @@ impl SlotFactory for NativeSlots {
 pub fn native_motor(v: &VehicleConfig, _setup: &MotorSetup) -> Option<Box<dyn MotorModel>> {
     match v.motor_choice {
         MotorChoice::Wasm(_) => None,
-        _ => Some(Box::new(NativeMotor::new(motor_params(v)))),
+        _ => {
+            let motor = NativeMotor::new(motor_params(v));
+            Some(Box::new(match motor_derate(v) {
+                Some(d) => motor.with_derate(d),
+                None => motor,
+            }))
+        }
     }
+}
+
+/// The motor's thermal derating, when `motor.continuous_power_kw` asks
+/// for it. Without a continuous torque the peak torque is scaled like the
+/// power, so the continuous envelope keeps the peak one's corner speed.
+pub fn motor_derate(v: &VehicleConfig) -> Option<MotorDerate> {
+    let m = &v.motor;
+    let p_c_kw = m.continuous_power_kw?;
+    Some(MotorDerate {
+        continuous_power_w: p_c_kw * 1000.0,
+        continuous_torque_nm: m.continuous_torque_nm.unwrap_or(m.peak_torque_nm * p_c_kw / m.peak_power_kw),
+        start_k: m.derate_start_c + ZERO_C_K,
+        end_k: m.derate_end_c + ZERO_C_K,
+    })
 }
 
 /// The native motor's parameters in SI, from the vehicle's `motor:`.
@@ -141,6 +173,7 @@ pub fn ecm_params(b: &vehron_config::vehicle::Battery) -> EcmParams {
 pub fn native_hvac(v: &VehicleConfig) -> Option<Box<dyn HvacModel>> {
     match v.hvac_choice {
         HvacChoice::CabinLoad => Some(Box::new(CabinLoad::new(cabin_params(v)))),
+        HvacChoice::HeatPump => Some(Box::new(HeatPump::new(cabin_params(v), heat_pump_params(v)))),
         HvacChoice::Wasm { .. } => None,
     }
 }
@@ -162,6 +195,19 @@ pub fn cabin_params(v: &VehicleConfig) -> CabinParams {
         occupant_sensible_w: h.occupant_sensible_w,
         control_tau_s: h.control_tau_s,
         deadband_k: h.deadband_k,
+    }
+}
+
+/// The native heat pump's COP lines in SI, from the vehicle's `hvac:`.
+pub fn heat_pump_params(v: &VehicleConfig) -> HeatPumpParams {
+    let h = &v.hvac;
+    HeatPumpParams {
+        cop_heating_at_7c: h.cop_heating_at_7c,
+        cop_heating_slope_per_k: h.cop_heating_slope_per_k,
+        cop_cooling_at_35c: h.cop_cooling_at_35c,
+        cop_cooling_slope_per_k: h.cop_cooling_slope_per_k,
+        cop_min: h.cop_min,
+        resistive_below_k: h.resistive_below_c + ZERO_C_K,
     }
 }
 

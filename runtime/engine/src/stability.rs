@@ -73,7 +73,7 @@ pub fn check_windows(v: &VehicleConfig, t: &TestcaseConfig, plan: &Plan) -> Resu
             Some(w.hint(&format!("thermal.{} above {} s", short.key, secs(w.s())), short.tau_s, testcase)),
         );
     }
-    if v.hvac_choice == HvacChoice::CabinLoad {
+    if matches!(v.hvac_choice, HvacChoice::CabinLoad | HvacChoice::HeatPump) {
         let top_speed_ms = t.cycle.as_ref().map_or(t.route.target_speed_kmh / 3.6, |c| c.max_speed_ms());
         check_cabin(&mut check, &cabin_params(v), &Window { key: "hvac", divisor: t.rates.hvac, dt_s }, top_speed_ms, testcase);
     }

@@ -5,6 +5,10 @@
 //! Heating is allowed below `set-point + band`, cooling above
 //! `set-point − band` (both inside the band), so the cabin never drifts
 //! past the set-point the way VEHRON's one-sided branches let it.
+//!
+//! [`Cabin`] is that cabin and controller; `cabin_load` prices its heat
+//! at fixed COPs, the heat pump ([`crate::heat_pump`]) at COPs that follow
+//! the ambient temperature.
 
 use vehron_core::{HvacInput, HvacModel, HvacOutput, ModelInfo, SlotError, CP_AIR_JKGK, RHO_AIR_KGM3};
 
@@ -49,24 +53,28 @@ impl CabinParams {
     }
 }
 
-#[derive(Debug, Clone)]
-pub struct CabinLoad {
-    info: ModelInfo,
-    p: CabinParams,
+/// The lumped cabin and its controller, shared by the native HVAC models:
+/// what heat the HVAC must add this window and where the cabin ends up.
+/// The models differ only in what that heat costs electrically.
+#[derive(Debug, Clone, Copy)]
+pub struct Cabin {
+    pub p: CabinParams,
     /// Heat capacity of air plus interior, J/K.
     c_jk: f64,
 }
 
-impl CabinLoad {
+/// One window of the cabin under control.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Conditioned {
+    /// Heat the HVAC adds to the cabin, W (+ heating, − cooling).
+    pub q_hvac_w: f64,
+    /// Cabin temperature at the end of the window, K.
+    pub cabin_temp_k: f64,
+}
+
+impl Cabin {
     pub fn new(p: CabinParams) -> Self {
-        let info = ModelInfo {
-            name: "cabin_load".into(),
-            version: env!("CARGO_PKG_VERSION").into(),
-            description: "Lumped cabin with heating and cooling at fixed COPs".into(),
-            kind: "native".into(),
-            ..ModelInfo::default()
-        };
-        Self { info, p, c_jk: p.heat_capacity_jk() }
+        Self { p, c_jk: p.heat_capacity_jk() }
     }
 
     /// Passive heat flow into the cabin, W.
@@ -77,14 +85,10 @@ impl CabinLoad {
         let m_dot = RHO_AIR_KGM3 * p.cabin_volume_m3 * p.fresh_air_ach / 3600.0;
         ua * dt_air + x.solar_irradiance_wm2 * p.glazed_area_m2 * p.solar_transmittance + m_dot * CP_AIR_JKGK * dt_air + f64::from(x.occupants) * p.occupant_sensible_w
     }
-}
 
-impl HvacModel for CabinLoad {
-    fn info(&self) -> &ModelInfo {
-        &self.info
-    }
-
-    fn step(&mut self, x: &HvacInput, _channels: &mut [f64]) -> Result<HvacOutput, SlotError> {
+    /// The controller's heat, clipped to the rated power and the band,
+    /// and the explicit cabin update over the window.
+    pub fn condition(&self, x: &HvacInput) -> Conditioned {
         let p = &self.p;
         let q_pass = self.passive_w(x);
         let q_ctl = self.c_jk * (x.setpoint_k - x.cabin_temp_k) / p.effective_control_tau_s();
@@ -98,9 +102,46 @@ impl HvacModel for CabinLoad {
         } else {
             0.0
         };
+        Conditioned { q_hvac_w: q_hvac, cabin_temp_k: x.cabin_temp_k + (q_pass + q_hvac) * x.dt_s / self.c_jk }
+    }
+}
+
+/// The cabin with heating and cooling at fixed COPs.
+#[derive(Debug, Clone)]
+pub struct CabinLoad {
+    info: ModelInfo,
+    cabin: Cabin,
+}
+
+impl CabinLoad {
+    pub fn new(p: CabinParams) -> Self {
+        let info = ModelInfo {
+            name: "cabin_load".into(),
+            version: env!("CARGO_PKG_VERSION").into(),
+            description: "Lumped cabin with heating and cooling at fixed COPs".into(),
+            kind: "native".into(),
+            ..ModelInfo::default()
+        };
+        Self { info, cabin: Cabin::new(p) }
+    }
+
+    /// Passive heat flow into the cabin, W.
+    pub fn passive_w(&self, x: &HvacInput) -> f64 {
+        self.cabin.passive_w(x)
+    }
+}
+
+impl HvacModel for CabinLoad {
+    fn info(&self) -> &ModelInfo {
+        &self.info
+    }
+
+    fn step(&mut self, x: &HvacInput, _channels: &mut [f64]) -> Result<HvacOutput, SlotError> {
+        let p = &self.cabin.p;
+        let c = self.cabin.condition(x);
+        let q_hvac = c.q_hvac_w;
         let electrical = if q_hvac > 0.0 { q_hvac / p.cop_heating.max(0.1) } else { -q_hvac / p.cop_cooling.max(0.1) };
-        let cabin = x.cabin_temp_k + (q_pass + q_hvac) * x.dt_s / self.c_jk;
-        Ok(HvacOutput { electrical_power_w: electrical, thermal_power_w: q_hvac, cabin_temp_k: cabin })
+        Ok(HvacOutput { electrical_power_w: electrical, thermal_power_w: q_hvac, cabin_temp_k: c.cabin_temp_k })
     }
 }
 
@@ -130,7 +171,7 @@ mod tests {
     fn vehron_first_window_check_values() {
         // VEHRON sedan, 30 °C, 750 W/m², 2 occupants, 100 km/h, first step.
         let mut h = CabinLoad::new(sedan());
-        assert!((h.c_jk - 78_447.09).abs() < 0.1, "{}", h.c_jk);
+        assert!((h.cabin.c_jk - 78_447.09).abs() < 0.1, "{}", h.cabin.c_jk);
         let x = HvacInput { dt_s: 2.0, ambient_temp_k: 303.15, cabin_temp_k: 303.15, vehicle_speed_ms: 27.7778, solar_irradiance_wm2: 750.0, occupants: 2, setpoint_k: 295.15 };
         let o = h.step(&x, &mut []).unwrap();
         assert!((o.thermal_power_w + 3672.40).abs() < 0.01, "{}", o.thermal_power_w);

@@ -7,15 +7,24 @@
 //! generating it also states the DC power fed back (`mech · η · η_inv`,
 //! negative) and the inverter's share of the loss; the engine records
 //! them, but braking energy still flows through the regen blend.
+//!
+//! With a [`MotorDerate`] the motoring envelope falls with the winding
+//! temperature the engine passes in (`motor_temp_k`): the request is
+//! clamped to the derated limit before the motor sees it, so the torque
+//! withheld shows up in the engine's traction-shortfall books, and the
+//! stated motoring limit is the derated one. The twin then also reports
+//! two channels, the derate fraction and the derated limit.
 
 use crate::motor::MotorParams;
-use vehron_core::{ModelInfo, MotorInput, MotorModel, MotorOutput, SlotError};
+use crate::motor_derate::MotorDerate;
+use vehron_core::{ChannelSpec, ModelInfo, MotorInput, MotorModel, MotorOutput, SlotError};
 
 /// A native motor and inverter in the motor slot.
 #[derive(Debug, Clone)]
 pub struct NativeMotor {
     info: ModelInfo,
     params: MotorParams,
+    derate: Option<MotorDerate>,
 }
 
 impl NativeMotor {
@@ -25,7 +34,15 @@ impl NativeMotor {
         // No description: the summary records this motor as it did before
         // the slot existed, byte for byte.
         let info = ModelInfo { name: name.into(), version: env!("CARGO_PKG_VERSION").into(), kind: "native".into(), ..ModelInfo::default() };
-        Self { info, params }
+        Self { info, params, derate: None }
+    }
+
+    /// The same motor with its motoring envelope derated as the winding
+    /// warms; declares the `derate` and `derated_torque_limit_nm` channels.
+    pub fn with_derate(mut self, derate: MotorDerate) -> Self {
+        self.info.channels = vec![ChannelSpec::new("derate", "1"), ChannelSpec::new("derated_torque_limit", "N*m")];
+        self.derate = Some(derate);
+        self
     }
 
     pub fn params(&self) -> &MotorParams {
@@ -39,9 +56,20 @@ impl MotorModel for NativeMotor {
     }
 
     #[inline]
-    fn step(&mut self, input: &MotorInput, _channels: &mut [f64]) -> Result<MotorOutput, SlotError> {
+    fn step(&mut self, input: &MotorInput, channels: &mut [f64]) -> Result<MotorOutput, SlotError> {
         let p = &self.params;
-        let m = p.step(input.torque_request_nm, input.speed_rads);
+        let mut request_nm = input.torque_request_nm;
+        let mut motoring_limit_nm = None;
+        if let Some(d) = &self.derate {
+            let w = input.speed_rads.clamp(0.0, p.max_speed_rads);
+            let limit_nm = d.limit_nm(p.torque_limit_nm(w, false), w, input.motor_temp_k);
+            if let [fraction, limit] = channels {
+                (*fraction, *limit) = (d.fraction(input.motor_temp_k), limit_nm);
+            }
+            request_nm = request_nm.min(limit_nm);
+            motoring_limit_nm = Some(limit_nm);
+        }
+        let m = p.step(request_nm, input.speed_rads);
         let (dc_power_w, inverter_loss_w) = if m.mech_power_w > 0.0 {
             (m.dc_power_w, m.inverter_loss_w)
         } else {
@@ -54,7 +82,7 @@ impl MotorModel for NativeMotor {
             dc_power_w,
             motor_loss_w: m.motor_loss_w,
             inverter_loss_w,
-            max_motoring_torque_nm: p.torque_limit_nm(m.speed_rads, false),
+            max_motoring_torque_nm: motoring_limit_nm.unwrap_or_else(|| p.torque_limit_nm(m.speed_rads, false)),
             max_generating_torque_nm: p.torque_limit_nm(m.speed_rads, true),
         })
     }

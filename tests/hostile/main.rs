@@ -6,8 +6,10 @@
 
 #[allow(dead_code)] // each module uses a different part of it
 mod common;
+mod derate;
 mod files;
 mod guests_v0_2;
+mod heat_pump;
 mod limits;
 mod names;
 mod outputs;

@@ -40,7 +40,7 @@ impl NativeMotor {
     /// The same motor with its motoring envelope derated as the winding
     /// warms; declares the `derate` and `derated_torque_limit_nm` channels.
     pub fn with_derate(mut self, derate: MotorDerate) -> Self {
-        self.info.channels = vec![ChannelSpec::new("derate", "1"), ChannelSpec::new("derated_torque_limit", "N*m")];
+        self.info.channels = vec![ChannelSpec::new("derate", "1"), ChannelSpec::new("derated_torque_limit", "nm")];
         self.derate = Some(derate);
         self
     }
@@ -143,6 +143,35 @@ mod tests {
                         assert!((-mech_w - o.motor_loss_w - o.inverter_loss_w + o.dc_power_w).abs() <= 1e-9 * mech_w.abs().max(1.0), "{w} {req}");
                     }
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn a_derated_twin_is_the_plain_one_while_cool_and_clamps_to_the_derated_limit_hot() {
+        use crate::motor_derate::MotorDerate;
+        use vehron_core::ZERO_C_K;
+        let p = params(false);
+        let d = MotorDerate { continuous_power_w: 80e3, continuous_torque_nm: 160.0, start_k: 100.0 + ZERO_C_K, end_k: 140.0 + ZERO_C_K };
+        let (mut plain, mut derated) = (NativeMotor::new(p.clone()), NativeMotor::new(p.clone()).with_derate(d));
+        assert_eq!(derated.info().channels.iter().map(|c| c.column("motor")).collect::<Vec<_>>(), ["motor.derate", "motor.derated_torque_limit_nm"]);
+        for (w, req) in [(100.0, 300.0), (800.0, 180.0), (800.0, -200.0), (1200.0, 50.0)] {
+            let cool = MotorInput { speed_rads: w, torque_request_nm: req, motor_temp_k: 60.0 + ZERO_C_K, ..MotorInput::default() };
+            let mut ch = [f64::NAN; 2];
+            assert_eq!(derated.step(&cool, &mut ch).unwrap(), plain.step(&cool, &mut []).unwrap(), "{w} {req}");
+            assert_eq!(ch, [0.0, p.torque_limit_nm(w, false)]);
+            // Hot: the continuous envelope, min(160, 80e3 / w).
+            let hot = MotorInput { motor_temp_k: 150.0 + ZERO_C_K, ..cool };
+            let o = derated.step(&hot, &mut ch).unwrap();
+            let cont = (160.0_f64).min(80e3 / w);
+            assert_eq!(ch, [1.0, cont]);
+            assert_eq!(o.max_motoring_torque_nm, cont);
+            if req > 0.0 {
+                assert_eq!(o.torque_nm, req.min(cont), "{w} {req}");
+            } else {
+                // Generating is not derated; only the stated motoring limit is.
+                let base = plain.step(&hot, &mut []).unwrap();
+                assert_eq!(o, MotorOutput { max_motoring_torque_nm: cont, ..base });
             }
         }
     }

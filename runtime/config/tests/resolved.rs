@@ -34,6 +34,9 @@ const NULL_MEANS_NONE: &[&str] = &[
     "route.distance_km",
     "route.drive_cycle_file",
     "route.repeat",
+    // No derating unless the continuous rating is given.
+    "motor.continuous_power_kw",
+    "motor.continuous_torque_nm",
 ];
 
 fn nulls(json: &Json) -> Vec<String> {

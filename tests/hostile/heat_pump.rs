@@ -107,3 +107,19 @@ fn fixed_cops_on_a_heat_pump_and_heat_pump_keys_on_cabin_load_are_said_to_do_not
     vehron(dir, &["validate", "hp.yaml"], DEADLINE).assert_ok().assert_stderr_contains("hp.yaml:90:3: hvac.cop_heating: has no effect when model is `heat_pump`");
     vehron(dir, &["validate", "fixed.yaml"], DEADLINE).assert_ok().assert_stderr_contains("fixed.yaml:93:3: hvac.cop_heating_at_7c: has no effect when model is `cabin_load`");
 }
+
+#[test]
+fn a_heat_pump_cabin_too_fast_for_its_window_is_refused_like_cabin_load() {
+    // The heat pump shares cabin_load's explicit cabin update, so it shares
+    // its stability check: 1.5 s against the testcase's 2 s HVAC window
+    // would overshoot and diverge.
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    let v = resource("vehicles/case_a_heat_pump.yaml").replace("  cabin_setpoint_c: 22.0\n", "  cabin_setpoint_c: 22.0\n  control_tau_s: 1.5\n");
+    write(dir, "vehicle.yaml", &v);
+    let line = v.lines().position(|l| l == "  control_tau_s: 1.5").unwrap() + 1;
+    let testcase = repo().join("resources/testcases/wltc_class3b_cold_minus7c.yaml");
+    let r = vehron(dir, &["run", "--vehicle", "vehicle.yaml", "--testcase", testcase.to_str().unwrap(), "--output", "out", "--quiet"], DEADLINE);
+    r.assert_refused().assert_stderr_contains(&format!("vehicle.yaml:{line}:3: hvac.control_tau_s: must be > 2 s, found 1.5 s"));
+    assert!(visible_dirs(&dir.join("out")).is_empty(), "no package is written");
+}

@@ -119,3 +119,20 @@ fn a_derating_band_without_the_continuous_rating_is_said_to_do_nothing() {
     let r = vehron(dir, &["validate", "vehicle.yaml"], DEADLINE);
     r.assert_ok().assert_stderr_contains("vehicle.yaml:79:3: motor.derate_start_c: has no effect without motor.continuous_power_kw");
 }
+
+#[test]
+fn a_continuous_rating_on_a_wasm_motor_is_said_to_do_nothing() {
+    // A component states its own envelope; only the native twin derates.
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    let resources = crate::common::repo().join("resources");
+    for file in ["models/traction_motor.wasm", "models/ecm_2rc_battery_v0_2.wasm", "models/heat_pump_hvac_v0_2.wasm", "vehicles/case_a_r0_table.csv"] {
+        std::fs::create_dir_all(dir.join(file).parent().unwrap()).unwrap();
+        std::fs::copy(resources.join(file), dir.join(file)).unwrap();
+    }
+    let v = resource("vehicles/case_a_wasm_tables_motor.yaml").replace(MOTOR_LAST, &format!("{MOTOR_LAST}  continuous_power_kw: 40.0\n"));
+    write(dir, "vehicles/vehicle.yaml", &v);
+    let line = v.lines().position(|l| l == "  continuous_power_kw: 40.0").unwrap() + 1;
+    let r = vehron(dir, &["validate", "--root", ".", "vehicles/vehicle.yaml"], DEADLINE);
+    r.assert_ok().assert_stderr_contains(&format!("vehicle.yaml:{line}:3: motor.continuous_power_kw: has no effect on a wasm motor"));
+}

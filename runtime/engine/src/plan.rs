@@ -7,19 +7,7 @@ use crate::route::Route;
 use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, TestcaseConfig, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
 use vehron_core::*;
-use vehron_models::{
-    battery::*,
-    charger::ChargerParams,
-    dynamics::RoadLoadParams,
-    heat_pump::{HeatPump, HeatPumpParams},
-    hvac::*,
-    motor::*,
-    motor_derate::MotorDerate,
-    motor_slot::NativeMotor,
-    reducer::Reducer,
-    regen::RegenParams,
-    thermal::ThermalParams,
-};
+use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, motor_slot::NativeMotor, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
 
 /// Brake force limit as a multiple of the drive force limit (VEHRON).
 pub const BRAKE_TO_DRIVE_FORCE: f64 = 1.8;
@@ -119,10 +107,10 @@ pub fn native_motor(v: &VehicleConfig, _setup: &MotorSetup) -> Option<Box<dyn Mo
 /// The motor's thermal derating, when `motor.continuous_power_kw` asks
 /// for it. Without a continuous torque the peak torque is scaled like the
 /// power, so the continuous envelope keeps the peak one's corner speed.
-pub fn motor_derate(v: &VehicleConfig) -> Option<MotorDerate> {
+pub fn motor_derate(v: &VehicleConfig) -> Option<vehron_models::motor_derate::MotorDerate> {
     let m = &v.motor;
     let p_c_kw = m.continuous_power_kw?;
-    Some(MotorDerate {
+    Some(vehron_models::motor_derate::MotorDerate {
         continuous_power_w: p_c_kw * 1000.0,
         continuous_torque_nm: m.continuous_torque_nm.unwrap_or(m.peak_torque_nm * p_c_kw / m.peak_power_kw),
         start_k: m.derate_start_c + ZERO_C_K,
@@ -173,7 +161,7 @@ pub fn ecm_params(b: &vehron_config::vehicle::Battery) -> EcmParams {
 pub fn native_hvac(v: &VehicleConfig) -> Option<Box<dyn HvacModel>> {
     match v.hvac_choice {
         HvacChoice::CabinLoad => Some(Box::new(CabinLoad::new(cabin_params(v)))),
-        HvacChoice::HeatPump => Some(Box::new(HeatPump::new(cabin_params(v), heat_pump_params(v)))),
+        HvacChoice::HeatPump => Some(Box::new(vehron_models::heat_pump::HeatPump::new(cabin_params(v), heat_pump_params(v)))),
         HvacChoice::Wasm { .. } => None,
     }
 }
@@ -199,9 +187,9 @@ pub fn cabin_params(v: &VehicleConfig) -> CabinParams {
 }
 
 /// The native heat pump's COP lines in SI, from the vehicle's `hvac:`.
-pub fn heat_pump_params(v: &VehicleConfig) -> HeatPumpParams {
+pub fn heat_pump_params(v: &VehicleConfig) -> vehron_models::heat_pump::HeatPumpParams {
     let h = &v.hvac;
-    HeatPumpParams {
+    vehron_models::heat_pump::HeatPumpParams {
         cop_heating_at_7c: h.cop_heating_at_7c,
         cop_heating_slope_per_k: h.cop_heating_slope_per_k,
         cop_cooling_at_35c: h.cop_cooling_at_35c,

@@ -4,6 +4,7 @@
 //! Every run here has a timeout and a peak-memory reading
 //! ([`common::Run`]), so a regression fails instead of hanging CI.
 
+mod charging;
 #[allow(dead_code)] // each module uses a different part of it
 mod common;
 mod files;

@@ -106,6 +106,12 @@ pub fn summary_json(inputs: &CaseInputs, run: &RunResult) -> Value {
     m.insert("dt_s".into(), num(run.dt_s));
     m.insert("record_stride".into(), json!(run.record_stride));
     m.insert("warnings".into(), json!(warnings(inputs, run)));
+    // Energy at the wall (see `vehron_engine::plan::wall_energy_j`): what a
+    // published WLTP figure measures, where energy_wh is at the terminals.
+    let wall_j = vehron_engine::plan::wall_energy_j(v, l);
+    m.insert("wall_energy_wh".into(), num(wall_j / vehron_core::J_PER_WH));
+    let km = run.distance_km();
+    m.insert("kwh_per_100km_wall".into(), num(if km > 0.0 { wall_j / 3.6e6 / km * 100.0 } else { 0.0 }));
     Value::Object(m)
 }
 

@@ -118,7 +118,7 @@ choice! {
 
 choice! {
     /// `charging.mode` of a testcase.
-    pub enum ChargingMode { None = "none", Ac = "ac" }
+    pub enum ChargingMode { None = "none", Ac = "ac", Dc = "dc" }
 }
 
 #[cfg(test)]

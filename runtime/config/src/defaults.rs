@@ -5,11 +5,12 @@
 //! `vehicle.rs` / `testcase.rs`.
 //!
 //! Order matters where one default reads whether another key was given:
-//! the CV voltage follows a *given* `battery.ocv_full_v` and the motor's
-//! generating efficiency a *given* `motor.regen_efficiency`, so those are
-//! resolved before the values they look at are filled.
+//! the CV voltage of a rint or wasm pack follows a *given*
+//! `battery.ocv_full_v` (an ECM's follows its resolved OCV curve) and the
+//! motor's generating efficiency a *given* `motor.regen_efficiency`, so
+//! those are read before the values they look at are filled.
 
-use crate::choice::RouteMode;
+use crate::choice::{BatteryKind, RouteMode};
 use crate::testcase::{Route, Simulation};
 use crate::vehicle::{Battery, Charging, Motor};
 use vehron_core::RPM_TO_RADS;
@@ -29,8 +30,9 @@ pub const ECM_OCV_EMPTY_SHARE: f64 = 0.90;
 /// ECM OCV line at SoC 1 as a share of the nominal voltage.
 pub const ECM_OCV_FULL_SHARE: f64 = 1.08;
 pub const ECM_OCV_SHAPE_GAIN: f64 = 0.08;
-/// CV threshold as a share of the nominal voltage when the file gives
-/// neither `charging.target_voltage_v` nor `battery.ocv_full_v`.
+/// CV threshold as a share of the nominal voltage for a battery whose OCV
+/// curve the config layer does not know (a wasm model), when the file
+/// gives neither `charging.target_voltage_v` nor `battery.ocv_full_v`.
 pub const CV_VOLTAGE_SHARE: f64 = 1.05;
 /// Highest default charging target SoC (below the battery's soc_max).
 pub const TARGET_SOC_CAP: f64 = 0.8;
@@ -50,11 +52,69 @@ fn or_derived(x: f64, default: impl FnOnce() -> f64) -> f64 {
 
 /// Fills the vehicle's derived defaults in place.
 pub fn resolve_vehicle(battery: &mut Battery, motor: &mut Motor, charging: &mut Charging) {
-    // Before ocv_full_v is filled: the CV default follows a given one only.
-    charging.target_voltage_v = or_derived(charging.target_voltage_v, || or_derived(battery.ocv_full_v, || CV_VOLTAGE_SHARE * battery.nominal_voltage_v));
+    // Before ocv_full_v is filled: outside the ECM, the CV default follows a given one only.
+    let given_ocv_full_v = (!battery.ocv_full_v.is_nan()).then_some(battery.ocv_full_v);
     charging.charge_resistance_ohm = or_derived(charging.charge_resistance_ohm, || battery.internal_resistance_ohm);
     resolve_ecm(battery);
+    charging.target_voltage_v = or_derived(charging.target_voltage_v, || cv_voltage_default(battery, charging, given_ocv_full_v));
     resolve_motor(motor);
+}
+
+/// The pack's open-circuit voltage at `soc` as the native battery model
+/// computes it (the ECM's parameters resolved), V; `None` for a model whose
+/// curve is its own (wasm). The one place the config layer evaluates an OCV.
+pub fn pack_ocv_v(b: &Battery, soc: f64) -> Option<f64> {
+    match b.model {
+        BatteryKind::Rint => Some(b.nominal_voltage_v),
+        BatteryKind::Ecm2Rc => {
+            // vehron_models::battery::EcmParams::ocv_v (a test in the engine keeps the two equal).
+            let s = soc.clamp(0.0, 1.0);
+            let span = b.ocv_full_v - b.ocv_empty_v;
+            Some(b.ocv_empty_v + span * s + b.ocv_shape_gain * span * (4.0 * (s - 0.5)).tanh())
+        }
+        BatteryKind::Wasm | BatteryKind::External => None,
+    }
+}
+
+/// Whether the pack's OCV rises with SoC, so the terminal voltage tells the
+/// charger how full it is (a rint OCV is flat).
+fn ocv_rises_with_soc(b: &Battery) -> bool {
+    b.model == BatteryKind::Ecm2Rc
+}
+
+/// The lowest CV voltage that charges the pack to `target_soc`: the OCV at
+/// the target plus the IR rise at the termination current, V (`None`
+/// where the OCV curve is the model's own).
+pub fn cv_voltage_for_target(b: &Battery, c: &Charging, target_soc: f64) -> Option<f64> {
+    pack_ocv_v(b, target_soc).map(|ocv| ocv + c.charge_resistance_ohm * c.termination_current_a)
+}
+
+/// The CV voltage when the file gives none. Rising OCV: the lowest one that
+/// reaches soc_max (so any target the battery allows), with the CV phase
+/// ending at the termination current there. Flat OCV (rint): the voltage
+/// carries no SoC, so the default keeps CV out of reach (the IR rise at the
+/// pack's own charge current limit) and the charge ends on the target SoC;
+/// a CV at OCV + R × I_term would pin such a pack at the termination
+/// current from the first second. A given `ocv_full_v` still sets the
+/// threshold of a rint pack, and the old 1.05 × nominal stays for a wasm one.
+fn cv_voltage_default(b: &Battery, c: &Charging, given_ocv_full_v: Option<f64>) -> f64 {
+    if ocv_rises_with_soc(b) {
+        if let Some(v) = cv_voltage_for_target(b, c, b.soc_max) {
+            return v;
+        }
+    }
+    if let Some(v) = given_ocv_full_v {
+        return v;
+    }
+    match pack_ocv_v(b, b.soc_max) {
+        Some(ocv) => ocv + c.charge_resistance_ohm * pack_max_charge_current_a(b),
+        None => CV_VOLTAGE_SHARE * b.nominal_voltage_v,
+    }
+}
+
+/// The battery's own charge current limit (C-rate × capacity), A.
+pub fn pack_max_charge_current_a(b: &Battery) -> f64 {
+    b.capacity_kwh * 1000.0 / b.nominal_voltage_v * b.max_charge_rate_c
 }
 
 fn resolve_ecm(b: &mut Battery) {

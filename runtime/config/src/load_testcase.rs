@@ -46,6 +46,11 @@ impl TestcaseConfig {
         self.charging.enabled && self.charging.mode == ChargingMode::Ac
     }
 
+    /// Whether the vehicle is plugged into a DC fast charger during the window.
+    pub fn charges_dc(&self) -> bool {
+        self.charging.enabled && self.charging.mode == ChargingMode::Dc
+    }
+
     /// The charging target SoC this testcase gives `vehicle`: its own, else
     /// a default from the vehicle's battery.
     pub fn target_soc(&self, vehicle: &VehicleConfig) -> f64 {

@@ -72,7 +72,7 @@ section! {
     /// `charging:` — whether and when the vehicle is plugged in.
     pub struct ChargingUse {
         enabled: bool = (false), Check::Any, "", "Plug in during the window";
-        mode: ChargingMode = (ChargingMode::None), Check::OneOf(ChargingMode::SPELLINGS), "", "none or ac";
+        mode: ChargingMode = (ChargingMode::None), Check::OneOf(ChargingMode::SPELLINGS), "", "none, ac (the vehicle's on-board charger) or dc (fast charging at charging.dc_power_limit_kw with its SoC taper)";
         start_s: f64 = (0.0), Check::Range(0.0, 1e7), "s", "Plug-in time";
         end_s: f64 = (0.0), Check::Range(0.0, 1e7), "s", "Unplug time";
         target_soc: Option<f64> = (None), Check::Fraction, "", "Stop charging at this SoC (default min(soc_max, 0.8))";

@@ -124,18 +124,18 @@ section! {
     /// `charging:` — the vehicle's charger capability.
     pub struct Charging {
         ac_power_limit_kw: f64 = (7.2), Check::Range(0.0, 500.0), "kW", "On-board AC charger input power limit";
-        dc_power_limit_kw: f64 = (80.0), Check::Range(0.0, 5000.0), "kW", "Accepted for VEHRON files; DC charging is not modelled";
-        charge_efficiency_ac: f64 = (0.95), Check::Efficiency, "", "AC charger efficiency (grid to battery)";
-        charge_efficiency_dc: f64 = (0.95), Check::Efficiency, "", "Accepted for VEHRON files; DC charging is not modelled";
-        target_voltage_v: f64 = derived, Check::Range(1.0, 2000.0), "V", "CV threshold (default battery.ocv_full_v, else 1.05 × nominal)";
-        termination_current_a: f64 = (5.0), Check::Range(0.0, 10_000.0), "A", "CV phase ends below this current";
+        dc_power_limit_kw: f64 = (80.0), Check::Range(0.0, 5000.0), "kW", "DC fast-charging power limit at the vehicle inlet (testcase charging.mode: dc)";
+        charge_efficiency_ac: f64 = (0.95), Check::Efficiency, "", "AC charger efficiency (grid to battery); also the recharge path of kwh_per_100km_wall";
+        charge_efficiency_dc: f64 = (0.95), Check::Efficiency, "", "DC charging efficiency (grid to battery, station included)";
+        target_voltage_v: f64 = derived, Check::Range(1.0, 2000.0), "V", "CV voltage; must reach the target SoC (OCV there + charge_resistance_ohm × termination_current_a). Default: that sum at soc_max for ecm_2rc; for rint (flat OCV) the IR rise at the pack charge limit above nominal, so it charges CC to the target (a given battery.ocv_full_v instead); 1.05 × nominal for wasm";
+        termination_current_a: f64 = (5.0), Check::Range(0.0, 10_000.0), "A", "CV phase ends at this current (DONE, latched until unplug)";
         max_charge_current_a: Option<f64> = (None), Check::PositiveUpTo(10_000.0), "A", "Charger current limit";
         temp_min_charge_c: Option<f64> = (None), Check::Range(-60.0, 100.0), "degC", "No charging below this battery temperature";
         temp_max_charge_c: Option<f64> = (None), Check::Range(-60.0, 100.0), "degC", "No charging above this battery temperature";
         cv_enabled: bool = (true), Check::Any, "", "Switch to constant voltage at the target voltage";
         charge_resistance_ohm: f64 = derived, Check::Range(1e-6, 10.0), "ohm", "R_chg of the CV taper (default battery internal resistance)";
-        dc_soc_taper_start: f64 = (0.8), Check::Fraction, "", "Accepted for VEHRON files; DC charging is not modelled";
-        dc_min_taper_fraction: f64 = (0.15), Check::Fraction, "", "Accepted for VEHRON files; DC charging is not modelled";
+        dc_soc_taper_start: f64 = (0.8), Check::Fraction, "", "DC power starts to taper linearly at this SoC";
+        dc_min_taper_fraction: f64 = (0.15), Check::Fraction, "", "Share of the DC power limit left at SoC 1 (end of the linear taper)";
     }
 }
 
@@ -185,9 +185,4 @@ pub const SECTION_INERT: &[(&str, &str)] = &[
 ];
 /// Declared fields that carry no effect when present.
 pub const BATTERY_INERT_FIELDS: &[(&str, &str)] = &[("thermal_mass_kjk", "the battery thermal trend uses thermal.battery_heat_gain_k_per_j")];
-pub const CHARGING_INERT_FIELDS: &[(&str, &str)] = &[
-    ("dc_power_limit_kw", "DC fast charging is not modelled"),
-    ("charge_efficiency_dc", "DC fast charging is not modelled"),
-    ("dc_soc_taper_start", "DC fast charging is not modelled"),
-    ("dc_min_taper_fraction", "DC fast charging is not modelled"),
-];
+pub const CHARGING_INERT_FIELDS: &[(&str, &str)] = &[];

@@ -13,6 +13,8 @@ pub enum ChargeState {
     AcCv,
     Done,
     Fault,
+    DcCp,
+    DcCv,
 }
 
 impl ChargeState {
@@ -24,6 +26,8 @@ impl ChargeState {
             ChargeState::AcCv => "AC_CV",
             ChargeState::Done => "DONE",
             ChargeState::Fault => "FAULT",
+            ChargeState::DcCp => "DC_CP",
+            ChargeState::DcCv => "DC_CV",
         }
     }
 }
@@ -34,6 +38,7 @@ pub enum ChargerMode {
     None,
     ConstantPower,
     Ac,
+    Dc,
 }
 
 impl ChargerMode {
@@ -42,6 +47,7 @@ impl ChargerMode {
             ChargerMode::None => "none",
             ChargerMode::ConstantPower => "constant_power",
             ChargerMode::Ac => "ac",
+            ChargerMode::Dc => "dc",
         }
     }
 }

@@ -7,7 +7,17 @@ use crate::route::Route;
 use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, TestcaseConfig, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
 use vehron_core::*;
-use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, motor_slot::NativeMotor, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
+use vehron_models::{
+    battery::*,
+    charger::{Charger, ChargerParams, DcTaper, Supply},
+    dynamics::RoadLoadParams,
+    hvac::*,
+    motor::*,
+    motor_slot::NativeMotor,
+    reducer::Reducer,
+    regen::RegenParams,
+    thermal::ThermalParams,
+};
 
 /// Brake force limit as a multiple of the drive force limit (VEHRON).
 pub const BRAKE_TO_DRIVE_FORCE: f64 = 1.8;
@@ -33,7 +43,7 @@ pub struct Plan {
     pub reducer: Reducer,
     pub regen: RegenParams,
     pub thermal: ThermalParams,
-    pub charger: Option<ChargerParams>,
+    pub charger: Option<Charger>,
     pub constant_charge: Option<ConstantCharge>,
     pub aux_w: f64,
     pub ambient_k: f64,
@@ -197,7 +207,7 @@ impl Plan {
             motor: motor_divisor(t)?,
         };
         let ambient_k = env.ambient_temp_c + ZERO_C_K;
-        let charger = charger_params(v, t)?;
+        let charger = charger_params(v, t)?.map(Charger::new);
         let sim = &t.simulation;
         let constant_charge = (sim.external_charging_power_kw > 0.0).then_some(ConstantCharge {
             power_w: sim.external_charging_power_kw * 1000.0,
@@ -310,22 +320,34 @@ fn motor_divisor(t: &TestcaseConfig) -> Result<RateDivisor, String> {
     .to_string())
 }
 
+/// The plug-in charger of the testcase's window: the vehicle's on-board AC
+/// charger or a DC fast charger at its inlet limit. A CV voltage that cannot
+/// reach the target SoC is refused, located in the vehicle file.
 fn charger_params(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Option<ChargerParams>, String> {
     let use_ = &t.charging;
-    if !t.charges_ac() {
-        return Ok(None);
-    }
     let c = &v.charging;
-    if c.ac_power_limit_kw <= 0.0 {
-        return Err("charging.ac_power_limit_kw of the vehicle is 0 but the testcase enables AC charging".into());
-    }
-    let b = &v.battery;
+    let (supply, power_limit_w, efficiency) = if t.charges_ac() {
+        if c.ac_power_limit_kw <= 0.0 {
+            return Err("charging.ac_power_limit_kw of the vehicle is 0 but the testcase enables AC charging".into());
+        }
+        (Supply::Ac, c.ac_power_limit_kw * 1000.0, c.charge_efficiency_ac)
+    } else if t.charges_dc() {
+        if c.dc_power_limit_kw <= 0.0 {
+            return Err("charging.dc_power_limit_kw of the vehicle is 0 but the testcase enables DC charging".into());
+        }
+        (Supply::Dc(DcTaper { start_soc: c.dc_soc_taper_start, min_fraction: c.dc_min_taper_fraction }), c.dc_power_limit_kw * 1000.0, c.charge_efficiency_dc)
+    } else {
+        return Ok(None);
+    };
+    let target_soc = t.target_soc(v);
+    check_cv_reaches_target(v, target_soc).map_err(|e| e.to_string())?;
     Ok(Some(ChargerParams {
         start_s: use_.start_s,
         end_s: use_.end_s,
-        ac_power_limit_w: c.ac_power_limit_kw * 1000.0,
-        efficiency: c.charge_efficiency_ac,
-        target_soc: t.target_soc(v),
+        supply,
+        power_limit_w,
+        efficiency,
+        target_soc,
         target_voltage_v: c.target_voltage_v,
         termination_current_a: c.termination_current_a,
         max_charge_current_a: c.max_charge_current_a,
@@ -333,6 +355,52 @@ fn charger_params(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Option<Charge
         temp_max_k: c.temp_max_charge_c.map(|x| x + ZERO_C_K),
         cv_enabled: c.cv_enabled,
         resistance_ohm: c.charge_resistance_ohm,
-        nominal_voltage_v: b.nominal_voltage_v,
+        nominal_voltage_v: v.battery.nominal_voltage_v,
     }))
+}
+
+/// With CV on, the CV current at the target SoC is (V_cv − OCV) / R; at or
+/// below the termination current the charge ends short of the target (an
+/// ECM pack at 1.05 × nominal stalled at SoC 0.77), so such a pair is refused.
+fn check_cv_reaches_target(v: &VehicleConfig, target_soc: f64) -> Result<(), vehron_config::ConfigError> {
+    let c = &v.charging;
+    let Some(needed_v) = vehron_config::defaults::cv_voltage_for_target(&v.battery, c, target_soc) else { return Ok(()) };
+    if !c.cv_enabled || c.target_voltage_v >= needed_v {
+        return Ok(());
+    }
+    let mut p = vehron_config::PairCheck::new(v);
+    p.error(
+        "charging",
+        "target_voltage_v",
+        format!(
+            "{} V cannot charge this {} pack to the target SoC {}: it needs at least {:.2} V (OCV there + charge_resistance_ohm × termination_current_a)",
+            c.target_voltage_v, v.battery.model, target_soc, needed_v
+        ),
+        Some(format!("raise it to at least {:.2} V, lower the testcase's charging.target_soc, or remove the key to derive it from the battery's OCV", needed_v)),
+    );
+    p.finish()
+}
+
+/// Wall-to-battery efficiency of putting energy back into the pack on the
+/// vehicle's AC charger: the charger's efficiency times the battery's
+/// charge efficiency at the charger's CC power (OCV at the middle of the
+/// SoC window; the pack resistance the charger sees,
+/// `charging.charge_resistance_ohm`).
+pub fn recharge_efficiency(v: &VehicleConfig) -> f64 {
+    let (b, c) = (&v.battery, &v.charging);
+    let ocv_v = vehron_config::defaults::pack_ocv_v(b, 0.5 * (b.soc_min + b.soc_max)).unwrap_or(b.nominal_voltage_v);
+    let p_w = c.ac_power_limit_kw * 1000.0 * c.charge_efficiency_ac;
+    let p_w = c.max_charge_current_a.map_or(p_w, |imax| p_w.min(imax * ocv_v));
+    c.charge_efficiency_ac * vehron_models::charger::battery_charge_efficiency(ocv_v, c.charge_resistance_ohm, p_w)
+}
+
+/// Energy at the wall, J: what the run drew from the grid plus what the
+/// AC charger must draw to put the cells back where they started (the net
+/// energy taken from the cells — terminal energy plus the pack's internal
+/// losses — over [`recharge_efficiency`]; negative when the run left the
+/// pack fuller). With no charging it is the recharge energy a published
+/// (WLTP) figure measures; with a charge that restores the start exactly,
+/// the measured grid energy.
+pub fn wall_energy_j(v: &VehicleConfig, l: &EnergyLedger) -> f64 {
+    l.charger_input_j + l.battery_internal_j() / recharge_efficiency(v)
 }

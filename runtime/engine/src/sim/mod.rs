@@ -248,16 +248,17 @@ impl Simulation {
 
     /// Aux (leading; constant loads) and the charger (every step).
     fn aux_and_charger(&mut self, k: u64) {
-        let p = &self.plan;
+        let p = &mut self.plan;
         let b = &mut self.bus;
         if p.rates.aux.opens_at(k) {
             b.p_aux_w = p.aux_w;
         }
         let t0 = k as f64 * p.dt_s;
-        if let Some(c) = &p.charger {
+        if let Some(c) = &mut p.charger {
             let o = c.step(t0, b.soc, b.v_batt_v, b.i_batt_a, b.t_batt_k);
+            let mode = if matches!(c.params.supply, vehron_models::charger::Supply::Dc(_)) { ChargerMode::Dc } else { ChargerMode::Ac };
             b.is_plugged_in = o.plugged_in;
-            b.charger_mode = if o.plugged_in { ChargerMode::Ac } else { ChargerMode::None };
+            b.charger_mode = if o.plugged_in { mode } else { ChargerMode::None };
             b.charge_state = o.state;
             b.p_external_charge_w = o.battery_w;
             b.charger_input_power_w = o.grid_w;

@@ -35,8 +35,9 @@ pub(crate) fn builtin_modules(p: &Plan, motor: &ModelInfo, motor_output: Option<
         record("regen", native_info("blended"), 1),
         record("aux_loads", native_info("dc_loads"), p.rates.aux.get()),
     ];
-    if p.charger.is_some() {
-        v.push(record("charger", native_info("ac_basic"), 1));
+    if let Some(c) = &p.charger {
+        let name = if matches!(c.params.supply, vehron_models::charger::Supply::Dc(_)) { "dc_basic" } else { "ac_basic" };
+        v.push(record("charger", native_info(name), 1));
     }
     v.push(record("battery_thermal", native_info("first_order"), p.rates.thermal.get()));
     v.push(record("motor_thermal", native_info("first_order"), p.rates.thermal.get()));

@@ -1,0 +1,107 @@
+//! Charging through the real binary: the AC charger is a state machine
+//! (CC → CV → DONE, latched until unplug), its default CV voltage is
+//! derived from the battery model's OCV so the target SoC is reachable,
+//! and a given CV voltage that cannot reach the target is refused.
+
+use crate::common::{self, vehron, visible_dirs};
+use std::path::Path;
+use std::time::Duration;
+
+const DEADLINE: Duration = Duration::from_secs(240);
+
+/// Case A (rint, 697 V, 84 kWh) with its battery lines replaced.
+fn vehicle(dir: &Path, edits: &[(&str, &str)], extra: &str) {
+    let mut v = common::resource("vehicles/case_a_compact_fastback_84kwh.yaml");
+    for (from, to) in edits {
+        assert!(v.contains(from), "{from} not in case A");
+        v = v.replacen(from, to, 1);
+    }
+    v.push_str(extra);
+    common::write(dir, "v.yaml", &v);
+}
+
+/// Parked, plugged in from 0 s to `end_s`, at 1 s steps.
+fn parked_charge(dir: &Path, end_s: u32, charging_extra: &str) {
+    let t = format!(
+        "testcase:\n  name: Parked charge\nroute:\n  mode: parametric\n  target_speed_kmh: 0\n  distance_km: 1\nsimulation:\n  dt_s: 1\n  max_duration_s: {end_s}\ncharging:\n  enabled: true\n  mode: ac\n  start_s: 0\n  end_s: {end_s}\n{charging_extra}"
+    );
+    common::write(dir, "t.yaml", &t);
+}
+
+fn run(dir: &Path) -> common::Run {
+    vehron(dir, &["run", "--vehicle", "v.yaml", "--testcase", "t.yaml", "--quiet", "--output", "out"], DEADLINE)
+}
+
+/// (charge_state, soc) of every row of the one package under `out`.
+fn states(dir: &Path) -> Vec<(String, f64)> {
+    let pkg = visible_dirs(&dir.join("out")).pop().expect("a package");
+    let csv = std::fs::read_to_string(pkg.join("timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| head.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let (cs, soc) = (col("charge_state"), col("soc"));
+    lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            (f[cs].to_string(), f[soc].parse().unwrap())
+        })
+        .collect()
+}
+
+/// Consecutive runs of one state, collapsed: the state machine's path.
+fn path(rows: &[(String, f64)]) -> Vec<String> {
+    let mut p: Vec<String> = Vec::new();
+    for (s, _) in rows {
+        if p.last() != Some(s) {
+            p.push(s.clone());
+        }
+    }
+    p
+}
+
+fn soc_at_first(rows: &[(String, f64)], state: &str) -> f64 {
+    rows.iter().find(|(s, _)| s == state).map(|r| r.1).unwrap_or_else(|| panic!("never {state}: {:?}", path(rows)))
+}
+
+#[test]
+fn ac_charge_on_rint_ends_once_at_the_target_and_stays_done() {
+    let tmp = tempfile::tempdir().unwrap();
+    vehicle(tmp.path(), &[("soc_init: 0.95", "soc_init: 0.75")], "");
+    // The aux keeps draining the parked pack after the end: DONE must hold.
+    parked_charge(tmp.path(), 6000, "");
+    run(tmp.path()).assert_ok();
+    let rows = states(tmp.path());
+    let p = path(&rows);
+    assert_eq!(p.last().map(String::as_str), Some("DONE"), "{p:?}");
+    assert_eq!(p.iter().filter(|s| *s == "DONE").count(), 1, "DONE is latched until unplug: {p:?}");
+    assert!(p.len() <= 3, "CC and CV do not chatter: {p:?}");
+    assert!(soc_at_first(&rows, "DONE") >= 0.8 - 1e-9, "{}", soc_at_first(&rows, "DONE"));
+}
+
+#[test]
+fn ac_charge_on_ecm_reaches_a_high_target_with_the_derived_cv_voltage() {
+    let tmp = tempfile::tempdir().unwrap();
+    // 1.05 × 697 V = 731.9 V (the old default) lies below this OCV curve
+    // from SoC 0.77 up, so the charge stalled there.
+    vehicle(tmp.path(), &[("model: rint", "model: ecm_2rc"), ("soc_init: 0.95", "soc_init: 0.9")], "");
+    parked_charge(tmp.path(), 6000, "  target_soc: 0.97\n");
+    run(tmp.path()).assert_ok();
+    let rows = states(tmp.path());
+    let p = path(&rows);
+    assert_eq!(p.last().map(String::as_str), Some("DONE"), "{p:?}");
+    assert_eq!(p.iter().filter(|s| *s == "DONE").count(), 1, "{p:?}");
+    assert!(p.len() <= 3, "CC and CV do not chatter: {p:?}");
+    assert!(soc_at_first(&rows, "DONE") >= 0.97 - 1e-6, "stalled at {}", soc_at_first(&rows, "DONE"));
+    let resolved = std::fs::read_to_string(visible_dirs(&tmp.path().join("out")).pop().unwrap().join("vehicle_resolved.yaml")).unwrap();
+    assert!(!resolved.contains("target_voltage_v: 731.85"), "{resolved}");
+}
+
+#[test]
+fn a_cv_voltage_below_the_ocv_at_the_target_is_refused_at_load() {
+    let tmp = tempfile::tempdir().unwrap();
+    vehicle(tmp.path(), &[("model: rint", "model: ecm_2rc"), ("soc_init: 0.95", "soc_init: 0.9")], "charging:\n  target_voltage_v: 731.9\n");
+    parked_charge(tmp.path(), 600, "  target_soc: 0.97\n");
+    let r = run(tmp.path());
+    r.assert_refused().assert_stderr_contains("v.yaml:").assert_stderr_contains("charging.target_voltage_v").assert_stderr_contains("hint:");
+    assert!(!tmp.path().join("out").exists(), "a refused run left an output folder");
+}

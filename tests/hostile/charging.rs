@@ -105,3 +105,50 @@ fn a_cv_voltage_below_the_ocv_at_the_target_is_refused_at_load() {
     r.assert_refused().assert_stderr_contains("v.yaml:").assert_stderr_contains("charging.target_voltage_v").assert_stderr_contains("hint:");
     assert!(!tmp.path().join("out").exists(), "a refused run left an output folder");
 }
+
+fn summary(dir: &Path) -> serde_json::Value {
+    let pkg = visible_dirs(&dir.join("out")).pop().expect("a package");
+    serde_json::from_slice(&std::fs::read(pkg.join("summary.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn calibrate_on_the_wall_basis_hits_the_wall_figure_of_the_summary() {
+    let tmp = tempfile::tempdir().unwrap();
+    common::write(tmp.path(), "v.yaml", &common::resource("vehicles/case_a_compact_fastback_84kwh.yaml"));
+    common::write(tmp.path(), "t.yaml", &common::resource("testcases/wltc_class3b.yaml"));
+    let cal = |basis: &str, out: &str| {
+        let r = vehron(tmp.path(), &["calibrate", "--vehicle", "v.yaml", "--testcase", "t.yaml", "--target", "14.5", "--basis", basis, "--write", out], DEADLINE);
+        r.assert_ok();
+        r.stdout.trim().parse::<f64>().unwrap()
+    };
+    let beta_dc = cal("dc", "dc.yaml");
+    let beta_wall = cal("wall", "wall.yaml");
+    assert!(beta_wall > beta_dc, "the wall figure carries the recharge losses, so less braking is left to absorb: {beta_wall} vs {beta_dc}");
+    let r = vehron(tmp.path(), &["run", "--vehicle", "wall.yaml", "--testcase", "t.yaml", "--quiet", "--output", "out"], DEADLINE);
+    r.assert_ok();
+    let s = summary(tmp.path());
+    let wall = s["kwh_per_100km_wall"].as_f64().unwrap();
+    assert!((wall - 14.5).abs() < 14.5 * 1e-4, "{wall}");
+    let from_wh = s["wall_energy_wh"].as_f64().unwrap() / 10.0 / s["distance_km"].as_f64().unwrap();
+    assert!((wall - from_wh).abs() < 1e-6 * wall, "distance_km is rounded to 6 decimals");
+    assert!(wall > s["kwh_per_100km"].as_f64().unwrap());
+    let bad = vehron(tmp.path(), &["calibrate", "--vehicle", "v.yaml", "--testcase", "t.yaml", "--target", "13.5", "--basis", "grid"], DEADLINE);
+    assert_eq!(bad.code, Some(2), "{}", bad.stderr);
+}
+
+#[test]
+fn dc_fast_charge_runs_through_the_binary_and_books_the_grid() {
+    let tmp = tempfile::tempdir().unwrap();
+    vehicle(tmp.path(), &[("soc_init: 0.95", "soc_init: 0.2")], "charging:\n  dc_power_limit_kw: 100\n  charge_efficiency_dc: 0.93\n");
+    let t = "testcase:\n  name: Fast charge\nroute:\n  mode: parametric\n  target_speed_kmh: 0\n  distance_km: 1\nsimulation:\n  dt_s: 1\n  max_duration_s: 4000\ncharging:\n  enabled: true\n  mode: dc\n  start_s: 0\n  end_s: 4000\n";
+    common::write(tmp.path(), "t.yaml", t);
+    let r = run(tmp.path());
+    r.assert_ok();
+    assert!(!r.stderr.contains("DC fast charging is not modelled"), "{}", r.stderr);
+    let rows = states(tmp.path());
+    assert_eq!(path(&rows), ["DC_CP", "DONE"]);
+    assert!(soc_at_first(&rows, "DONE") >= 0.8 - 1e-9);
+    let s = summary(tmp.path());
+    let models = s["models"].as_array().unwrap();
+    assert!(models.iter().any(|m| m["slot"] == "charger" && m["name"] == "dc_basic"), "{models:?}");
+}

@@ -183,7 +183,7 @@ pub struct CalibrateArgs {
     /// Testcase YAML file the target consumption refers to.
     #[arg(long)]
     pub testcase: PathBuf,
-    /// Target net consumption, kWh/100 km.
+    /// Target consumption, kWh/100 km, on the --basis.
     #[arg(long)]
     pub target: f64,
     /// YAML path of the numeric parameter to solve for.
@@ -199,6 +199,26 @@ pub struct CalibrateArgs {
     /// (default: the nearest folder holding the files named here).
     #[arg(long, value_name = "DIR")]
     pub root: Option<PathBuf>,
+    /// Where the target is measured: dc (battery terminals, kwh_per_100km)
+    /// or wall (recharge energy, kwh_per_100km_wall, as WLTP publishes).
+    #[arg(long, value_enum, default_value_t = CalibrateBasis::Dc)]
+    pub basis: CalibrateBasis,
+}
+
+/// `vehron calibrate --basis`.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CalibrateBasis {
+    Dc,
+    Wall,
+}
+
+impl From<CalibrateBasis> for vehron_engine::calibrate::Basis {
+    fn from(b: CalibrateBasis) -> Self {
+        match b {
+            CalibrateBasis::Dc => Self::Dc,
+            CalibrateBasis::Wall => Self::Wall,
+        }
+    }
 }
 
 #[cfg(test)]

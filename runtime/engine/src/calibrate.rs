@@ -6,12 +6,43 @@
 //! The patch is textual: the line `key: value` under the `section:`
 //! block named by `yaml_path` (`section.key`) has its value replaced, so
 //! comments and layout of the file survive in [`Calibration::patched_yaml`].
+//!
+//! The consumption is read on a [`Basis`]: at the battery terminals (DC,
+//! the default) or at the wall, where published WLTP figures are measured.
 
 use crate::plan::SlotFactory;
 use crate::{NativeSlots, Simulation};
 use std::path::Path;
 use vehron_config::{parse_vehicle, FileSource, TestcaseConfig};
 use vehron_core::slots::SlotLoadError;
+
+/// Where the consumption that is matched to the target is measured.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Basis {
+    /// Net energy at the battery terminals per distance (`kwh_per_100km`).
+    #[default]
+    Dc,
+    /// Energy at the wall per distance (`kwh_per_100km_wall`, see
+    /// [`crate::plan::wall_energy_j`]).
+    Wall,
+}
+
+impl Basis {
+    /// The run's consumption on this basis, kWh/100 km (0 when the car did not move).
+    pub fn kwh_per_100km(self, v: &vehron_config::VehicleConfig, r: &crate::RunResult) -> f64 {
+        match self {
+            Basis::Dc => r.kwh_per_100km(),
+            Basis::Wall => {
+                let km = r.distance_km();
+                if km > 0.0 {
+                    crate::plan::wall_energy_j(v, &r.ledger) / 3.6e6 / km * 100.0
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+}
 
 /// Default search interval for `motor.regen_blend_factor` (β ∈ [0, 1]).
 pub const BETA_BOUNDS: (f64, f64) = (0.0, 1.0);
@@ -163,21 +194,29 @@ fn format_value(v: f64) -> String {
 /// One run of the vehicle text against the testcase: kWh/100 km (native
 /// models only; see [`consumption_with`]).
 pub fn consumption(vehicle_yaml: &str, vehicle_display: &str, base_dir: &Path, testcase: &TestcaseConfig, files: &dyn FileSource) -> Result<f64, CalibrateError> {
-    consumption_with(vehicle_yaml, vehicle_display, base_dir, testcase, files, &NativeSlots)
+    consumption_with(vehicle_yaml, vehicle_display, base_dir, testcase, files, Basis::Dc, &NativeSlots)
 }
 
-/// One run with the slots built by `slots` (the binary passes its own
-/// factory, so WebAssembly models calibrate like they run).
-pub fn consumption_with(vehicle_yaml: &str, vehicle_display: &str, base_dir: &Path, testcase: &TestcaseConfig, files: &dyn FileSource, slots: &dyn SlotFactory) -> Result<f64, CalibrateError> {
+/// One run on `basis` with the slots built by `slots` (the binary passes
+/// its own factory, so WebAssembly models calibrate like they run).
+pub fn consumption_with(
+    vehicle_yaml: &str,
+    vehicle_display: &str,
+    base_dir: &Path,
+    testcase: &TestcaseConfig,
+    files: &dyn FileSource,
+    basis: Basis,
+    slots: &dyn SlotFactory,
+) -> Result<f64, CalibrateError> {
     let v = parse_vehicle(vehicle_yaml.as_bytes(), vehicle_display, base_dir, files).map_err(|e| CalibrateError::Config(e.to_string()))?;
     let sim = Simulation::new(&v, testcase, slots).map_err(CalibrateError::Setup)?;
     let r = sim.run(crate::Recorder::none(), &mut |_, _| {}).map_err(|e| CalibrateError::Run(e.to_string()))?;
-    Ok(r.kwh_per_100km())
+    Ok(basis.kwh_per_100km(&v, &r))
 }
 
 /// Solves kWh/100 km(value at `yaml_path`) = `target_kwh_per_100km` within
-/// `bounds`, to `|achieved − target| ≤ tol_rel · target`, with native
-/// models only (see [`calibrate_with`]).
+/// `bounds`, to `|achieved − target| ≤ tol_rel · target`, on the DC basis
+/// with native models only (see [`calibrate_with`]).
 #[allow(clippy::too_many_arguments)]
 pub fn calibrate(
     vehicle_yaml: &str,
@@ -190,10 +229,10 @@ pub fn calibrate(
     bounds: (f64, f64),
     tol_rel: f64,
 ) -> Result<Calibration, CalibrateError> {
-    calibrate_with(vehicle_yaml, vehicle_display, base_dir, testcase, files, yaml_path, target_kwh_per_100km, bounds, tol_rel, &NativeSlots)
+    calibrate_with(vehicle_yaml, vehicle_display, base_dir, testcase, files, yaml_path, target_kwh_per_100km, bounds, tol_rel, Basis::Dc, &NativeSlots)
 }
 
-/// [`calibrate`] with every run's slots built by `slots`.
+/// [`calibrate`] on `basis`, with every run's slots built by `slots`.
 #[allow(clippy::too_many_arguments)]
 pub fn calibrate_with(
     vehicle_yaml: &str,
@@ -205,6 +244,7 @@ pub fn calibrate_with(
     target_kwh_per_100km: f64,
     bounds: (f64, f64),
     tol_rel: f64,
+    basis: Basis,
     slots: &dyn SlotFactory,
 ) -> Result<Calibration, CalibrateError> {
     let (lo, hi) = bounds;
@@ -217,7 +257,7 @@ pub fn calibrate_with(
     let mut eval = |x: f64| -> Result<f64, CalibrateError> {
         runs += 1;
         let text = patch_value(vehicle_yaml, yaml_path, x)?;
-        consumption_with(&text, vehicle_display, base_dir, testcase, files, slots)
+        consumption_with(&text, vehicle_display, base_dir, testcase, files, basis, slots)
     };
     let k_lo = eval(lo)?;
     let k_hi = eval(hi)?;

@@ -25,10 +25,14 @@ pub fn calibrate(a: CalibrateArgs) -> Result<(), CliError> {
     // The binary's own slots, so a WebAssembly model calibrates as it runs
     // (one host, its code compiled once for all the runs).
     let slots = crate::slots::Slots::new();
-    let c = vehron_engine::calibrate::calibrate_with(&text, &display, base, &t, &fs, &a.param, a.target, bounds, 1e-4, &slots).map_err(calibrate_error)?;
+    let c = vehron_engine::calibrate::calibrate_with(&text, &display, base, &t, &fs, &a.param, a.target, bounds, 1e-4, a.basis.into(), &slots).map_err(calibrate_error)?;
     let out = a.write.clone().unwrap_or_else(|| a.vehicle.with_extension("calibrated.yaml"));
     std::fs::write(&out, &c.patched_yaml).map_err(|e| CliError::output(format!("cannot write {}: {}", out.display(), vehron_config::io_reason(&e))))?;
-    eprintln!("{} = {:.6} gives {:.4} kWh/100 km (target {}, residual {:+.2e}, {} runs)", a.param, c.value, c.achieved_kwh_per_100km, a.target, c.residual, c.iterations);
+    let basis = match a.basis {
+        crate::args::CalibrateBasis::Dc => "at the battery terminals",
+        crate::args::CalibrateBasis::Wall => "at the wall",
+    };
+    eprintln!("{} = {:.6} gives {:.4} kWh/100 km {basis} (target {}, residual {:+.2e}, {} runs)", a.param, c.value, c.achieved_kwh_per_100km, a.target, c.residual, c.iterations);
     eprintln!("calibrated vehicle written to {}", out.display());
     println!("{}", c.value);
     Ok(())

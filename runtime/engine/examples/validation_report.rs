@@ -4,13 +4,14 @@
 //!
 //! For each reference case A–F: the uncalibrated (β = 1) energy budget,
 //! the calibrated β and its budget, the published figure, the VEHRON
-//! paper's result, and the paper's analytic road-load decomposition.
+//! paper's result, and the paper's analytic road-load decomposition; for
+//! the WLTP cases A–D also β and the gaps on the wall basis.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use vehron_config::*;
 use vehron_core::{G_MS2, RHO_AIR_KGM3};
-use vehron_engine::calibrate::{calibrate, patch_value, read_value, BETA_BOUNDS};
+use vehron_engine::calibrate::{calibrate_with, patch_value, read_value, Basis, CalibrateError, Calibration, BETA_BOUNDS};
 use vehron_engine::*;
 
 struct Case {
@@ -109,6 +110,8 @@ struct Budget {
     net: f64,
     km: f64,
     kwh100: f64,
+    /// Energy at the wall per distance (`kwh_per_100km_wall`).
+    wall_kwh100: f64,
     residual: f64,
     /// Paper's analytic decomposition: ∫½ρCdAv³dt, ∫m g Crr v dt.
     an_aero: f64,
@@ -150,6 +153,7 @@ fn run(yaml: &str, display: &str, base: &Path, t: &TestcaseConfig) -> Budget {
         net: wh(l.net_j()),
         km: r.distance_km(),
         kwh100: r.kwh_per_100km(),
+        wall_kwh100: Basis::Wall.kwh_per_100km(&v, &r),
         residual: a.max(b),
         an_aero: wh(an_aero),
         an_roll: wh(an_roll),
@@ -165,11 +169,26 @@ fn row(out: &mut String, label: &str, b: &Budget, beta: f64) {
     .unwrap();
 }
 
+/// One row of the DC-vs-wall table: the gaps at β = 1 and the calibrated
+/// β on both bases.
+fn basis_row(out: &mut String, c: &Case, b1: &Budget, dc: &Result<Calibration, CalibrateError>, wall: &Result<Calibration, CalibrateError>) {
+    let gap = |k: f64| (k - c.target) / c.target * 100.0;
+    let beta = |r: &Result<Calibration, CalibrateError>| match r {
+        Ok(k) => format!("{:.4}", k.value),
+        Err(CalibrateError::Unreachable { .. }) => "unreachable (> 1)".into(),
+        Err(e) => format!("— ({e})"),
+    };
+    writeln!(out, "| {} | {:.2} | {:.2} | {:+.1} % | {} | {:.2} | {:+.1} % | {} |", c.id, c.target, b1.kwh100, gap(b1.kwh100), beta(dc), b1.wall_kwh100, gap(b1.wall_kwh100), beta(wall)).unwrap();
+}
+
 fn main() {
     let fs = Filesystem { packaged: None };
     let mut out = String::new();
     let mut summary = String::new();
     let mut detail = String::new();
+    let mut bases = String::new();
+    writeln!(bases, "| case | target kWh/100 km | DC β = 1 | gap DC | β DC | wall β = 1 | gap wall | β wall |").unwrap();
+    writeln!(bases, "|---|---|---|---|---|---|---|---|").unwrap();
     writeln!(summary, "| case | cycle | target kWh/100 km | β = 1 | gap β = 1 | β in file | file kWh/100 km | gap | calibrated β | calibrated kWh/100 km | runs | paper kWh/100 km (β) |").unwrap();
     writeln!(summary, "|---|---|---|---|---|---|---|---|---|---|---|---|").unwrap();
     for c in CASES {
@@ -182,7 +201,11 @@ fn main() {
         let beta_file = read_value(&yaml, "motor.regen_blend_factor").unwrap();
         let b1 = run(&patch_value(&yaml, "motor.regen_blend_factor", 1.0).unwrap(), &display, base, &t);
         let bf = run(&yaml, &display, base, &t);
-        let cal = calibrate(&yaml, &display, base, &t, &fs, "motor.regen_blend_factor", c.target, BETA_BOUNDS, 1e-4);
+        let calibrate = |basis| calibrate_with(&yaml, &display, base, &t, &fs, "motor.regen_blend_factor", c.target, BETA_BOUNDS, 1e-4, basis, &NativeSlots);
+        let cal = calibrate(Basis::Dc);
+        if c.target_kind == "WLTP" {
+            basis_row(&mut bases, c, &b1, &cal, &calibrate(Basis::Wall));
+        }
         let gap = |k: f64| (k - c.target) / c.target * 100.0;
         let (cal_beta, cal_kwh, runs, bc) = match &cal {
             Ok(k) => (format!("{:.4}", k.value), format!("{:.3}", k.achieved_kwh_per_100km), k.iterations.to_string(), Some((k.value, run(&k.patched_yaml, &display, base, &t)))),
@@ -241,6 +264,9 @@ fn main() {
     out.push_str("\n## Summary\n\n");
     out.push_str(&summary);
     out.push_str(DEFS);
+    out.push_str(BASES_HEAD);
+    out.push_str(&bases);
+    out.push_str(BASES_TAIL);
     out.push_str("\n## Energy budgets (Wh)\n\n");
     out.push_str(&detail);
     out.push_str(TAIL);
@@ -287,6 +313,47 @@ target is out of reach, the bound nearest the target, β = 1).
   E_net / distance (`RunResult::kwh_per_100km`).
 ";
 
+const BASES_HEAD: &str = "
+## DC and wall basis (WLTP cases A–D)
+
+A published WLTP figure is energy at the wall: the AC recharge energy after
+the test divided by its distance. The table above compares it with our net
+energy at the battery terminals (`kwh_per_100km`, `vehron calibrate --basis
+dc`, the default and what the vehicle files were calibrated on). The wall
+basis (`kwh_per_100km_wall`, `--basis wall`) puts the run's energy back
+through the vehicle's AC charger (`charging.charge_efficiency_ac`) and the
+pack's charging loss at that power, after the pack's own discharge losses:
+wall = (terminal energy + battery internal losses) / (η_charger × η_battery
+charge). The gaps are at β = 1; β is the calibrated blend factor on each
+basis (\"unreachable\" where even β = 1 stays above the target). The files
+keep their DC-basis β.
+
+";
+
+const BASES_TAIL: &str = "
+**What β absorbs.** β is the one fitted parameter, so it soaks up every
+difference between this model and the test. On the DC basis that includes
+the recharge losses a published figure carries and terminal energy does
+not: the AC charger (η = 0.95 by default; no case file sets it), the pack's
+charging loss and its discharge loss during the drive (together the wall
+figure lies 6–9 % above the DC one for A–D). DC β is pushed down to waste
+braking energy in their place. On the wall basis those are modelled and β
+is left with the rest: drivetrain spin losses (bearings, gear churning, an
+inverter idling at zero torque), brake drag, tyre losses beyond the class
+C_rr, HVAC and 12 V loads other than our constants, the test-mass and
+coast-down conventions, the SoC window and temperature of the test charge,
+and the regen strategy itself. For A, C and D the wall figure at β = 1 is
+already above the target: with all the braking energy the regen path can
+take, the model still draws more at the wall than the published figure, so
+no β in [0, 1] fits, and the surplus lies in the estimated efficiencies
+(motor and inverter classes, the 0.84–0.85 regen path, the regen ceiling
+and cut-off speed), the default charger efficiency, or a published figure
+that belongs to the most efficient trim. Only B keeps a wall β. The vehicle
+files keep their DC-basis β, so packaged results do not move; compare with
+published figures on the wall basis, and read neither β as a measured
+regen share.
+";
+
 const TAIL: &str = "
 ## Reading the gaps
 
@@ -300,8 +367,9 @@ const TAIL: &str = "
   not be compared across models, and a β near or outside [0, 1] means the
   physical parameters, not the regen strategy, are off.
 * **Published WLTP figures are AC (wall) energy** per distance after the
-  full test procedure; our E_net is battery-terminal energy. Charger losses
-  (~8–12 %) are therefore inside β.
+  full test procedure; our E_net is battery-terminal energy, so on the DC
+  basis the charger and battery recharge losses are inside β (see \"DC and
+  wall basis\" above for the wall-basis fit).
 * **E and F (MIDC)**: ARAI publishes only a certified range; \"implied
   consumption\" is usable battery energy / range, which assumes the full
   nameplate capacity was used and ignores the test's charging losses. For

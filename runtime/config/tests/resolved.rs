@@ -138,11 +138,29 @@ fn ecm_values_default_from_the_pack_data() {
 }
 
 #[test]
-fn cv_voltage_follows_a_given_ocv_full_else_105_of_nominal() {
-    assert_eq!(resolved(&vehicle(""), "charging.target_voltage_v"), serde_json::json!(1.05 * 400.0), "not the 1.08 × nominal ECM default");
-    assert_eq!(resolved(&vehicle("battery.ocv_full_v: 420"), "charging.target_voltage_v"), serde_json::json!(420.0));
+fn cv_voltage_reaches_soc_max_on_the_ocv_curve() {
+    // ECM: OCV(soc_max 0.75) + charge_resistance_ohm × termination_current_a.
+    let ecm = vehicle("");
+    let expected = vehron_config::defaults::pack_ocv_v(&ecm.battery, 0.75).unwrap() + 0.05 * 5.0;
+    assert_eq!(resolved(&ecm, "charging.target_voltage_v"), serde_json::json!(expected));
+    let ocv = 360.0 + 0.75 * 72.0 + 0.08 * 72.0 * 1f64.tanh();
+    assert!((expected - (ocv + 0.25)).abs() < 1e-9, "{expected}");
+    let given_full = vehicle("battery.ocv_full_v: 420");
+    let expected = 360.0 + 0.75 * 60.0 + 0.08 * 60.0 * 1f64.tanh() + 0.25;
+    assert!((resolved(&given_full, "charging.target_voltage_v").as_f64().unwrap() - expected).abs() < 1e-9, "an ECM follows its curve");
     assert_eq!(resolved(&vehicle("battery.ocv_full_v: 420\ncharging.target_voltage_v: 410"), "charging.target_voltage_v"), serde_json::json!(410.0));
-    assert_eq!(resolved(&vehicle(""), "charging.charge_resistance_ohm"), serde_json::json!(0.05));
+    assert_eq!(resolved(&ecm, "charging.charge_resistance_ohm"), serde_json::json!(0.05));
+}
+
+#[test]
+fn cv_voltage_of_a_flat_rint_ocv_stays_out_of_reach() {
+    let rint = |extra: &str| {
+        let text = format!("{}{extra}", VEHICLE.replace("model: ecm_2rc", "model: rint"));
+        parse_vehicle(text.as_bytes(), "car.yaml", &resources().join("vehicles"), &fs()).unwrap_or_else(|e| panic!("{e}"))
+    };
+    // Nominal + R × the pack's 2 C charge limit (150 Ah × 2 = 300 A).
+    assert_eq!(resolved(&rint(""), "charging.target_voltage_v"), serde_json::json!(400.0 + 0.05 * 300.0));
+    assert_eq!(resolved(&rint("charging:\n  target_voltage_v: 401\n"), "charging.target_voltage_v"), serde_json::json!(401.0));
 }
 
 #[test]

@@ -267,7 +267,8 @@ mod tests {
         let o = c.step(21.0, 0.9, 360.0, 0.0, 298.15);
         assert!((o.battery_w - 95e3 * (1.0 - 0.85 * 0.5)).abs() < 1e-6, "{}", o.battery_w);
         let t = DcTaper { start_soc: 0.8, min_fraction: 0.15 };
-        assert_eq!((t.fraction(0.8), t.fraction(1.0), t.fraction(1.5)), (1.0, 0.15, 0.15));
+        assert_eq!(t.fraction(0.8), 1.0);
+        assert!((t.fraction(1.0) - 0.15).abs() < 1e-12 && t.fraction(1.5) == t.fraction(1.0));
     }
 
     #[test]

@@ -152,3 +152,14 @@ fn dc_fast_charge_runs_through_the_binary_and_books_the_grid() {
     let models = s["models"].as_array().unwrap();
     assert!(models.iter().any(|m| m["slot"] == "charger" && m["name"] == "dc_basic"), "{models:?}");
 }
+
+#[test]
+fn a_target_soc_above_soc_max_is_refused_at_the_testcase_key() {
+    let tmp = tempfile::tempdir().unwrap();
+    vehicle(tmp.path(), &[("model: rint", "model: ecm_2rc")], "");
+    parked_charge(tmp.path(), 600, "  target_soc: 0.99\n");
+    let r = run(tmp.path());
+    r.assert_refused().assert_stderr_contains("t.yaml:15:15: charging.target_soc: must not exceed the vehicle's battery.soc_max (0.98), found 0.99").assert_stderr_contains("hint:");
+    assert!(!r.stderr.contains("target_voltage_v"), "the derived CV voltage is not to blame:\n{}", r.stderr);
+    assert!(!tmp.path().join("out").exists());
+}

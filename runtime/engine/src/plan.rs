@@ -340,6 +340,7 @@ fn charger_params(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Option<Charge
         return Ok(None);
     };
     let target_soc = t.target_soc(v);
+    check_target_below_soc_max(v, t, target_soc)?;
     check_cv_reaches_target(v, target_soc).map_err(|e| e.to_string())?;
     Ok(Some(ChargerParams {
         start_s: use_.start_s,
@@ -357,6 +358,27 @@ fn charger_params(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Option<Charge
         resistance_ohm: c.charge_resistance_ohm,
         nominal_voltage_v: v.battery.nominal_voltage_v,
     }))
+}
+
+/// The pack takes no charge above its soc_max, so a higher target would
+/// never end the charge (and no CV voltage could reach it).
+fn check_target_below_soc_max(v: &VehicleConfig, t: &TestcaseConfig, target_soc: f64) -> Result<(), String> {
+    let soc_max = v.battery.soc_max;
+    if target_soc <= soc_max {
+        return Ok(());
+    }
+    let file = t.inputs.iter().find(|f| f.role == "testcase");
+    let tree = file.and_then(vehron_config::reparse);
+    let pos = tree.as_ref().and_then(|n| vehron_config::entry(n, &["charging", "target_soc"])).map(|(_, v)| v.pos);
+    Err(vehron_config::Diagnostic {
+        severity: vehron_config::Severity::Error,
+        file: file.map_or_else(|| "the testcase".into(), |f| f.display.clone()),
+        pos,
+        yaml_path: "charging.target_soc".into(),
+        message: format!("must not exceed the vehicle's battery.soc_max ({soc_max}), found {target_soc}: the pack takes no charge above it, so the charge would never end"),
+        hint: Some(format!("set it to at most {soc_max}, or raise battery.soc_max in the vehicle file")),
+    }
+    .to_string())
 }
 
 /// With CV on, the CV current at the target SoC is (V_cv − OCV) / R; at or

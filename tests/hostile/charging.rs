@@ -163,3 +163,55 @@ fn a_target_soc_above_soc_max_is_refused_at_the_testcase_key() {
     assert!(!r.stderr.contains("target_voltage_v"), "the derived CV voltage is not to blame:\n{}", r.stderr);
     assert!(!tmp.path().join("out").exists());
 }
+
+/// (soc, battery-side charger power) of every row.
+fn charge_power(dir: &Path) -> Vec<(f64, f64)> {
+    let pkg = visible_dirs(&dir.join("out")).pop().expect("a package");
+    let csv = std::fs::read_to_string(pkg.join("timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+    let (soc, p) = (col("soc"), col("p_external_charge_w"));
+    lines.map(|l| l.split(',').collect::<Vec<_>>()).map(|f| (f[soc].parse().unwrap(), f[p].parse().unwrap())).collect()
+}
+
+fn dc_testcase(dir: &Path) {
+    let t = "testcase:\n  name: Fast charge\nroute:\n  mode: parametric\n  target_speed_kmh: 0\n  distance_km: 1\nsimulation:\n  dt_s: 1\n  max_duration_s: 6000\ncharging:\n  enabled: true\n  mode: dc\n  start_s: 0\n  end_s: 6000\n";
+    common::write(dir, "t.yaml", t);
+}
+
+#[test]
+fn a_dc_charging_curve_file_sets_the_inlet_power_by_soc() {
+    let tmp = tempfile::tempdir().unwrap();
+    common::write(tmp.path(), "curve.csv", "soc,power_kw\n0.0,60\n0.5,60\n1.0,10\n");
+    vehicle(tmp.path(), &[("soc_init: 0.95", "soc_init: 0.2")], "charging:\n  dc_curve_file: curve.csv\n  charge_efficiency_dc: 0.9\n");
+    dc_testcase(tmp.path());
+    run(tmp.path()).assert_ok();
+    let rows = charge_power(tmp.path());
+    assert_eq!(rows[0].1, 54_000.0, "60 kW × 0.9 on the flat part");
+    let (soc, p) = *rows.iter().find(|(s, _)| *s > 0.7).unwrap();
+    let expected = (60.0 - 50.0 * (soc - 0.5) / 0.5) * 900.0;
+    assert!((p - expected).abs() < 0.01 * expected, "{p} W at SoC {soc}, curve gives {expected}");
+    let s = summary(tmp.path());
+    assert!(s["inputs"].as_array().unwrap().iter().any(|i| i["role"] == "dc_curve"), "the curve is recorded among the inputs");
+    assert_eq!(path(&states(tmp.path())), ["DC_CP", "DONE"]);
+}
+
+#[test]
+fn a_bad_dc_charging_curve_is_refused_with_its_line() {
+    let tmp = tempfile::tempdir().unwrap();
+    common::write(tmp.path(), "curve.csv", "soc,power_kw\n0.2,60\n0.1,50\n");
+    vehicle(tmp.path(), &[], "charging:\n  dc_curve_file: curve.csv\n");
+    dc_testcase(tmp.path());
+    let r = run(tmp.path());
+    r.assert_refused().assert_stderr_contains("curve.csv:3:1: SoC 0.1 does not increase (the row before has 0.2)").assert_stderr_contains("hint:");
+    assert!(!tmp.path().join("out").exists());
+}
+
+#[test]
+fn dc_charging_without_a_dc_limit_is_refused_at_the_vehicle_key() {
+    let tmp = tempfile::tempdir().unwrap();
+    vehicle(tmp.path(), &[], "charging:\n  dc_power_limit_kw: 0\n");
+    dc_testcase(tmp.path());
+    run(tmp.path()).assert_refused().assert_stderr_contains("v.yaml:102:3: charging.dc_power_limit_kw: is 0 but the testcase charges on DC").assert_stderr_contains("hint:");
+}

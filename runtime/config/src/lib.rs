@@ -13,6 +13,7 @@
 pub mod bounded;
 pub mod choice;
 pub mod cycle;
+pub mod dc_curve;
 pub mod defaults;
 pub mod diag;
 pub mod emit;
@@ -33,6 +34,7 @@ pub mod yaml;
 pub use bounded::{read_bounded, InputKind, MAX_CYCLE_CSV_BYTES, MAX_MOTOR_MAP_BYTES, MAX_PARAM_TABLE_BYTES, MAX_WASM_BYTES, MAX_YAML_BYTES};
 pub use choice::{BatteryKind, ChargingMode, HvacKind, MotorKind, Powertrain, RouteMode, TyreKind};
 pub use cycle::{parse_cycle, DriveCycle, GradeProfile};
+pub use dc_curve::{parse_dc_curve, DcCurve};
 pub use diag::{ConfigError, Diagnostic, Diags, Severity};
 pub use files::{FileError, FileSource, Filesystem, InputFile, Lookup, Resolved, Root, RootedFilesystem};
 pub use load_testcase::{load_testcase, parse_testcase, TestcaseConfig};

@@ -59,6 +59,8 @@ pub struct VehicleConfig {
     pub hvac_choice: HvacChoice,
     pub motor_choice: MotorChoice,
     pub motor_map: Option<MotorMap>,
+    /// `charging.dc_curve_file`, read.
+    pub dc_curve: Option<crate::DcCurve>,
     /// The YAML itself first, then every file it referenced.
     pub inputs: Vec<InputFile>,
     pub warnings: Vec<Diagnostic>,
@@ -143,6 +145,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
         None => MotorChoice::Analytical,
     });
     let motor_map = check_motor(&motor, &mut d, sect("motor"), files, base_dir, &mut inputs);
+    let dc_curve = crate::dc_curve::read_dc_curve(charging.dc_curve_file.as_deref(), &mut d, sect("charging"), files, base_dir, &mut inputs);
     if let (Some(lo), Some(hi)) = (charging.temp_min_charge_c, charging.temp_max_charge_c) {
         if lo >= hi {
             let pos = crate::key_pos(sect("charging"), "temp_max_charge_c");
@@ -165,6 +168,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
         hvac_choice: hvac_choice.expect("errors returned above"),
         motor_choice: motor_choice.expect("errors returned above"),
         motor_map,
+        dc_curve,
         inputs,
         warnings,
     })

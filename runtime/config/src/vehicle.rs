@@ -136,6 +136,7 @@ section! {
         charge_resistance_ohm: f64 = derived, Check::Range(1e-6, 10.0), "ohm", "R_chg of the CV taper (default battery internal resistance)";
         dc_soc_taper_start: f64 = (0.8), Check::Fraction, "", "DC power starts to taper linearly at this SoC";
         dc_min_taper_fraction: f64 = (0.15), Check::Fraction, "", "Share of the DC power limit left at SoC 1 (end of the linear taper)";
+        dc_curve_file: Option<String> = (None), Check::Path, "", "DC charging curve CSV soc,power_kw (inlet power by SoC, linear between rows); replaces dc_power_limit_kw and its taper";
     }
 }
 

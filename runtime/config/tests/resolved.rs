@@ -34,6 +34,7 @@ const NULL_MEANS_NONE: &[&str] = &[
     "route.distance_km",
     "route.drive_cycle_file",
     "route.repeat",
+    "charging.dc_curve_file",
 ];
 
 fn nulls(json: &Json) -> Vec<String> {

@@ -9,7 +9,7 @@ use vehron_core::slots::SlotLoadError;
 use vehron_core::*;
 use vehron_models::{
     battery::*,
-    charger::{Charger, ChargerParams, DcTaper, Supply},
+    charger::{Charger, ChargerParams, DcTaper, PowerCurve, Supply},
     dynamics::RoadLoadParams,
     hvac::*,
     motor::*,
@@ -328,14 +328,18 @@ fn charger_params(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Option<Charge
     let c = &v.charging;
     let (supply, power_limit_w, efficiency) = if t.charges_ac() {
         if c.ac_power_limit_kw <= 0.0 {
-            return Err("charging.ac_power_limit_kw of the vehicle is 0 but the testcase enables AC charging".into());
+            return Err(no_charger(v, "ac_power_limit_kw", "AC"));
         }
         (Supply::Ac, c.ac_power_limit_kw * 1000.0, c.charge_efficiency_ac)
     } else if t.charges_dc() {
-        if c.dc_power_limit_kw <= 0.0 {
-            return Err("charging.dc_power_limit_kw of the vehicle is 0 but the testcase enables DC charging".into());
+        if c.dc_power_limit_kw <= 0.0 && v.dc_curve.is_none() {
+            return Err(no_charger(v, "dc_power_limit_kw", "DC"));
         }
-        (Supply::Dc(DcTaper { start_soc: c.dc_soc_taper_start, min_fraction: c.dc_min_taper_fraction }), c.dc_power_limit_kw * 1000.0, c.charge_efficiency_dc)
+        let supply = match &v.dc_curve {
+            Some(curve) => Supply::DcCurve(PowerCurve { soc: curve.soc.clone(), power_w: curve.power_kw.iter().map(|kw| kw * 1000.0).collect() }),
+            None => Supply::Dc(DcTaper { start_soc: c.dc_soc_taper_start, min_fraction: c.dc_min_taper_fraction }),
+        };
+        (supply, c.dc_power_limit_kw * 1000.0, c.charge_efficiency_dc)
     } else {
         return Ok(None);
     };
@@ -358,6 +362,18 @@ fn charger_params(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Option<Charge
         resistance_ohm: c.charge_resistance_ohm,
         nominal_voltage_v: v.battery.nominal_voltage_v,
     }))
+}
+
+/// A testcase plugs in a vehicle whose power limit for that supply is 0.
+fn no_charger(v: &VehicleConfig, key: &str, supply: &str) -> String {
+    let mut p = vehron_config::PairCheck::new(v);
+    p.error(
+        "charging",
+        key,
+        format!("is 0 but the testcase charges on {supply} (charging.mode)"),
+        Some(format!("give the vehicle's {supply} power limit in kW, or set the testcase's charging.enabled: false")),
+    );
+    p.finish().map_or_else(|e| e.to_string(), |_| String::new())
 }
 
 /// The pack takes no charge above its soc_max, so a higher target would

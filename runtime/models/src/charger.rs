@@ -20,13 +20,44 @@ use vehron_core::ChargeState;
 pub const RESTART_SOC_DROP: f64 = 0.05;
 
 /// Where the energy comes from.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Supply {
     /// The on-board AC charger: `power_limit_w` is its grid input.
     Ac,
     /// A DC fast charger: `power_limit_w` is the vehicle's inlet limit,
     /// scaled by the taper.
     Dc(DcTaper),
+    /// A DC fast charger following a charging curve (inlet power by SoC).
+    DcCurve(PowerCurve),
+}
+
+impl Supply {
+    pub fn is_dc(&self) -> bool {
+        !matches!(self, Supply::Ac)
+    }
+}
+
+/// Inlet power by SoC: linear between points, flat beyond the ends. At
+/// least one point, SoC strictly increasing (checked at load).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PowerCurve {
+    pub soc: Vec<f64>,
+    pub power_w: Vec<f64>,
+}
+
+impl PowerCurve {
+    pub fn at(&self, soc: f64) -> f64 {
+        let (x, y) = (&self.soc, &self.power_w);
+        let n = x.len();
+        if soc <= x[0] {
+            return y[0];
+        }
+        if soc >= x[n - 1] {
+            return y[n - 1];
+        }
+        let i = x.partition_point(|&s| s <= soc) - 1;
+        y[i] + (y[i + 1] - y[i]) * (soc - x[i]) / (x[i + 1] - x[i])
+    }
 }
 
 /// The DC power limit as a share of its nominal value, by SoC: 1 up to
@@ -47,12 +78,13 @@ impl DcTaper {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ChargerParams {
     pub start_s: f64,
     pub end_s: f64,
     pub supply: Supply,
-    /// Input power limit, W (AC: grid side; DC: vehicle inlet).
+    /// Input power limit, W (AC: grid side; DC: vehicle inlet; unused
+    /// with a DC curve).
     pub power_limit_w: f64,
     /// Grid (or inlet) to battery.
     pub efficiency: f64,
@@ -103,13 +135,14 @@ impl Charger {
     /// `i` the battery's last terminal voltage and current (+ discharge).
     #[inline]
     pub fn step(&mut self, t_s: f64, soc: f64, v_batt_v: f64, i_batt_a: f64, t_batt_k: f64) -> ChargerOut {
-        let c = self.params;
+        let c = &self.params;
         if !(c.end_s > c.start_s && t_s >= c.start_s && t_s <= c.end_s) {
             self.phase = Phase::Idle;
             return ChargerOut::default();
         }
+        let (nominal_v, efficiency) = (c.nominal_voltage_v, c.efficiency);
         self.phase = self.next_phase(soc, v_batt_v, t_batt_k);
-        let v = if v_batt_v > 0.0 { v_batt_v } else { c.nominal_voltage_v };
+        let v = if v_batt_v > 0.0 { v_batt_v } else { nominal_v };
         let p_cc = self.cc_power_w(soc, v);
         let p = match self.phase {
             Phase::Cc => p_cc,
@@ -122,7 +155,7 @@ impl Charger {
             },
             _ => 0.0,
         };
-        ChargerOut { plugged_in: true, state: self.state(), battery_w: p, grid_w: p / c.efficiency }
+        ChargerOut { plugged_in: true, state: self.state(), battery_w: p, grid_w: p / efficiency }
     }
 
     /// The transitions that need no power figure: plug-in, DONE (latched,
@@ -148,11 +181,12 @@ impl Charger {
     /// Battery-side power of the CC phase at SoC `soc` and voltage `v`, W.
     fn cc_power_w(&self, soc: f64, v: f64) -> f64 {
         let c = &self.params;
-        let taper = match c.supply {
-            Supply::Ac => 1.0,
-            Supply::Dc(t) => t.fraction(soc),
+        let inlet_w = match &c.supply {
+            Supply::Ac => c.power_limit_w,
+            Supply::Dc(t) => c.power_limit_w * t.fraction(soc),
+            Supply::DcCurve(curve) => curve.at(soc),
         };
-        let p = c.power_limit_w * c.efficiency * taper;
+        let p = inlet_w * c.efficiency;
         c.max_charge_current_a.map_or(p, |imax| p.min(v * imax))
     }
 
@@ -169,7 +203,7 @@ impl Charger {
     }
 
     fn state(&self) -> ChargeState {
-        let dc = matches!(self.params.supply, Supply::Dc(_));
+        let dc = self.params.supply.is_dc();
         match self.phase {
             Phase::Idle => ChargeState::Idle,
             Phase::Cc if dc => ChargeState::DcCp,
@@ -269,6 +303,17 @@ mod tests {
         let t = DcTaper { start_soc: 0.8, min_fraction: 0.15 };
         assert_eq!(t.fraction(0.8), 1.0);
         assert!((t.fraction(1.0) - 0.15).abs() < 1e-12 && t.fraction(1.5) == t.fraction(1.0));
+    }
+
+    #[test]
+    fn dc_curve_is_linear_between_points_and_flat_beyond() {
+        let curve = PowerCurve { soc: vec![0.1, 0.5, 0.9], power_w: vec![150e3, 100e3, 20e3] };
+        assert_eq!((curve.at(0.0), curve.at(0.3), curve.at(0.5), curve.at(0.9), curve.at(1.0)), (150e3, 125e3, 100e3, 20e3, 20e3));
+        assert!((curve.at(0.7) - 60e3).abs() < 1e-6);
+        let mut p = params();
+        p.supply = Supply::DcCurve(curve);
+        let o = Charger::new(p).step(20.0, 0.3, 360.0, 0.0, 298.15);
+        assert_eq!((o.state, o.battery_w, o.grid_w), (ChargeState::DcCp, 125e3 * 0.95, 125e3));
     }
 
     #[test]

@@ -256,7 +256,7 @@ impl Simulation {
         let t0 = k as f64 * p.dt_s;
         if let Some(c) = &mut p.charger {
             let o = c.step(t0, b.soc, b.v_batt_v, b.i_batt_a, b.t_batt_k);
-            let mode = if matches!(c.params.supply, vehron_models::charger::Supply::Dc(_)) { ChargerMode::Dc } else { ChargerMode::Ac };
+            let mode = if c.params.supply.is_dc() { ChargerMode::Dc } else { ChargerMode::Ac };
             b.is_plugged_in = o.plugged_in;
             b.charger_mode = if o.plugged_in { mode } else { ChargerMode::None };
             b.charge_state = o.state;

@@ -36,7 +36,7 @@ pub(crate) fn builtin_modules(p: &Plan, motor: &ModelInfo, motor_output: Option<
         record("aux_loads", native_info("dc_loads"), p.rates.aux.get()),
     ];
     if let Some(c) = &p.charger {
-        let name = if matches!(c.params.supply, vehron_models::charger::Supply::Dc(_)) { "dc_basic" } else { "ac_basic" };
+        let name = if c.params.supply.is_dc() { "dc_basic" } else { "ac_basic" };
         v.push(record("charger", native_info(name), 1));
     }
     v.push(record("battery_thermal", native_info("first_order"), p.rates.thermal.get()));

@@ -208,7 +208,9 @@ pub struct CalibrateArgs {
 /// `vehron calibrate --basis`.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CalibrateBasis {
+    /// Net energy at the battery terminals (summary kwh_per_100km).
     Dc,
+    /// Energy at the wall: the recharge through the AC charger and the cells (summary kwh_per_100km_wall).
     Wall,
 }
 

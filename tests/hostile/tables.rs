@@ -51,12 +51,13 @@ fn resolved_yaml_states_the_derived_defaults_the_run_used() {
         ("battery", "ocv_empty_v", "360.0"),
         ("battery", "ocv_full_v", "432.0"),
         ("battery", "ocv_shape_gain", "0.08"),
-        ("charging", "target_voltage_v", "420.0"),
         ("charging", "charge_resistance_ohm", "0.05"),
     ] {
         assert_eq!(resolved_value(&v, section, key), expected, "{section}.{key} in\n{v}");
     }
     assert!(resolved_value(&v, "motor", "base_speed_rpm").starts_with("4774.64"), "{v}");
+    // The ECM's OCV at soc_max 0.98 plus 0.05 ohm × 5 A (no longer 1.05 × nominal, which this curve passes at SoC 0.77).
+    assert!(resolved_value(&v, "charging", "target_voltage_v").starts_with("436.3276"), "{v}");
     let tc = std::fs::read_to_string(package.join("testcase_resolved.yaml")).unwrap();
     assert_eq!(resolved_value(&tc, "charging", "target_soc"), "0.8", "{tc}");
     assert_eq!(resolved_value(&tc, "simulation", "max_duration_s"), "3600.0", "{tc}");

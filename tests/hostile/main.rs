@@ -11,6 +11,7 @@ mod guests_v0_2;
 mod limits;
 mod names;
 mod outputs;
+mod overspeed;
 mod package;
 mod physics;
 mod recorder;

@@ -98,6 +98,8 @@ pub fn summary_json(inputs: &CaseInputs, run: &RunResult) -> Value {
             "wheel_energy_wh": num(l.traction_short_j / vehron_core::J_PER_WH),
             "battery_limited_seconds": num(l.traction_limited_s),
             "battery_limited_wheel_energy_wh": num(l.traction_limited_j / vehron_core::J_PER_WH),
+            "overspeed_seconds": num(l.overspeed_short_s),
+            "overspeed_wheel_energy_wh": num(l.overspeed_short_j / vehron_core::J_PER_WH),
         }),
     );
     m.insert("models".into(), Value::Array(run.modules.iter().map(module_json).collect()));

@@ -57,6 +57,10 @@ pub struct EnergyLedger {
     pub battery_terminal_j: f64,
     /// Internal losses (I²R and polarisation).
     pub battery_loss_j: f64,
+    /// Wheel traction asked while the trace ran the motor above its top
+    /// speed, where the controller cuts torque, and for how long.
+    pub overspeed_short_j: f64,
+    pub overspeed_short_s: f64,
 }
 
 impl EnergyLedger {

@@ -1,7 +1,8 @@
 //! Blended regenerative braking (paper §5): of the kinetic braking power
 //! at the wheel, a share β goes to the motor, capped by the hardware
 //! ceiling; the path efficiency turns it into DC power. The rest is
-//! friction. Suppressed at low speed and when the pack is full.
+//! friction. Suppressed at low speed and when the engine blocks it (a
+//! full pack, a motor above its top speed).
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RegenParams {
@@ -20,13 +21,16 @@ pub struct RegenOut {
 }
 
 impl RegenParams {
+    /// `blocked`: the motor cannot take braking this step (the pack is
+    /// full, or the shaft is above the motor's top speed); the friction
+    /// brakes take it all.
     #[inline]
-    pub fn step(&self, wheel_power_w: f64, v_ms: f64, pack_full: bool) -> RegenOut {
+    pub fn step(&self, wheel_power_w: f64, v_ms: f64, blocked: bool) -> RegenOut {
         let kinetic = (-wheel_power_w).max(0.0);
         if kinetic == 0.0 {
             return RegenOut::default();
         }
-        if v_ms < self.min_speed_ms || pack_full {
+        if v_ms < self.min_speed_ms || blocked {
             return RegenOut { regen_w: 0.0, friction_w: kinetic, path_loss_w: 0.0 };
         }
         let hw = (self.blend_factor * kinetic).min(self.max_power_w);

@@ -83,6 +83,13 @@ pub(crate) fn run_warnings(l: &EnergyLedger) -> Vec<String> {
             wh(l.traction_limited_j)
         ));
     }
+    if l.overspeed_short_s > 0.0 {
+        w.push(format!(
+            "the trace ran the motor above its top speed (motor.max_speed_rpm) for {:.1} s, where its controller cuts torque: {} Wh of wheel traction were not delivered and any braking there went to the friction brakes (the prescribed speed was kept)",
+            l.overspeed_short_s,
+            wh(l.overspeed_short_j)
+        ));
+    }
     if l.regen_limited_j > 0.0 {
         w.push(format!("the battery's charge limit cut {} Wh of regen; that braking went to the friction brakes", wh(l.regen_limited_j)));
     }

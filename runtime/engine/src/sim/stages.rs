@@ -50,15 +50,24 @@ pub(super) fn demand(plan: &Plan, leg: &Leg, b: &mut Bus) -> RoadLoad {
     r
 }
 
+/// Whether the trace turns the shaft above the motor's top speed this
+/// step. A fixed reducer cannot follow such a trace: the motor's
+/// controller cuts torque at overspeed, so the motor neither drives nor
+/// brakes, and the wheel traction asked is booked as not delivered.
+pub(super) fn overspeed(plan: &Plan, r: &RoadLoad) -> bool {
+    plan.reducer.motor_speed_rads(r.v_avg_ms) > plan.motor_setup.max_speed_rads
+}
+
 /// The motor slot's input for this step: the shaft speed clamped to the
 /// motor's range (as the native motor always did), the torque the wheel
-/// asks through the reducer, and the bus state.
+/// asks through the reducer (none above top speed, see [`overspeed`]),
+/// and the bus state.
 pub(super) fn motor_input(plan: &Plan, r: &RoadLoad, b: &Bus) -> MotorInput {
     let s = &plan.motor_setup;
     MotorInput {
         dt_s: s.dt_s,
         speed_rads: plan.reducer.motor_speed_rads(r.v_avg_ms).clamp(0.0, s.max_speed_rads),
-        torque_request_nm: plan.reducer.motor_torque_nm(r.f_wheel_n),
+        torque_request_nm: if overspeed(plan, r) { 0.0 } else { plan.reducer.motor_torque_nm(r.f_wheel_n) },
         dc_bus_voltage_v: b.v_batt_v,
         motor_temp_k: b.t_motor_k,
         coolant_temp_k: b.t_coolant_k,
@@ -81,6 +90,10 @@ pub(super) struct Traction {
     pub envelope_short_w: f64,
     /// Wheel traction the battery's discharge limit cut (see [`limit`]).
     pub battery_short_w: f64,
+    /// The shaft would turn above the motor's top speed ([`overspeed`]).
+    pub overspeed: bool,
+    /// Wheel traction asked above top speed: all of it, none delivered.
+    pub overspeed_short_w: f64,
 }
 
 /// Powertrain: reducer, motor output, inverter, regen split. Generating
@@ -90,22 +103,31 @@ pub(super) fn powertrain(plan: &Plan, r: &RoadLoad, input: &MotorInput, m: &Moto
     let w = input.speed_rads;
     let req = input.torque_request_nm;
     let motoring = m.torque_nm * w > 0.0;
+    let over = overspeed(plan, r);
     let t = Traction {
         wheel_w: b.wheel_power_w,
         mech_w: m.torque_nm * w,
         drive_w: if m.dc_power_w > 0.0 { m.dc_power_w } else { 0.0 },
         motor_loss_w: m.motor_loss_w,
         inverter_loss_w: if motoring { m.inverter_loss_w } else { 0.0 },
-        envelope_short_w: (if req < 0.0 { 0.0 } else { (req - m.torque_nm) * w }) * plan.reducer.efficiency,
+        envelope_short_w: (if req < 0.0 || over { 0.0 } else { (req - m.torque_nm) * w }) * plan.reducer.efficiency,
         battery_short_w: 0.0,
+        overspeed: over,
+        overspeed_short_w: if over { b.wheel_power_w.max(0.0) } else { 0.0 },
     };
     b.motor_torque_nm = m.torque_nm;
     b.motor_speed_rads = w;
     b.motor_efficiency = m.efficiency;
-    b.motor_torque_limit_nm = if req < 0.0 { m.max_generating_torque_nm } else { m.max_motoring_torque_nm };
+    b.motor_torque_limit_nm = if over {
+        0.0
+    } else if req < 0.0 {
+        m.max_generating_torque_nm
+    } else {
+        m.max_motoring_torque_nm
+    };
     b.p_drive_w = t.drive_w;
     b.traction_short_w = t.envelope_short_w;
-    let g = plan.regen.step(t.wheel_w, r.v_avg_ms, b.soc >= plan.soc_max);
+    let g = plan.regen.step(t.wheel_w, r.v_avg_ms, b.soc >= plan.soc_max || over);
     b.p_regen_w = g.regen_w;
     b.p_friction_brake_w = g.friction_w;
     b.motor_loss_w = if t.wheel_w < 0.0 { g.path_loss_w } else { t.motor_loss_w };
@@ -146,7 +168,7 @@ pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus
     if demand_w > lim.discharge_w && t.drive_w > 0.0 {
         let cut_w = (demand_w - lim.discharge_w).min(t.drive_w);
         let keep = (t.drive_w - cut_w) / t.drive_w;
-        t.battery_short_w = (t.wheel_w - t.envelope_short_w) * (1.0 - keep);
+        t.battery_short_w = (t.wheel_w - t.envelope_short_w - t.overspeed_short_w) * (1.0 - keep);
         t.drive_w -= cut_w;
         t.mech_w *= keep;
         t.motor_loss_w *= keep;
@@ -189,7 +211,7 @@ pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenO
     let wheel_w = t.wheel_w;
     if wheel_w >= 0.0 {
         l.wheel_traction_j += wheel_w * dt;
-        l.transmission_loss_j += (t.mech_w - (wheel_w - t.envelope_short_w - t.battery_short_w)) * dt;
+        l.transmission_loss_j += (t.mech_w - (wheel_w - t.envelope_short_w - t.battery_short_w - t.overspeed_short_w)) * dt;
         l.motor_loss_j += t.motor_loss_w * dt;
         l.inverter_loss_j += t.inverter_loss_w * dt;
     } else {
@@ -204,6 +226,10 @@ pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenO
     if t.battery_short_w > 0.0 {
         l.traction_limited_j += t.battery_short_w * dt;
         l.traction_limited_s += dt;
+    }
+    if t.overspeed {
+        l.overspeed_short_j += t.overspeed_short_w * dt;
+        l.overspeed_short_s += dt;
     }
     l.regen_limited_j += cuts.regen_w * dt;
     l.charge_limited_j += cuts.charge_w * dt;

@@ -15,6 +15,7 @@ mod overspeed;
 mod package;
 mod physics;
 mod recorder;
+mod regen_path;
 mod tables;
 mod wasm;
 mod wasm_v0_2;

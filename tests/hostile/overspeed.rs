@@ -61,12 +61,12 @@ fn summary_of(dir: &Path, vehicle: &Path, testcase: &str, tag: &str) -> (Run, Va
     (r, s)
 }
 
-fn read_summary(out: &Path) -> Value {
+pub(crate) fn read_summary(out: &Path) -> Value {
     let case = std::fs::read_dir(out).expect("package folder").map(|e| e.unwrap().path()).find(|p| p.is_dir()).expect("one case package");
     serde_json::from_str(&std::fs::read_to_string(case.join("summary.json")).expect("summary.json")).expect("summary is JSON")
 }
 
-fn term(s: &Value, key: &str) -> f64 {
+pub(crate) fn term(s: &Value, key: &str) -> f64 {
     s["energy_breakdown_wh"][key].as_f64().unwrap_or_else(|| panic!("energy_breakdown_wh.{key} missing"))
 }
 
@@ -74,7 +74,7 @@ fn term(s: &Value, key: &str) -> f64 {
 /// path drew less the regen it offered equals the wheel work delivered
 /// plus every drivetrain loss on both paths.
 #[track_caller]
-fn assert_sound_books(s: &Value, what: &str) {
+pub(crate) fn assert_sound_books(s: &Value, what: &str) {
     for key in NEVER_NEGATIVE {
         assert!(term(s, key) >= 0.0, "{what}: {key} = {} Wh is negative", term(s, key));
     }

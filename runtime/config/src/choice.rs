@@ -121,6 +121,11 @@ choice! {
     pub enum ChargingMode { None = "none", Ac = "ac" }
 }
 
+choice! {
+    /// `motor.regen_path`: how braking power reaches the battery.
+    pub enum RegenPath { SingleFactor = "single_factor", Components = "components" }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -12,6 +12,7 @@
 //! constants must also exceed the window their trend updates over; that
 //! needs the testcase and is checked when the pair is planned (`pair.rs`).
 
+use crate::choice::RegenPath;
 use crate::choice::{BatteryKind, HvacKind, MotorKind, Powertrain, TyreKind};
 use crate::schema::{Check, ParamMap};
 use crate::section;
@@ -83,6 +84,7 @@ section! {
         min_efficiency: f64 = (0.70), Check::Efficiency, "", "Lower clip of motor efficiency";
         max_efficiency: f64 = (0.98), Check::Efficiency, "", "Upper clip of motor efficiency";
         inverter_efficiency: f64 = (0.97), Check::Efficiency, "", "Inverter efficiency on the traction path";
+        regen_path: RegenPath = (RegenPath::SingleFactor), Check::OneOf(RegenPath::SPELLINGS), "", "single_factor: VEHRON's regen, beta x braking (capped at max_regen_power_kw) x regen_efficiency, the whole path loss heating the motor; components: beta x braking through the reducer (transmission_efficiency), the motor generating within max_regen_torque_nm and peak power (its formula or map, or generating_efficiency) and the inverter, each loss booked and heating where it occurs, DC regen capped at max_regen_power_kw; friction takes the rest";
     }
 }
 

@@ -4,10 +4,20 @@
 //! this only converts units.
 
 use crate::route::Route;
-use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, TestcaseConfig, VehicleConfig};
+use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, RegenPath, TestcaseConfig, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
 use vehron_core::*;
-use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, motor_slot::NativeMotor, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
+use vehron_models::{
+    battery::*,
+    charger::ChargerParams,
+    dynamics::RoadLoadParams,
+    hvac::*,
+    motor::*,
+    motor_slot::NativeMotor,
+    reducer::Reducer,
+    regen::{RegenParams, Routing},
+    thermal::ThermalParams,
+};
 
 /// Brake force limit as a multiple of the drive force limit (VEHRON).
 pub const BRAKE_TO_DRIVE_FORCE: f64 = 1.8;
@@ -108,7 +118,7 @@ pub fn motor_params(v: &VehicleConfig) -> MotorParams {
         peak_torque_nm: m.peak_torque_nm,
         max_speed_rads,
         base_speed_rads: MotorParams::derive_base_speed(peak_power_w, m.peak_torque_nm, max_speed_rads, Some(m.base_speed_rpm * RPM_TO_RADS)),
-        regen_power_w: regen_power_w(v),
+        regen_power_w: generating_power_w(v),
         regen_torque_nm: m.max_regen_torque_nm,
         base_efficiency: m.base_efficiency,
         min_efficiency: m.min_efficiency,
@@ -122,6 +132,23 @@ pub fn motor_params(v: &VehicleConfig) -> MotorParams {
 /// Regen power ceiling, as the config layer resolved it.
 fn regen_power_w(v: &VehicleConfig) -> f64 {
     v.motor.max_regen_power_kw * 1000.0
+}
+
+/// The motor's generating power limit: the regen ceiling, as VEHRON has
+/// it, on the single-factor path; the motor's peak power on the
+/// components path, where the ceiling caps the DC regen power instead.
+fn generating_power_w(v: &VehicleConfig) -> f64 {
+    match v.motor.regen_path {
+        RegenPath::SingleFactor => regen_power_w(v),
+        RegenPath::Components => v.motor.peak_power_kw * 1000.0,
+    }
+}
+
+fn regen_routing(v: &VehicleConfig) -> Routing {
+    match v.motor.regen_path {
+        RegenPath::SingleFactor => Routing::SingleFactor,
+        RegenPath::Components => Routing::Components,
+    }
 }
 
 pub fn native_battery(v: &VehicleConfig, s: &BatterySetup) -> Option<Box<dyn BatteryModel>> {
@@ -239,7 +266,7 @@ impl Plan {
                 drivetrain_efficiency: body.drivetrain_efficiency,
             },
             reducer: Reducer { ratio, efficiency: body.transmission_efficiency, wheel_radius_m: body.wheel_radius_m },
-            regen: RegenParams { blend_factor: m.regen_blend_factor, efficiency: m.regen_efficiency, max_power_w: regen_power_w, min_speed_ms: m.regen_min_speed_ms },
+            regen: RegenParams { blend_factor: m.regen_blend_factor, efficiency: m.regen_efficiency, max_power_w: regen_power_w, min_speed_ms: m.regen_min_speed_ms, routing: regen_routing(v) },
             thermal: {
                 let th = &v.thermal;
                 ThermalParams {

@@ -5,7 +5,7 @@
 use crate::plan::Plan;
 use vehron_core::*;
 use vehron_models::dynamics::RoadLoad;
-use vehron_models::regen::RegenOut;
+use vehron_models::regen::{Generating, RegenOut, Routing};
 
 /// Where the vehicle is over one master step.
 #[derive(Clone, Copy)]
@@ -67,12 +67,41 @@ pub(super) fn motor_input(plan: &Plan, r: &RoadLoad, b: &Bus) -> MotorInput {
     MotorInput {
         dt_s: s.dt_s,
         speed_rads: plan.reducer.motor_speed_rads(r.v_avg_ms).clamp(0.0, s.max_speed_rads),
-        torque_request_nm: if overspeed(plan, r) { 0.0 } else { plan.reducer.motor_torque_nm(r.f_wheel_n) },
+        torque_request_nm: torque_request_nm(plan, r, b),
         dc_bus_voltage_v: b.v_batt_v,
         motor_temp_k: b.t_motor_k,
         coolant_temp_k: b.t_coolant_k,
         ambient_temp_k: plan.ambient_k,
     }
+}
+
+/// The torque the motor is asked: what the wheel asks through the
+/// reducer, none above top speed. On the components regen path the motor
+/// is asked only its blended share (β) of braking, and nothing where
+/// regen is suppressed (low speed, full pack), since its generating
+/// output is then what the battery gets.
+fn torque_request_nm(plan: &Plan, r: &RoadLoad, b: &Bus) -> f64 {
+    if overspeed(plan, r) {
+        return 0.0;
+    }
+    let wheel_nm = plan.reducer.motor_torque_nm(r.f_wheel_n);
+    let g = &plan.regen;
+    if wheel_nm >= 0.0 || g.routing == Routing::SingleFactor {
+        return wheel_nm;
+    }
+    if r.v_avg_ms < g.min_speed_ms || b.soc >= plan.soc_max {
+        0.0
+    } else {
+        g.blend_factor * wheel_nm
+    }
+}
+
+/// What the motor slot stated while generating, for the components path.
+fn generating(m: &MotorOutput, speed_rads: f64) -> Generating {
+    if m.torque_nm >= 0.0 {
+        return Generating::default();
+    }
+    Generating { shaft_w: -m.torque_nm * speed_rads, dc_w: (-m.dc_power_w).max(0.0), motor_loss_w: m.motor_loss_w, inverter_loss_w: m.inverter_loss_w }
 }
 
 /// What the traction path does in one step, in the books' terms.
@@ -96,9 +125,11 @@ pub(super) struct Traction {
     pub overspeed_short_w: f64,
 }
 
-/// Powertrain: reducer, motor output, inverter, regen split. Generating
-/// DC power the motor states is recorded in its channels only; braking
-/// energy flows through the regen blend.
+/// Powertrain: reducer, motor output, inverter, regen split. On the
+/// single-factor regen path the generating DC power the motor states is
+/// recorded in its channels only and braking energy flows through the
+/// regen blend; on the components path the motor's generating output is
+/// the regen (see [`vehron_models::regen::RegenParams::step_components`]).
 pub(super) fn powertrain(plan: &Plan, r: &RoadLoad, input: &MotorInput, m: &MotorOutput, b: &mut Bus) -> (Traction, RegenOut) {
     let w = input.speed_rads;
     let req = input.torque_request_nm;
@@ -127,10 +158,14 @@ pub(super) fn powertrain(plan: &Plan, r: &RoadLoad, input: &MotorInput, m: &Moto
     };
     b.p_drive_w = t.drive_w;
     b.traction_short_w = t.envelope_short_w;
-    let g = plan.regen.step(t.wheel_w, r.v_avg_ms, b.soc >= plan.soc_max || over);
+    let blocked = b.soc >= plan.soc_max || over;
+    let g = match plan.regen.routing {
+        Routing::SingleFactor => plan.regen.step(t.wheel_w, r.v_avg_ms, blocked),
+        Routing::Components => plan.regen.step_components(t.wheel_w, r.v_avg_ms, blocked, plan.reducer.efficiency, generating(m, w)),
+    };
     b.p_regen_w = g.regen_w;
     b.p_friction_brake_w = g.friction_w;
-    b.motor_loss_w = if t.wheel_w < 0.0 { g.path_loss_w } else { t.motor_loss_w };
+    b.motor_loss_w = if t.wheel_w < 0.0 { g.motor_heat_w() } else { t.motor_loss_w };
     (t, g)
 }
 
@@ -181,13 +216,18 @@ pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus
         if g.regen_w > 0.0 {
             cuts.regen_w = excess_w.min(g.regen_w);
             let keep = (g.regen_w - cuts.regen_w) / g.regen_w;
-            let kinetic_w = g.regen_w + g.path_loss_w + g.friction_w;
+            // The components' losses are 0 on the single-factor path, so
+            // its arithmetic is unchanged.
+            let kinetic_w = g.regen_w + g.path_loss_w + g.friction_w + g.reducer_loss_w + g.motor_loss_w + g.inverter_loss_w;
             g.regen_w -= cuts.regen_w;
             g.path_loss_w *= keep;
-            g.friction_w = kinetic_w - g.regen_w - g.path_loss_w;
+            g.reducer_loss_w *= keep;
+            g.motor_loss_w *= keep;
+            g.inverter_loss_w *= keep;
+            g.friction_w = kinetic_w - g.regen_w - g.path_loss_w - g.reducer_loss_w - g.motor_loss_w - g.inverter_loss_w;
             b.p_regen_w = g.regen_w;
             b.p_friction_brake_w = g.friction_w;
-            b.motor_loss_w = g.path_loss_w;
+            b.motor_loss_w = g.motor_heat_w();
         }
         let rest_w = excess_w - cuts.regen_w;
         if rest_w > 0.0 && b.p_external_charge_w > 0.0 {
@@ -218,6 +258,10 @@ pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenO
         l.wheel_braking_j -= wheel_w * dt;
         l.friction_brake_j += g.friction_w * dt;
         l.regen_path_loss_j += g.path_loss_w * dt;
+        // Components path only (0 on the single-factor path).
+        l.transmission_loss_j += g.reducer_loss_w * dt;
+        l.motor_loss_j += g.motor_loss_w * dt;
+        l.inverter_loss_j += g.inverter_loss_w * dt;
     }
     if t.envelope_short_w > 0.0 {
         l.traction_short_j += t.envelope_short_w * dt;

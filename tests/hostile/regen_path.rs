@@ -66,6 +66,8 @@ fn components_book_dc_regen_and_each_loss_in_closed_form() {
     close("motor", term(&s, "motor_loss"), shaft * (1.0 - ETA_GEN));
     close("inverter", term(&s, "inverter_loss"), shaft * ETA_GEN * (1.0 - ETA_INV));
     assert_eq!(term(&s, "regen_path_loss"), 0.0, "each loss is booked where it occurs");
+    let regen_model = s["models"].as_array().unwrap().iter().find(|m| m["slot"] == "regen").unwrap();
+    assert_eq!(regen_model["name"], "blended_components", "the summary names the path");
     // The motor heats with its own loss only.
     let (wheel_w, motor_loss_w) = wheel_and_motor_loss(&csv, 200);
     assert!(wheel_w < 0.0);

@@ -4,6 +4,7 @@
 use crate::plan::Plan;
 use crate::record::{Cumulative, ModuleRecord};
 use vehron_core::*;
+use vehron_models::regen::Routing;
 
 pub(crate) fn cumulative(l: &EnergyLedger) -> Cumulative {
     Cumulative { drive_wh: l.drive_j / J_PER_WH, regen_wh: l.regen_j / J_PER_WH, hvac_wh: l.hvac_j / J_PER_WH, aux_wh: l.aux_j / J_PER_WH, net_wh: l.net_j() / J_PER_WH }
@@ -32,7 +33,7 @@ pub(crate) fn builtin_modules(p: &Plan, motor: &ModelInfo, motor_output: Option<
         record("reducer", native_info("fixed_ratio"), 1),
         ModuleRecord { slot: "motor", info: motor.clone(), rate_divisor: p.rates.motor.get(), output: motor_output },
         record("inverter", native_info("fixed_efficiency"), 1),
-        record("regen", native_info("blended"), 1),
+        record("regen", native_info(regen_model_name(p.regen.routing)), 1),
         record("aux_loads", native_info("dc_loads"), p.rates.aux.get()),
     ];
     if p.charger.is_some() {
@@ -42,6 +43,15 @@ pub(crate) fn builtin_modules(p: &Plan, motor: &ModelInfo, motor_output: Option<
     v.push(record("motor_thermal", native_info("first_order"), p.rates.thermal.get()));
     v.push(record("coolant_loop", native_info("first_order"), p.rates.coolant.get()));
     v
+}
+
+/// The regen module's name in the summary: VEHRON's blend, or the blend
+/// routed through the components (`motor.regen_path`).
+fn regen_model_name(routing: Routing) -> &'static str {
+    match routing {
+        Routing::SingleFactor => "blended",
+        Routing::Components => "blended_components",
+    }
 }
 
 /// Simulated time for a message: at least one decimal, no float noise

@@ -12,6 +12,7 @@
 //! constants must also exceed the window their trend updates over; that
 //! needs the testcase and is checked when the pair is planned (`pair.rs`).
 
+use crate::choice::RegenPath;
 use crate::choice::{BatteryKind, HvacKind, MotorKind, Powertrain, TyreKind};
 use crate::schema::{Check, ParamMap};
 use crate::section;
@@ -87,6 +88,7 @@ section! {
         continuous_torque_nm: Option<f64> = (None), Check::PositiveUpTo(100_000.0), "N*m", "Continuous motoring torque T_c, at most peak_torque_nm; needs continuous_power_kw (default peak_torque_nm × continuous/peak power, keeping the corner speed)";
         derate_start_c: f64 = (120.0), Check::Range(-60.0, 400.0), "degC", "Motor temperature where derating starts (the envelope is the peak one below it); used with continuous_power_kw";
         derate_end_c: f64 = (160.0), Check::Range(-60.0, 400.0), "degC", "Motor temperature where the envelope reaches the continuous one; must exceed derate_start_c";
+        regen_path: RegenPath = (RegenPath::SingleFactor), Check::OneOf(RegenPath::SPELLINGS), "", "single_factor: VEHRON's regen, beta x braking (capped at max_regen_power_kw) x regen_efficiency, the whole path loss heating the motor; components: beta x braking through the reducer (transmission_efficiency), the motor generating within max_regen_torque_nm and peak power (its formula or map, or generating_efficiency) and the inverter, each loss booked and heating where it occurs, DC regen capped at max_regen_power_kw; friction takes the rest";
     }
 }
 

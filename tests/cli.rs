@@ -128,9 +128,10 @@ fn vehron_format_files_run_unchanged() {
     let net = s["energy_wh"].as_f64().unwrap();
     assert!((net - (e["drive"].as_f64().unwrap() + e["aux"].as_f64().unwrap() + e["hvac"].as_f64().unwrap())).abs() < 1e-6, "VEHRON's net energy is drive + aux + hvac − regen");
     let err = stderr(&o);
-    for key in ["battery.thermal_mass_kjk", "hvac.setpoint_c", "road_load", "metadata"] {
+    for key in ["battery.thermal_mass_kjk", "hvac.setpoint_c", "metadata"] {
         assert!(err.contains("warning:") && err.contains(key), "inert key {key} is named:\n{err}");
     }
+    assert!(!err.contains("road_load"), "road_load: {{model: steady_state}} is read, not dropped:\n{err}");
 
     let o = vehron(tmp.path(), &["run", "--vehicle", &path("midsize_sedan.yaml"), "--testcase", &path("town_loop.yaml"), "--json", "--output", "out"]);
     assert!(o.status.success(), "{}", stderr(&o));

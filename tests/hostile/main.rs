@@ -14,6 +14,7 @@ mod outputs;
 mod package;
 mod physics;
 mod recorder;
+mod road_load;
 mod tables;
 mod wasm;
 mod wasm_v0_2;

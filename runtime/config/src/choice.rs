@@ -107,6 +107,11 @@ choice! {
 }
 
 choice! {
+    /// `road_load.model`: how aero and rolling forces are computed.
+    pub enum RoadLoadKind { SteadyState = "steady_state", Coastdown = "coastdown" }
+}
+
+choice! {
     /// `hvac.model`: which model fills the HVAC slot.
     pub enum HvacKind { CabinLoad = "cabin_load", Wasm = "wasm", External = "external" }
 }

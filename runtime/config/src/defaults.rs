@@ -10,7 +10,7 @@
 //! resolved before the values they look at are filled.
 
 use crate::choice::RouteMode;
-use crate::testcase::{Route, Simulation};
+use crate::testcase::{Environment, Route, Simulation};
 use crate::vehicle::{Battery, Charging, Motor};
 use vehron_core::RPM_TO_RADS;
 
@@ -93,6 +93,18 @@ pub fn resolve_testcase(route: &mut Route, sim: &mut Simulation) {
     if runs_once_or_set_times && route.repeat.is_none() {
         route.repeat = Some(1);
     }
+}
+
+/// Air density of the ISA sea-level atmosphere, kg/m³ (as VEHRON).
+pub const AIR_DENSITY_KG_M3: f64 = vehron_core::RHO_AIR_KGM3;
+/// Specific gas constant of dry air, J/(kg·K).
+pub const R_DRY_AIR_J_KGK: f64 = 287.05;
+
+/// Air density: the file's, else from a given pressure and the ambient
+/// temperature (ideal gas), else the ISA sea-level value.
+pub fn resolve_environment(env: &mut Environment) {
+    let from_pressure = env.pressure_kpa.map(|p_kpa| p_kpa * 1000.0 / (R_DRY_AIR_J_KGK * (env.ambient_temp_c + vehron_core::ZERO_C_K)));
+    env.air_density_kg_m3 = or_derived(env.air_density_kg_m3, || from_pressure.unwrap_or(AIR_DENSITY_KG_M3));
 }
 
 /// The charging target SoC: the testcase's, else min(soc_max, 0.8) of

@@ -43,6 +43,7 @@ pub const VEHICLE_FILE: &[SectionDecl] = &[
     decl("charging", "Charger capability", Charging::fields, &[]),
     decl("aux_loads", "Constant auxiliary loads", AuxLoads::fields, &[]),
     decl("thermal", "Thermal trend constants", Thermal::fields, THERMAL_INERT),
+    decl("road_load", "Aero and rolling force model", RoadLoad::fields, &[]),
 ];
 
 /// The testcase file's sections, in file order (`simulation.rate_divisors`

@@ -31,7 +31,7 @@ pub mod vehicle;
 pub mod yaml;
 
 pub use bounded::{read_bounded, InputKind, MAX_CYCLE_CSV_BYTES, MAX_MOTOR_MAP_BYTES, MAX_PARAM_TABLE_BYTES, MAX_WASM_BYTES, MAX_YAML_BYTES};
-pub use choice::{BatteryKind, ChargingMode, HvacKind, MotorKind, Powertrain, RouteMode, TyreKind};
+pub use choice::{BatteryKind, ChargingMode, HvacKind, MotorKind, Powertrain, RoadLoadKind, RouteMode, TyreKind};
 pub use cycle::{parse_cycle, DriveCycle, GradeProfile};
 pub use diag::{ConfigError, Diagnostic, Diags, Severity};
 pub use files::{FileError, FileSource, Filesystem, InputFile, Lookup, Resolved, Root, RootedFilesystem};

@@ -29,7 +29,7 @@ pub struct TestcaseConfig {
 }
 
 pub const TESTCASE_SECTIONS: &[&str] = &["testcase", "environment", "route", "payload", "simulation", "charging"];
-const VEHICLE_ONLY: &[&str] = &["vehicle", "battery", "motor", "tyre", "hvac", "aux_loads"];
+const VEHICLE_ONLY: &[&str] = &["vehicle", "battery", "motor", "tyre", "hvac", "aux_loads", "road_load"];
 
 impl TestcaseConfig {
     /// The run's time limit (resolved at load).
@@ -119,8 +119,11 @@ pub fn parse_testcase(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn 
     let rpos = |k: &str| crate::key_pos(route_node, k);
     let cycle = check_route(&route, &mut d, &rpos, files, base_dir, &mut inputs);
     check_windows(&simulation, &charging, &mut d, &root);
+    check_air(&environment, &mut d, crate::section_node(&root, "environment"));
     let warnings = d.finish()?;
     crate::defaults::resolve_testcase(&mut route, &mut simulation);
+    let mut environment = environment;
+    crate::defaults::resolve_environment(&mut environment);
     Ok(TestcaseConfig { identity, environment, route, payload, simulation, rates, charging, cycle, inputs, warnings })
 }
 
@@ -169,6 +172,15 @@ fn check_route(route: &Route, d: &mut Diags, rpos: &dyn Fn(&str) -> Option<crate
             d.items.extend(e.diagnostics);
             None
         }
+    }
+}
+
+/// Density and pressure are two ways to state the same thing: one only.
+fn check_air(env: &Environment, d: &mut Diags, node: Option<&crate::yaml::Node>) {
+    // A given density is finite here (derived ones read as NaN).
+    if env.pressure_kpa.is_some() && !env.air_density_kg_m3.is_nan() {
+        let hint = "keep pressure_kpa (density follows from it and ambient_temp_c) or air_density_kg_m3, not both";
+        d.error(crate::key_pos(node, "pressure_kpa"), "environment.pressure_kpa", "cannot be given together with air_density_kg_m3", Some(hint.into()));
     }
 }
 

@@ -1,6 +1,6 @@
 //! Reading a vehicle file into a validated [`VehicleConfig`].
 
-use crate::choice::{BatteryKind, MotorKind};
+use crate::choice::{BatteryKind, MotorKind, RoadLoadKind};
 use crate::diag::{ConfigError, Diagnostic, Diags};
 use crate::files::{FileSource, InputFile};
 use crate::motor_map::{parse_motor_map, MotorMap};
@@ -51,6 +51,7 @@ pub struct VehicleConfig {
     pub battery: Battery,
     pub motor: Motor,
     pub tyre: Tyre,
+    pub road_load: RoadLoad,
     pub hvac: Hvac,
     pub charging: Charging,
     pub aux_loads: AuxLoads,
@@ -64,7 +65,7 @@ pub struct VehicleConfig {
     pub warnings: Vec<Diagnostic>,
 }
 
-pub const VEHICLE_SECTIONS: &[&str] = &["vehicle", "battery", "motor", "tyre", "hvac", "charging", "aux_loads", "thermal"];
+pub const VEHICLE_SECTIONS: &[&str] = &["vehicle", "battery", "motor", "tyre", "hvac", "charging", "aux_loads", "thermal", "road_load"];
 const TESTCASE_ONLY: &[&str] = &["testcase", "route", "environment", "payload", "simulation", "outputs"];
 
 impl VehicleConfig {
@@ -79,6 +80,7 @@ impl VehicleConfig {
             "charging": self.charging.to_json(),
             "aux_loads": self.aux_loads.to_json(),
             "thermal": self.thermal.to_json(),
+            "road_load": self.road_load.to_json(),
         })
     }
 
@@ -114,6 +116,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     let charging = read_section(&mut top, &mut d, "charging", false, Charging::read_fields, Charging::KEYS, &[]);
     let aux_loads = read_section(&mut top, &mut d, "aux_loads", false, AuxLoads::read_fields, AuxLoads::KEYS, &[]);
     let thermal = read_section(&mut top, &mut d, "thermal", false, Thermal::read_fields, Thermal::KEYS, THERMAL_INERT);
+    let road_load = read_section(&mut top, &mut d, "road_load", false, RoadLoad::read_fields, RoadLoad::KEYS, &[]);
     top.finish(&mut d, VEHICLE_SECTIONS, SECTION_INERT);
 
     let sect = |name: &str| crate::section_node(&root, name);
@@ -123,6 +126,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     let mut inputs = vec![crate::named_input("vehicle", display, bytes, files)];
     let (mut battery, mut motor, mut charging) = (battery, motor, charging);
     check_battery(&mut battery, &mut d, sect("battery"));
+    check_road_load(&road_load, &mut d, sect("road_load"));
     // Parameters first: the slot choice warns about them on a native model.
     let tables = crate::params::ParamFiles { files, base_dir };
     let mut hvac = hvac;
@@ -157,6 +161,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
         battery,
         motor,
         tyre,
+        road_load,
         hvac,
         charging,
         aux_loads,
@@ -232,6 +237,25 @@ fn check_battery(b: &mut Battery, d: &mut Diags, node: Option<&Node>) {
         if e >= f {
             d.error(pos("ocv_full_v"), "battery.ocv_full_v", format!("must be greater than ocv_empty_v ({}), found {}", compact(e), compact(f)), None);
         }
+    }
+}
+
+/// The coastdown coefficients belong to the coastdown model: all three
+/// are needed with it, and none may be given with steady_state (where
+/// they would silently do nothing).
+fn check_road_load(r: &RoadLoad, d: &mut Diags, node: Option<&Node>) {
+    let given = [("f0_n", r.f0_n), ("f1_n_per_kmh", r.f1_n_per_kmh), ("f2_n_per_kmh2", r.f2_n_per_kmh2)];
+    if r.model == RoadLoadKind::Coastdown {
+        let missing: Vec<&str> = given.iter().filter(|(_, v)| v.is_none()).map(|(k, _)| *k).collect();
+        if let Some(first) = missing.first() {
+            let hint = "give f0_n, f1_n_per_kmh and f2_n_per_kmh2: the target road-load coefficients of F = f0 + f1 v + f2 v², v in km/h";
+            d.error(crate::key_pos(node, "model"), &format!("road_load.{first}"), format!("required when model is `coastdown` (missing: {})", missing.join(", ")), Some(hint.into()));
+        }
+        return;
+    }
+    for (key, _) in given.iter().filter(|(_, v)| v.is_some()) {
+        let hint = "set `model: coastdown` to use the coefficients, or remove them to keep Cd A and Crr";
+        d.error(crate::key_pos(node, key), &format!("road_load.{key}"), "only applies to `model: coastdown`; this road load is `steady_state`", Some(hint.into()));
     }
 }
 

@@ -19,6 +19,8 @@ section! {
         wind_speed_ms: f64 = (0.0), Check::Range(0.0, 60.0), "m/s", "Wind speed; 60 m/s is past the strongest gusts measured at road level";
         wind_angle_deg: f64 = (0.0), Check::Range(-360.0, 360.0), "deg", "Direction the wind blows from, relative to the heading: 0 = headwind, 180 = tailwind";
         solar_irradiance_wm2: f64 = (0.0), Check::Range(0.0, 1500.0), "W/m2", "Solar irradiance on the glazing; the solar constant above the atmosphere is 1361 W/m2";
+        air_density_kg_m3: f64 = derived, Check::Range(0.3, 2.0), "kg/m3", "Air density of the aero force (default 1.225, ISA sea level; from pressure_kpa when that is given); 0.3..2 spans 10 km altitude to -60 degC at sea level";
+        pressure_kpa: Option<f64> = (None), Check::Range(30.0, 120.0), "kPa", "Ambient pressure: sets air_density_kg_m3 = p / (287.05 J/(kg K) × T_ambient) (give one of the two)";
     }
 }
 

@@ -12,7 +12,7 @@
 //! constants must also exceed the window their trend updates over; that
 //! needs the testcase and is checked when the pair is planned (`pair.rs`).
 
-use crate::choice::{BatteryKind, HvacKind, MotorKind, Powertrain, TyreKind};
+use crate::choice::{BatteryKind, HvacKind, MotorKind, Powertrain, RoadLoadKind, TyreKind};
 use crate::schema::{Check, ParamMap};
 use crate::section;
 
@@ -31,6 +31,7 @@ section! {
         secondary_reduction_ratio: f64 = (1.0), Check::PositiveUpTo(100.0), "", "Second reduction stage";
         transmission_efficiency: f64 = (0.97), Check::Efficiency, "", "Reducer efficiency, applied on the traction path";
         drivetrain_efficiency: f64 = (0.95), Check::Efficiency, "", "Scales the logged throttle only (no energy effect, as in VEHRON)";
+        rotating_mass_factor: f64 = (1.0), Check::Range(1.0, 3.0), "", "Equivalent-mass factor of the rotating parts: inertia force = factor × m × a (grade and rolling use m); 1 ignores wheel and rotor inertia";
     }
 }
 
@@ -90,8 +91,19 @@ section! {
     /// `tyre:` — rolling resistance.
     pub struct Tyre {
         model: TyreKind = (TyreKind::RollingResistance), Check::OneOf(TyreKind::SPELLINGS), "", "Rolling-resistance model (the only one)";
-        rolling_resistance_coeff: f64 = (0.010), Check::PositiveUpTo(0.5), "", "Crr; rolling force is m g Crr cos(theta) (1 + 0.01 v)";
+        rolling_resistance_coeff: f64 = (0.010), Check::PositiveUpTo(0.5), "", "Crr; rolling force is m g Crr cos(theta) (1 + k v), k = rolling_speed_coeff_s_per_m";
+        rolling_speed_coeff_s_per_m: f64 = (0.01), Check::Range(0.0, 1.0), "s/m", "k of the rolling speed factor (1 + k v), v in m/s; 0.01 is the paper's, 0 makes rolling force independent of speed";
         tyre_size: String = (""), Check::Label, "", "Informational tyre size";
+    }
+}
+
+section! {
+    /// `road_load:` — how aero and rolling forces are computed (grade and inertia always follow the vehicle's mass).
+    pub struct RoadLoad {
+        model: RoadLoadKind = (RoadLoadKind::SteadyState), Check::OneOf(RoadLoadKind::SPELLINGS), "", "steady_state (Cd A from vehicle:, Crr from tyre:) or coastdown (F = f0 + f1 v + f2 v², v in km/h, replacing aero and rolling; books f2 v² as aero and f0 + f1 v as rolling)";
+        f0_n: Option<f64> = (None), Check::Range(0.0, 100_000.0), "N", "Coastdown constant term f0 (WLTP/EPA target road load); required with coastdown, refused with steady_state; charged only while moving, not scaled by the grade's cosine";
+        f1_n_per_kmh: Option<f64> = (None), Check::Range(-1000.0, 1000.0), "N/(km/h)", "Coastdown linear term f1, v in km/h; required with coastdown";
+        f2_n_per_kmh2: Option<f64> = (None), Check::Range(0.0, 100.0), "N/(km/h)2", "Coastdown quadratic term f2, v in km/h; wind acts on this term only (relative airspeed); required with coastdown";
     }
 }
 
@@ -177,7 +189,6 @@ pub const REGEN_INERT: &[(&str, &str)] = &[
     ("rear_bias", "a longitudinal model has no axle split"),
 ];
 pub const SECTION_INERT: &[(&str, &str)] = &[
-    ("road_load", "road load is always aero + rolling + grade + inertia from the vehicle section"),
     ("regen", "regen parameters live under motor: (regen_blend_factor, regen_efficiency, max_regen_power_kw)"),
     ("controls", "traction control and ABS are not modelled in prescribed-speed runs"),
     ("metadata", "kept for people; the case package copies the file verbatim"),

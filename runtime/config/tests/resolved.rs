@@ -34,6 +34,10 @@ const NULL_MEANS_NONE: &[&str] = &[
     "route.distance_km",
     "route.drive_cycle_file",
     "route.repeat",
+    "road_load.f0_n",
+    "road_load.f1_n_per_kmh",
+    "road_load.f2_n_per_kmh2",
+    "environment.pressure_kpa",
 ];
 
 fn nulls(json: &Json) -> Vec<String> {

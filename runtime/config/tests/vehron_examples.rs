@@ -33,7 +33,6 @@ fn vehron_vehicle_loads_with_a_warning_for_each_inert_key() {
         "hvac.air_exchange_ach",
         "hvac.hvac_cop",
         "hvac.setpoint_c",
-        "road_load",
         "regen",
         "controls",
         "thermal.battery_cooling_kw",
@@ -43,8 +42,10 @@ fn vehron_vehicle_loads_with_a_warning_for_each_inert_key() {
     for key in inert {
         assert!(paths.iter().any(|p| p == key), "no warning for {key}: {texts:#?}");
     }
-    // Only the inert keys warn: every other key of the file has an effect.
+    // Only the inert keys warn: every other key of the file has an effect
+    // (`road_load: {model: steady_state}` is read, so it does not warn).
     assert_eq!(paths.len(), inert.len() + 1, "unexpected warnings: {texts:#?}");
+    assert!(!paths.iter().any(|p| p.starts_with("road_load")), "{texts:#?}");
 }
 
 #[test]

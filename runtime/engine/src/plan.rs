@@ -7,7 +7,17 @@ use crate::route::Route;
 use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, TestcaseConfig, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
 use vehron_core::*;
-use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, motor_slot::NativeMotor, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
+use vehron_models::{
+    battery::*,
+    charger::ChargerParams,
+    dynamics::{Coastdown, RoadLoadParams},
+    hvac::*,
+    motor::*,
+    motor_slot::NativeMotor,
+    reducer::Reducer,
+    regen::RegenParams,
+    thermal::ThermalParams,
+};
 
 /// Brake force limit as a multiple of the drive force limit (VEHRON).
 pub const BRAKE_TO_DRIVE_FORCE: f64 = 1.8;
@@ -237,6 +247,10 @@ impl Plan {
                 f_drive_max_n,
                 f_brake_max_n: BRAKE_TO_DRIVE_FORCE * f_drive_max_n,
                 drivetrain_efficiency: body.drivetrain_efficiency,
+                air_density_kg_m3: env.air_density_kg_m3,
+                rolling_speed_coeff_s_per_m: v.tyre.rolling_speed_coeff_s_per_m,
+                rotating_mass_factor: body.rotating_mass_factor,
+                coastdown: coastdown(v),
             },
             reducer: Reducer { ratio, efficiency: body.transmission_efficiency, wheel_radius_m: body.wheel_radius_m },
             regen: RegenParams { blend_factor: m.regen_blend_factor, efficiency: m.regen_efficiency, max_power_w: regen_power_w, min_speed_ms: m.regen_min_speed_ms },
@@ -308,6 +322,16 @@ fn motor_divisor(t: &TestcaseConfig) -> Result<RateDivisor, String> {
         hint: Some("remove the key or set it to 1; make a slow motor model cheaper instead, or raise simulation.dt_s".into()),
     }
     .to_string())
+}
+
+/// The coastdown curve in SI (the file gives it per km/h).
+fn coastdown(v: &VehicleConfig) -> Option<Coastdown> {
+    let r = &v.road_load;
+    let kmh = 3.6;
+    match (r.model, r.f0_n, r.f1_n_per_kmh, r.f2_n_per_kmh2) {
+        (vehron_config::RoadLoadKind::Coastdown, Some(f0), Some(f1), Some(f2)) => Some(Coastdown { f0_n: f0, f1_n_per_ms: f1 * kmh, f2_n_per_ms2: f2 * kmh * kmh }),
+        _ => None,
+    }
 }
 
 fn charger_params(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Option<ChargerParams>, String> {

@@ -1,11 +1,26 @@
 //! Prescribed-speed longitudinal dynamics. The trace gives the speed at
 //! the start and end of a step; the model derives acceleration and the
 //! wheel force that motion needs:
-//! `F = m a + ½ ρ Cd A v_rel|v_rel| + m g Crr cosθ (1 + 0.01 v) + m g sinθ`,
+//! `F = k_rot m a + ½ ρ Cd A v_rel|v_rel| + m g Crr cosθ (1 + k v) + m g sinθ`,
 //! all evaluated at the step's mean speed, so wheel work per step is
-//! exactly `F · v̄ · dt` and the road-load terms sum to it.
+//! exactly `F · v̄ · dt` and the road-load terms sum to it. A coastdown
+//! road load replaces the aero and rolling terms by `f2 v_rel|v_rel|` and
+//! `f0 + f1 v` (the books keep that split: the speed-squared term is the
+//! air's, the rest the tyres' and bearings').
+//!
+//! The defaults (ρ = 1.225, k = 0.01 s/m, k_rot = 1, steady state) are
+//! VEHRON's; each factor multiplies in the same order as before, so a
+//! file that leaves them out gets the same bits.
 
-use vehron_core::{G_MS2, RHO_AIR_KGM3};
+use vehron_core::G_MS2;
+
+/// A target road-load curve `F = f0 + f1 v + f2 v²` in SI (v in m/s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coastdown {
+    pub f0_n: f64,
+    pub f1_n_per_ms: f64,
+    pub f2_n_per_ms2: f64,
+}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RoadLoadParams {
@@ -21,6 +36,13 @@ pub struct RoadLoadParams {
     pub f_brake_max_n: f64,
     /// Only scales the logged throttle (as in VEHRON).
     pub drivetrain_efficiency: f64,
+    pub air_density_kg_m3: f64,
+    /// k of the rolling speed factor (1 + k v), s/m.
+    pub rolling_speed_coeff_s_per_m: f64,
+    /// Equivalent-mass factor of the inertia force (rotating parts).
+    pub rotating_mass_factor: f64,
+    /// When set, replaces the aero (Cd A, ρ) and rolling (Crr) terms.
+    pub coastdown: Option<Coastdown>,
 }
 
 /// Forces and pedal values of one step.
@@ -50,16 +72,35 @@ impl RoadLoadParams {
     pub fn step_trig(&self, v_prev_ms: f64, v_next_ms: f64, cos_grade: f64, sin_grade: f64, dt_s: f64) -> RoadLoad {
         let a = (v_next_ms - v_prev_ms) / dt_s;
         let v = 0.5 * (v_prev_ms + v_next_ms);
-        let v_rel = v + self.headwind_ms;
-        let f_aero = 0.5 * RHO_AIR_KGM3 * self.cd_a_m2 * v_rel * v_rel.abs();
-        // A tyre at rest has no rolling loss (VEHRON charges it at standstill).
-        let f_roll = if v > 0.0 { self.mass_kg * G_MS2 * self.crr * cos_grade * (1.0 + 0.01 * v) } else { 0.0 };
+        let (f_aero, f_roll) = self.aero_and_rolling(v, cos_grade);
         let f_grade = self.mass_kg * G_MS2 * sin_grade;
-        let f_inertia = self.mass_kg * a;
+        let f_inertia = self.rotating_mass_factor * self.mass_kg * a;
         let f = f_inertia + f_aero + f_roll + f_grade;
         let throttle = (f.max(0.0) / (self.f_drive_max_n * self.drivetrain_efficiency).max(1e-9)).clamp(0.0, 1.0);
         let brake = ((-f).max(0.0) / self.f_brake_max_n.max(1e-9)).clamp(0.0, 1.0);
         RoadLoad { a_ms2: a, v_avg_ms: v, f_aero_n: f_aero, f_roll_n: f_roll, f_grade_n: f_grade, f_inertia_n: f_inertia, f_wheel_n: f, throttle, brake }
+    }
+
+    /// Aero and rolling forces at mean speed `v`. A tyre at rest has no
+    /// rolling loss (VEHRON charges it at standstill), and neither has a
+    /// coastdown curve's f0 + f1 v: it describes a rolling vehicle.
+    #[inline]
+    fn aero_and_rolling(&self, v: f64, cos_grade: f64) -> (f64, f64) {
+        let v_rel = v + self.headwind_ms;
+        match self.coastdown {
+            None => {
+                let f_aero = 0.5 * self.air_density_kg_m3 * self.cd_a_m2 * v_rel * v_rel.abs();
+                let f_roll = if v > 0.0 { self.mass_kg * G_MS2 * self.crr * cos_grade * (1.0 + self.rolling_speed_coeff_s_per_m * v) } else { 0.0 };
+                (f_aero, f_roll)
+            }
+            // The curve was measured on the flat, so f0 is not scaled by
+            // the grade's cosine; wind changes the airspeed of f2 only.
+            Some(c) => {
+                let f_aero = c.f2_n_per_ms2 * v_rel * v_rel.abs();
+                let f_roll = if v > 0.0 { c.f0_n + c.f1_n_per_ms * v } else { 0.0 };
+                (f_aero, f_roll)
+            }
+        }
     }
 }
 
@@ -67,8 +108,84 @@ impl RoadLoadParams {
 mod tests {
     use super::*;
 
+    use vehron_core::RHO_AIR_KGM3;
+
     fn car() -> RoadLoadParams {
-        RoadLoadParams { mass_kg: 1500.0, cd_a_m2: 0.6, crr: 0.01, headwind_ms: 0.0, f_drive_max_n: 5000.0, f_brake_max_n: 9000.0, drivetrain_efficiency: 1.0 }
+        RoadLoadParams {
+            mass_kg: 1500.0,
+            cd_a_m2: 0.6,
+            crr: 0.01,
+            headwind_ms: 0.0,
+            f_drive_max_n: 5000.0,
+            f_brake_max_n: 9000.0,
+            drivetrain_efficiency: 1.0,
+            air_density_kg_m3: RHO_AIR_KGM3,
+            rolling_speed_coeff_s_per_m: 0.01,
+            rotating_mass_factor: 1.0,
+            coastdown: None,
+        }
+    }
+
+    /// Work of the wheel force over `n` steps at constant speed `v`.
+    fn cruise_work_j(p: &RoadLoadParams, v: f64, dt: f64, n: usize) -> f64 {
+        (0..n).map(|_| p.step(v, v, 0.0, dt).f_wheel_n * v * dt).sum()
+    }
+
+    #[test]
+    fn coastdown_at_constant_speed_is_f_times_d() {
+        let (f0, f1, f2) = (120.0, 0.8, 0.03); // N, N/(km/h), N/(km/h)²
+        let v_kmh = 90.0;
+        let v = v_kmh / 3.6;
+        let p = RoadLoadParams { coastdown: Some(Coastdown { f0_n: f0, f1_n_per_ms: f1 * 3.6, f2_n_per_ms2: f2 * 3.6 * 3.6 }), ..car() };
+        let (dt, n) = (0.1, 36_000);
+        let d = v * dt * n as f64;
+        let exact = (f0 + f1 * v_kmh + f2 * v_kmh * v_kmh) * d;
+        let work = cruise_work_j(&p, v, dt, n);
+        assert!((work - exact).abs() / exact < 1e-12, "{work} vs {exact}");
+        let r = p.step(v, v, 0.0, dt);
+        assert!((r.f_aero_n - f2 * v_kmh * v_kmh).abs() < 1e-9, "f2 v² is booked as aero");
+        assert!((r.f_roll_n - (f0 + f1 * v_kmh)).abs() < 1e-9, "f0 + f1 v is booked as rolling");
+        assert_eq!(p.step(0.0, 0.0, 0.0, dt).f_wheel_n, 0.0, "no force at rest");
+    }
+
+    #[test]
+    fn coastdown_wind_acts_on_the_f2_term_only() {
+        let c = Coastdown { f0_n: 100.0, f1_n_per_ms: 2.0, f2_n_per_ms2: 0.4 };
+        let p = RoadLoadParams { coastdown: Some(c), headwind_ms: 5.0, ..car() };
+        let r = p.step(20.0, 20.0, 0.0, 0.1);
+        assert!((r.f_aero_n - 0.4 * 625.0).abs() < 1e-9);
+        assert!((r.f_roll_n - 140.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn rolling_speed_coefficient_zero_makes_rolling_constant() {
+        let p = RoadLoadParams { rolling_speed_coeff_s_per_m: 0.0, cd_a_m2: 0.0, ..car() };
+        let (v, dt, n) = (30.0, 0.5, 2000);
+        let exact = 1500.0 * G_MS2 * 0.01 * v * dt * n as f64;
+        let work = cruise_work_j(&p, v, dt, n);
+        assert!((work - exact).abs() / exact < 1e-12, "{work} vs {exact}");
+    }
+
+    #[test]
+    fn air_density_scales_aero_work() {
+        let p = RoadLoadParams { air_density_kg_m3: 1.2922, crr: 0.0, ..car() };
+        let (v, dt, n) = (25.0, 0.1, 1000);
+        let exact = 0.5 * 1.2922 * 0.6 * v * v * v * dt * n as f64;
+        let work = cruise_work_j(&p, v, dt, n);
+        assert!((work - exact).abs() / exact < 1e-12, "{work} vs {exact}");
+    }
+
+    #[test]
+    fn rotating_mass_factor_scales_inertia_only() {
+        let p = RoadLoadParams { rotating_mass_factor: 1.05, ..car() };
+        let r = p.step(10.0, 12.0, 0.05f64.atan(), 1.0);
+        assert!((r.f_inertia_n - 1.05 * 1500.0 * 2.0).abs() < 1e-9);
+        // ½ k m v² up to 20 m/s at constant acceleration, rolling and grade on m
+        let trace: Vec<f64> = (0..=100).map(|k| 0.2 * k as f64).collect();
+        let up: f64 = trace.windows(2).map(|s| p.step(s[0], s[1], 0.0, 0.1).f_inertia_n * 0.5 * (s[0] + s[1]) * 0.1).sum();
+        assert!((up - 0.5 * 1.05 * 1500.0 * 400.0).abs() < 1e-6, "{up}");
+        let base = car().step(10.0, 12.0, 0.05f64.atan(), 1.0);
+        assert_eq!((r.f_roll_n, r.f_grade_n), (base.f_roll_n, base.f_grade_n));
     }
 
     #[test]

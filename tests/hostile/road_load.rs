@@ -180,3 +180,29 @@ fn a_vehron_road_load_section_is_read_without_a_warning_and_keeps_its_numbers() 
     assert_eq!(with_section["energy_breakdown_wh"], without_section["energy_breakdown_wh"]);
     assert_eq!(with_section["kwh_per_100km"], without_section["kwh_per_100km"]);
 }
+
+/// The figures docs/validation-fastsim.md states for our side of the
+/// FASTSim cross-check still come out of the committed vehicle, without
+/// FASTSim: the same testcase the script writes (1 s steps, FASTSim's
+/// drag density), read back from the generated table.
+#[test]
+fn the_fastsim_crosscheck_vehicle_still_gives_the_documented_figures() {
+    let doc = std::fs::read_to_string(repo().join("docs/validation-fastsim.md")).unwrap();
+    let rho: f64 = doc.split("air density ").nth(1).and_then(|s| s.split(' ').next()).and_then(|s| s.parse().ok()).expect("the density in the report");
+    let vehicle = std::fs::read_to_string(repo().join("resources/vehicles/fastsim_tesla_model3_rwd.yaml")).unwrap();
+    let map = std::fs::read_to_string(repo().join("resources/vehicles/fastsim_tesla_model3_rwd_motor_map.csv")).unwrap();
+    for (label, cycle) in [("WLTC 3b", "wltc_class3b.csv"), ("UDDS", "udds.csv"), ("HWFET", "hwfet.csv")] {
+        let row = doc.lines().find(|l| l.starts_with(&format!("| {label} |"))).unwrap_or_else(|| panic!("no {label} row"));
+        let ours: f64 = row.split('|').nth(3).unwrap().trim().parse().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        write(dir.path(), "fastsim_tesla_model3_rwd_motor_map.csv", &map);
+        let testcase = format!(
+            "testcase:\n  name: x\nenvironment:\n  ambient_temp_c: 23\n  air_density_kg_m3: {rho}\nroute:\n  mode: drive_cycle\n  drive_cycle_file: {cycle}\n\
+simulation:\n  dt_s: 1.0\n  rate_divisors:\n    battery: 1\n    hvac: 1\n    aux: 1\n    thermal: 1\n    coolant: 1\n"
+        );
+        let s = summary_in(dir.path(), &vehicle, &testcase);
+        let kwh_per_100km = wh(&s, "battery_terminal") / s["distance_km"].as_f64().unwrap() / 10.0;
+        // The report rounds the density to 4 places and the figure to 3.
+        assert!((kwh_per_100km - ours).abs() < 2e-3, "{label}: {kwh_per_100km:.4} vs the report's {ours}");
+    }
+}

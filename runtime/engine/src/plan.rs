@@ -7,17 +7,7 @@ use crate::route::Route;
 use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, TestcaseConfig, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
 use vehron_core::*;
-use vehron_models::{
-    battery::*,
-    charger::ChargerParams,
-    dynamics::{Coastdown, RoadLoadParams},
-    hvac::*,
-    motor::*,
-    motor_slot::NativeMotor,
-    reducer::Reducer,
-    regen::RegenParams,
-    thermal::ThermalParams,
-};
+use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, motor_slot::NativeMotor, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
 
 /// Brake force limit as a multiple of the drive force limit (VEHRON).
 pub const BRAKE_TO_DRIVE_FORCE: f64 = 1.8;
@@ -325,11 +315,11 @@ fn motor_divisor(t: &TestcaseConfig) -> Result<RateDivisor, String> {
 }
 
 /// The coastdown curve in SI (the file gives it per km/h).
-fn coastdown(v: &VehicleConfig) -> Option<Coastdown> {
+fn coastdown(v: &VehicleConfig) -> Option<vehron_models::dynamics::Coastdown> {
     let r = &v.road_load;
     let kmh = 3.6;
     match (r.model, r.f0_n, r.f1_n_per_kmh, r.f2_n_per_kmh2) {
-        (vehron_config::RoadLoadKind::Coastdown, Some(f0), Some(f1), Some(f2)) => Some(Coastdown { f0_n: f0, f1_n_per_ms: f1 * kmh, f2_n_per_ms2: f2 * kmh * kmh }),
+        (vehron_config::RoadLoadKind::Coastdown, Some(f0), Some(f1), Some(f2)) => Some(vehron_models::dynamics::Coastdown { f0_n: f0, f1_n_per_ms: f1 * kmh, f2_n_per_ms2: f2 * kmh * kmh }),
         _ => None,
     }
 }

@@ -25,7 +25,6 @@ FASTSim runner (`--fastsim-worker`), which prints JSON.
 
 import argparse
 import json
-import os
 import subprocess
 import sys
 import tempfile
@@ -460,6 +459,8 @@ def main():
     args = ap.parse_args()
     if args.fastsim_worker:
         return fastsim_worker(AMBIENT_C + ZERO_C_K)
+    if not Path(args.vehron).is_file():
+        sys.exit(f"no vehron binary at {args.vehron}: run `cargo build --release --bin vehron` or pass --vehron")
     py = fastsim_python(args.fastsim_python)
     done = subprocess.run([py, str(Path(__file__).resolve()), "--fastsim-worker"], capture_output=True, text=True, check=False)
     if done.returncode != 0:

@@ -19,6 +19,7 @@ mod package;
 mod physics;
 mod recorder;
 mod regen_path;
+mod road_load;
 mod tables;
 mod wasm;
 mod wasm_v0_2;

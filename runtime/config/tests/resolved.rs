@@ -38,6 +38,10 @@ const NULL_MEANS_NONE: &[&str] = &[
     "motor.continuous_power_kw",
     "motor.continuous_torque_nm",
     "charging.dc_curve_file",
+    "road_load.f0_n",
+    "road_load.f1_n_per_kmh",
+    "road_load.f2_n_per_kmh2",
+    "environment.pressure_kpa",
 ];
 
 fn nulls(json: &Json) -> Vec<String> {

@@ -161,15 +161,20 @@ fn scan_packaged_pairs(testcases: &[&str]) {
     }
 }
 
-/// The three traces (the hot and cold WLTC drive the same trace as
-/// `wltc_class3b`; the range test runs each pack flat).
+/// Every packaged vehicle on the three traces at their own testcases.
 #[test]
 fn every_packaged_vehicle_on_each_trace_books_no_negative_loss() {
     scan_packaged_pairs(&["flat_highway_100kmh_25km", "midc", "wltc_class3b"]);
 }
 
+/// The rest of the packaged pairs, so every vehicle × testcase is held to
+/// the books (two tests, so the harness runs them beside the others).
 #[test]
-#[ignore = "54 runs, the range tests running each pack flat: minutes in a debug build"]
-fn every_packaged_pair_books_no_negative_loss() {
-    scan_packaged_pairs(&["flat_highway_100kmh_25km", "midc", "wltc_class3b", "wltc_class3b_cold_minus7c", "wltc_class3b_hot_35c", "wltc_class3b_range"]);
+fn every_packaged_vehicle_hot_and_cold_books_no_negative_loss() {
+    scan_packaged_pairs(&["wltc_class3b_cold_minus7c", "wltc_class3b_hot_35c"]);
+}
+
+#[test]
+fn every_packaged_range_test_books_no_negative_loss() {
+    scan_packaged_pairs(&["wltc_class3b_range"]);
 }

@@ -156,7 +156,8 @@ fn axis(name: &str, unit: &str, points: Vec<f64>) -> TableAxis {
 #[test]
 fn rust_ecm_0_2_matches_the_native_ecm() {
     let t = wltc();
-    let (a, b) = (run(&vehicle(&wasm_battery("ecm_2rc_battery_v0_2.wasm"), "", None), &t), run(&vehicle("  model: ecm_2rc\n", "", None), &t));
+    let (a, b) = (run(&vehicle(&wasm_battery("ecm_2rc_battery_v0_2.wasm"), "", None), &t), run(&vehicle("  model: ecm_2rc\n  capacity_ah: 175\n", "", None), &t));
+    // (capacity_ah: the guest counts charge on 70 kWh / 400 V; the native ECM's default is its mean OCV.)
     agree("Rust ECM 0.2", &a, &b);
     assert_eq!(a.extra_columns, ["battery.v_rc1_V", "battery.v_rc2_V"]);
     assert_eq!(a.modules[0].info.kind, "wasm");

@@ -72,7 +72,9 @@ fn c_rint_guest_matches_the_native_rint() {
 fn rust_ecm_guest_matches_the_native_ecm() {
     let t = wltc();
     let wasm = vehicle(&format!("  model: wasm\n  wasm_file: {}\n", model("ecm_2rc_battery.wasm").display()), "");
-    let native = vehicle("  model: ecm_2rc\n", "");
+    // The guest counts charge on kWh / V_nom (70 kWh / 400 V); the native
+    // ECM's default basis is its mean OCV, so pin it to the guest's.
+    let native = vehicle("  model: ecm_2rc\n  capacity_ah: 175\n", "");
     let (a, b) = (run(&wasm, &t), run(&native, &t));
     agree("Rust ECM", &a, &b);
     assert_eq!(a.extra_columns, vec!["battery.v_rc1_V", "battery.v_rc2_V"]);

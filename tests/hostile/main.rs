@@ -14,6 +14,7 @@ mod outputs;
 mod package;
 mod physics;
 mod recorder;
+mod soc_basis;
 mod tables;
 mod wasm;
 mod wasm_v0_2;

@@ -9,7 +9,7 @@
 //! generating efficiency a *given* `motor.regen_efficiency`, so those are
 //! resolved before the values they look at are filled.
 
-use crate::choice::RouteMode;
+use crate::choice::{BatteryKind, RouteMode};
 use crate::testcase::{Route, Simulation};
 use crate::vehicle::{Battery, Charging, Motor};
 use vehron_core::RPM_TO_RADS;
@@ -54,7 +54,27 @@ pub fn resolve_vehicle(battery: &mut Battery, motor: &mut Motor, charging: &mut 
     charging.target_voltage_v = or_derived(charging.target_voltage_v, || or_derived(battery.ocv_full_v, || CV_VOLTAGE_SHARE * battery.nominal_voltage_v));
     charging.charge_resistance_ohm = or_derived(charging.charge_resistance_ohm, || battery.internal_resistance_ohm);
     resolve_ecm(battery);
+    battery.capacity_ah = or_derived(battery.capacity_ah, || battery.capacity_kwh * 1000.0 / mean_ocv_v(battery));
+    resolve_voltage_window(battery);
     resolve_motor(motor);
+}
+
+/// Mean open-circuit voltage over SoC 0..1, V: the charge basis that makes
+/// ∫ OCV dQ from full to empty equal `capacity_kwh`. The ECM curve is the
+/// line from `ocv_empty_v` to `ocv_full_v` plus a tanh term odd about
+/// SoC 0.5, which integrates to zero, so its mean is the line's. A wasm
+/// guest owns its OCV, which the host cannot see: it keeps the nominal
+/// voltage (as the rint, whose OCV is the nominal voltage).
+/// A native pack with an `ocv_table_v` reads its OCV from the table.
+fn mean_ocv_v(b: &Battery) -> f64 {
+    let native = matches!(b.model, BatteryKind::Rint | BatteryKind::Ecm2Rc);
+    if let Some(v) = crate::battery_checks::mean_table_ocv_v(b).filter(|_| native) {
+        return v;
+    }
+    match b.model {
+        BatteryKind::Ecm2Rc => 0.5 * (b.ocv_empty_v + b.ocv_full_v),
+        BatteryKind::Rint | BatteryKind::Wasm | BatteryKind::External => b.nominal_voltage_v,
+    }
 }
 
 fn resolve_ecm(b: &mut Battery) {
@@ -67,6 +87,16 @@ fn resolve_ecm(b: &mut Battery) {
     b.ocv_empty_v = or_derived(b.ocv_empty_v, || ECM_OCV_EMPTY_SHARE * b.nominal_voltage_v);
     b.ocv_full_v = or_derived(b.ocv_full_v, || ECM_OCV_FULL_SHARE * b.nominal_voltage_v);
     b.ocv_shape_gain = or_derived(b.ocv_shape_gain, || ECM_OCV_SHAPE_GAIN);
+}
+
+/// The pack voltage window from the per-cell one, when the file states
+/// the window per cell (the loader refuses a cell limit without
+/// `cells_in_series`, and a pack and a cell limit on the same side).
+fn resolve_voltage_window(b: &mut Battery) {
+    let Some(n) = b.cells_in_series else { return };
+    let n = f64::from(n);
+    b.max_voltage_v = b.max_voltage_v.or(b.max_cell_voltage_v.map(|v| v * n));
+    b.min_voltage_v = b.min_voltage_v.or(b.min_cell_voltage_v.map(|v| v * n));
 }
 
 fn resolve_motor(m: &mut Motor) {

@@ -10,6 +10,7 @@
 //! - [`pair`] locates errors that need both files (checked when a run is
 //!   planned).
 
+pub mod battery_checks;
 pub mod bounded;
 pub mod choice;
 pub mod cycle;

@@ -117,7 +117,9 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     top.finish(&mut d, VEHICLE_SECTIONS, SECTION_INERT);
 
     let sect = |name: &str| crate::section_node(&root, name);
-    warn_present(&mut d, sect("battery"), "battery", BATTERY_INERT_FIELDS);
+    if thermal.battery_model == BatteryThermalKind::Trend {
+        warn_present(&mut d, sect("battery"), "battery", BATTERY_INERT_FIELDS);
+    }
     warn_present(&mut d, sect("charging"), "charging", CHARGING_INERT_FIELDS);
 
     let mut inputs = vec![crate::named_input("vehicle", display, bytes, files)];
@@ -127,10 +129,14 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     let tables = crate::params::ParamFiles { files, base_dir };
     let mut hvac = hvac;
     battery.params = crate::params::read_params(&mut d, sect("battery"), "battery", &tables, &mut inputs);
+    crate::battery_checks::check_native_tables(&battery, &mut d, sect("battery"));
+    // A native pack reads its tables from `params` (checked just above).
+    let native_pack = matches!(battery.model, BatteryKind::Rint | BatteryKind::Ecm2Rc);
+    let battery_wasm_params = if native_pack { &[][..] } else { &battery.params[..] };
     hvac.params = crate::params::read_params(&mut d, sect("hvac"), "hvac", &tables, &mut inputs);
     motor.params = crate::params::read_params(&mut d, sect("motor"), "motor", &tables, &mut inputs);
     let battery_choice =
-        slot_choice(&mut d, files, base_dir, sect("battery"), "battery", &battery.model, &battery.wasm_file, &battery.external_module_path, &battery.params, &mut inputs).map(|w| match w {
+        slot_choice(&mut d, files, base_dir, sect("battery"), "battery", &battery.model, &battery.wasm_file, &battery.external_module_path, battery_wasm_params, &mut inputs).map(|w| match w {
             Some(w) => BatteryChoice::Wasm(w),
             None if battery.model == BatteryKind::Ecm2Rc => BatteryChoice::Ecm2Rc,
             None => BatteryChoice::Rint,
@@ -233,6 +239,7 @@ fn check_battery(b: &mut Battery, d: &mut Diags, node: Option<&Node>) {
             d.error(pos("ocv_full_v"), "battery.ocv_full_v", format!("must be greater than ocv_empty_v ({}), found {}", compact(e), compact(f)), None);
         }
     }
+    crate::battery_checks::check_voltage_window(b, d, node);
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -39,13 +39,14 @@ section! {
     pub struct Battery {
         model: BatteryKind = (BatteryKind::Rint), Check::OneOf(BatteryKind::SPELLINGS), "", "Battery model: rint, ecm_2rc, or wasm (a WebAssembly component)";
         wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
-        params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table)";
+        params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table); for rint and ecm_2rc, optional tables over temperature [K] and/or soc [1], clamped at the grid's edges: ocv_table_v, r0_table_ohm, max_charge_power_table_w, max_discharge_power_table_w, and for ecm_2rc r1_table_ohm, c1_table_f, r2_table_ohm, c2_table_f";
         external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
         external_class_name: Option<String> = (None), Check::Label, "", "VEHRON's external class name (unused for .wasm)";
-        capacity_kwh: f64 = required, Check::PositiveUpTo(10_000.0), "kWh", "Usable energy at nominal voltage";
+        capacity_kwh: f64 = required, Check::PositiveUpTo(10_000.0), "kWh", "Energy from SoC 1 to 0 (∫ OCV dQ); sets capacity_ah by default";
+        capacity_ah: f64 = derived, Check::PositiveUpTo(1e7), "A*h", "Charge from SoC 1 to 0, which SoC counts (default capacity_kwh / mean OCV over SoC 0..1: the nominal voltage for rint and wasm, (ocv_empty_v + ocv_full_v) / 2 for ecm_2rc, the mean of params.ocv_table_v at 25 °C when a native pack has one)";
         nominal_voltage_v: f64 = required, Check::Range(1.0, 2000.0), "V", "Nominal pack voltage; also the Rint open-circuit voltage";
         internal_resistance_ohm: f64 = required, Check::Range(1e-6, 10.0), "ohm", "Pack internal resistance (R0 of the ECM by default); resistances lie in 1 µohm..10 ohm";
-        thermal_mass_kjk: f64 = (25.0), Check::PositiveUpTo(100_000.0), "kJ/K", "Accepted for VEHRON files; the thermal trend uses thermal.battery_heat_gain_k_per_j";
+        thermal_mass_kjk: f64 = (25.0), Check::PositiveUpTo(100_000.0), "kJ/K", "Pack heat capacity of thermal.battery_model: lumped (about 1 kJ/K per kg of pack); the default trend model uses thermal.battery_heat_gain_k_per_j instead";
         max_charge_rate_c: f64 = (2.0), Check::PositiveUpTo(100.0), "1/h", "Charge current limit as a C-rate";
         max_discharge_rate_c: f64 = (4.0), Check::PositiveUpTo(100.0), "1/h", "Discharge current limit as a C-rate";
         soc_init: f64 = (1.0), Check::Fraction, "", "Initial state of charge; must lie in [soc_min, soc_max]";
@@ -59,6 +60,11 @@ section! {
         ocv_empty_v: f64 = derived, Check::Range(1.0, 2000.0), "V", "ECM OCV line at SoC 0 (default 0.90 × nominal); the tanh term puts the OCV at SoC 0 below it by ocv_shape_gain × (full − empty) × tanh 2";
         ocv_full_v: f64 = derived, Check::Range(1.0, 2000.0), "V", "ECM OCV line at SoC 1 (default 1.08 × nominal; the OCV at SoC 1 lies above it by the same tanh term); default AC CV target";
         ocv_shape_gain: f64 = derived, Check::Fraction, "", "ECM OCV tanh shape gain (default 0.08)";
+        max_voltage_v: Option<f64> = (None), Check::Range(1.0, 2000.0), "V", "Highest terminal voltage of a native pack: the charge current falls so the terminal voltage stays at or below it (default max_cell_voltage_v × cells_in_series; none: no voltage limit)";
+        min_voltage_v: Option<f64> = (None), Check::Range(1.0, 2000.0), "V", "Lowest terminal voltage of a native pack: the discharge current falls so the terminal voltage stays at or above it (default min_cell_voltage_v × cells_in_series; none: no voltage limit)";
+        cells_in_series: Option<u32> = (None), Check::Count(1, 2000), "", "Cells in series, to state the voltage window per cell";
+        max_cell_voltage_v: Option<f64> = (None), Check::Range(0.1, 10.0), "V", "Highest cell voltage; needs cells_in_series (sets max_voltage_v)";
+        min_cell_voltage_v: Option<f64> = (None), Check::Range(0.1, 10.0), "V", "Lowest cell voltage; needs cells_in_series (sets min_voltage_v)";
     }
 }
 
@@ -159,7 +165,15 @@ section! {
         battery_loss_w_per_a: f64 = (3.0), Check::Range(0.0, 100.0), "W/A", "Battery heat source per ampere (Q = k |I|)";
         battery_heat_gain_k_per_j: f64 = (2.0e-5), Check::Range(0.0, 0.01), "K/J", "Battery temperature rise per joule of heat; 0.01 K/J is a heat capacity of only 100 J/K";
         motor_heat_gain_k_per_j: f64 = (1.0e-5), Check::Range(0.0, 0.01), "K/J", "Motor temperature rise per joule of loss";
+        battery_model: BatteryThermalKind = (BatteryThermalKind::Trend), Check::OneOf(BatteryThermalKind::SPELLINGS), "", "Pack temperature: trend (battery_tau_s, battery_loss_w_per_a, battery_heat_gain_k_per_j) or lumped (heat capacity battery.thermal_mass_kjk, warmed by the battery model's stated loss, exchanging heat with coolant and ambient; integrated exactly per window)";
+        battery_coolant_ua_w_per_k: f64 = (100.0), Check::Range(0.0, 100_000.0), "W/K", "Lumped pack: thermal conductance to the coolant";
+        battery_ambient_ua_w_per_k: f64 = (0.0), Check::Range(0.0, 100_000.0), "W/K", "Lumped pack: thermal conductance to ambient air";
     }
+}
+
+crate::choice! {
+    /// `thermal.battery_model`: how the pack temperature evolves.
+    pub enum BatteryThermalKind { Trend = "trend", Lumped = "lumped" }
 }
 
 /// Keys VEHRON files carry that have no effect here, with the reason.

@@ -54,6 +54,39 @@ impl Table {
     }
 }
 
+impl Table {
+    /// The value at `at` (one coordinate per axis, in axis order): linear
+    /// between grid points, bilinear on a 2-D grid, and held at the edge
+    /// values outside the grid (clamped, never extrapolated). The table
+    /// must have passed [`Table::shape_problem`].
+    pub fn at(&self, at: &[f64]) -> f64 {
+        let (i, fi) = bracket(&self.axes[0].points, at[0]);
+        let Some(cols) = self.axes.get(1) else {
+            return self.values[i] + (self.values[i + 1] - self.values[i]) * fi;
+        };
+        let n = cols.points.len();
+        let (j, fj) = bracket(&cols.points, at[1]);
+        let v = |a: usize, b: usize| self.values[a * n + b];
+        let lo = v(i, j) + (v(i, j + 1) - v(i, j)) * fj;
+        let hi = v(i + 1, j) + (v(i + 1, j + 1) - v(i + 1, j)) * fj;
+        lo + (hi - lo) * fi
+    }
+}
+
+/// The grid cell holding `x` (its lower index) and the fraction across it,
+/// clamped to the axis; NaN reads as the first point.
+fn bracket(points: &[f64], x: f64) -> (usize, f64) {
+    let n = points.len();
+    if x.is_nan() || x <= points[0] {
+        return (0, 0.0);
+    }
+    if x >= points[n - 1] {
+        return (n - 2, 1.0);
+    }
+    let i = (points.partition_point(|p| *p <= x) - 1).min(n - 2);
+    (i, (x - points[i]) / (points[i + 1] - points[i]))
+}
+
 /// A parameter value: a number or a table.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ParamValue {
@@ -91,6 +124,19 @@ mod tests {
 
     fn axis(name: &str, points: &[f64]) -> TableAxis {
         TableAxis { name: name.into(), unit: "1".into(), points: points.to_vec() }
+    }
+
+    #[test]
+    fn lookup_is_exact_on_planes_and_clamped_outside() {
+        let t = Table { axes: vec![axis("t", &[250.0, 300.0]), axis("soc", &[0.0, 0.5, 1.0])], values: vec![1.0, 2.0, 3.0, 11.0, 12.0, 13.0] };
+        // v = 1 + 2 soc + 10 (t − 250) / 50 on the grid: bilinear is exact on it.
+        for (tk, soc) in [(250.0, 0.0), (275.0, 0.25), (290.0, 0.8), (300.0, 1.0)] {
+            assert!((t.at(&[tk, soc]) - (1.0 + 2.0 * soc + 10.0 * (tk - 250.0) / 50.0)).abs() < 1e-12, "{tk} {soc}");
+        }
+        assert_eq!(t.at(&[200.0, -1.0]), 1.0);
+        assert_eq!(t.at(&[400.0, 2.0]), 13.0);
+        let line = Table { axes: vec![axis("soc", &[0.0, 1.0])], values: vec![3.0, 4.0] };
+        assert_eq!((line.at(&[0.25]), line.at(&[-3.0]), line.at(&[7.0])), (3.25, 3.0, 4.0));
     }
 
     #[test]

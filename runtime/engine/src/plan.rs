@@ -7,7 +7,17 @@ use crate::route::Route;
 use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, TestcaseConfig, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
 use vehron_core::*;
-use vehron_models::{battery::*, charger::ChargerParams, dynamics::RoadLoadParams, hvac::*, motor::*, motor_slot::NativeMotor, reducer::Reducer, regen::RegenParams, thermal::ThermalParams};
+use vehron_models::{
+    battery::*,
+    charger::ChargerParams,
+    dynamics::RoadLoadParams,
+    hvac::*,
+    motor::*,
+    motor_slot::NativeMotor,
+    reducer::Reducer,
+    regen::RegenParams,
+    thermal::{LumpedPack, ThermalParams},
+};
 
 /// Brake force limit as a multiple of the drive force limit (VEHRON).
 pub const BRAKE_TO_DRIVE_FORCE: f64 = 1.8;
@@ -33,6 +43,8 @@ pub struct Plan {
     pub reducer: Reducer,
     pub regen: RegenParams,
     pub thermal: ThermalParams,
+    /// The lumped pack replacing the battery trend, when the vehicle asks.
+    pub pack_thermal: Option<LumpedPack>,
     pub charger: Option<ChargerParams>,
     pub constant_charge: Option<ConstantCharge>,
     pub aux_w: f64,
@@ -126,11 +138,24 @@ fn regen_power_w(v: &VehicleConfig) -> f64 {
 
 pub fn native_battery(v: &VehicleConfig, s: &BatterySetup) -> Option<Box<dyn BatteryModel>> {
     let b = &v.battery;
+    let (min_v, max_v) = (b.min_voltage_v.unwrap_or(f64::NEG_INFINITY), b.max_voltage_v.unwrap_or(f64::INFINITY));
     match v.battery_choice {
-        BatteryChoice::Rint => Some(Box::new(Rint::new(s))),
-        BatteryChoice::Ecm2Rc => Some(Box::new(Ecm2Rc::new(s, ecm_params(b)))),
+        BatteryChoice::Rint => Some(Box::new(Rint::new(s).with_voltage_window(min_v, max_v).with_tables(pack_tables(b)))),
+        BatteryChoice::Ecm2Rc => Some(Box::new(Ecm2Rc::new(s, ecm_params(b)).with_voltage_window(min_v, max_v).with_tables(pack_tables(b)))),
         BatteryChoice::Wasm { .. } => None,
     }
+}
+
+/// The native pack's tables from `battery.params` (the loader checked
+/// their names, axes and values).
+pub fn pack_tables(b: &vehron_config::vehicle::Battery) -> PackTables {
+    let mut tables = PackTables::default();
+    for (name, value) in &b.params {
+        if let (Some(slot), ParamValue::Table(t)) = (tables.slot(name), value) {
+            *slot = PackTable::new(t.clone());
+        }
+    }
+    tables
 }
 
 /// The ECM's parameters as the vehicle resolved them.
@@ -187,7 +212,7 @@ impl Plan {
         let regen_power_w = regen_power_w(v);
         let motor = motor_params(v);
         let b = &v.battery;
-        let capacity_ah = b.capacity_kwh * 1000.0 / b.nominal_voltage_v;
+        let capacity_ah = b.capacity_ah;
         let rates = Rates {
             battery: divisor(t.rates.battery),
             hvac: divisor(t.rates.hvac),
@@ -251,6 +276,7 @@ impl Plan {
                     motor_heat_gain_k_per_j: th.motor_heat_gain_k_per_j,
                 }
             },
+            pack_thermal: lumped_pack(v),
             charger,
             constant_charge,
             aux_w: {
@@ -283,6 +309,17 @@ impl Plan {
         crate::stability::check_windows(v, t, &plan)?;
         Ok(plan)
     }
+}
+
+/// `thermal.battery_model: lumped` in SI: the pack's heat capacity is
+/// `battery.thermal_mass_kjk`.
+fn lumped_pack(v: &VehicleConfig) -> Option<LumpedPack> {
+    let th = &v.thermal;
+    (th.battery_model == vehron_config::vehicle::BatteryThermalKind::Lumped).then_some(LumpedPack {
+        heat_capacity_j_per_k: v.battery.thermal_mass_kjk * 1000.0,
+        coolant_ua_w_per_k: th.battery_coolant_ua_w_per_k,
+        ambient_ua_w_per_k: th.battery_ambient_ua_w_per_k,
+    })
 }
 
 /// The motor slot steps every master step. A testcase asking for a slower

@@ -63,9 +63,56 @@ impl ThermalParams {
     }
 }
 
+/// Lumped pack (`thermal.battery_model: lumped`): one heat capacity `C`
+/// warmed by the battery model's stated loss `Q` (I²R and polarisation)
+/// and linked by conductances to the coolant and to ambient air:
+/// `C dT/dt = Q − UA_c (T − T_c) − UA_a (T − T_a)`. Over a window with
+/// constant `Q` and sink temperatures this is integrated exactly, so any
+/// window is stable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LumpedPack {
+    pub heat_capacity_j_per_k: f64,
+    pub coolant_ua_w_per_k: f64,
+    pub ambient_ua_w_per_k: f64,
+}
+
+impl LumpedPack {
+    /// Pack temperature after `dt_s` from `t_k`, K.
+    #[inline]
+    pub fn step_k(&self, t_k: f64, heat_w: f64, coolant_k: f64, ambient_k: f64, dt_s: f64) -> f64 {
+        let ua = self.coolant_ua_w_per_k + self.ambient_ua_w_per_k;
+        if ua <= 0.0 {
+            return t_k + heat_w * dt_s / self.heat_capacity_j_per_k;
+        }
+        let sink_k = (self.coolant_ua_w_per_k * coolant_k + self.ambient_ua_w_per_k * ambient_k) / ua;
+        let steady_k = sink_k + heat_w / ua;
+        steady_k + (t_k - steady_k) * (-ua * dt_s / self.heat_capacity_j_per_k).exp()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lumped_pack_follows_the_exponential_and_stores_the_heat() {
+        let p = LumpedPack { heat_capacity_j_per_k: 400e3, coolant_ua_w_per_k: 80.0, ambient_ua_w_per_k: 20.0 };
+        // Constant 1 kW into C with UA 100 W/K to 300 K sinks: T(t) = 310 − 10 e^(−t/4000 s).
+        let (mut t, dt) = (300.0, 2.0);
+        for k in 1..=10_000 {
+            t = p.step_k(t, 1000.0, 300.0, 300.0, dt);
+            let exact = 310.0 - 10.0 * (-(k as f64) * dt / 4000.0).exp();
+            assert!((t - exact).abs() < 1e-9, "step {k}: {t} vs {exact}");
+        }
+        // The sink is the conductance-weighted mean of coolant and ambient.
+        let steady = (0..100_000).fold(300.0, |t, _| p.step_k(t, 0.0, 290.0, 340.0, 60.0));
+        assert!((steady - (0.8 * 290.0 + 0.2 * 340.0)).abs() < 1e-9, "{steady}");
+        // With no link, all the heat stays: Q·t / C.
+        let adiabatic = LumpedPack { coolant_ua_w_per_k: 0.0, ambient_ua_w_per_k: 0.0, ..p };
+        assert!((adiabatic.step_k(300.0, 4000.0, 0.0, 0.0, 100.0) - 301.0).abs() < 1e-12);
+        // A window far longer than C/UA lands on the steady state, never past it.
+        assert!((p.step_k(300.0, 1000.0, 300.0, 300.0, 1e7) - 310.0).abs() < 1e-9);
+    }
 
     #[test]
     fn relaxation_and_heating() {

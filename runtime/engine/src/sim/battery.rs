@@ -22,20 +22,24 @@ vehron_core::impl_mean!(BatterySample { demand_w, regen_w, charge_w });
 pub(super) struct HeatSample {
     pub abs_current_a: f64,
     pub model_heat_w: f64,
+    /// The lumped pack's heat: the model's stated heat, else its stated
+    /// internal loss (I²R and polarisation).
+    pub pack_heat_w: f64,
     pub motor_loss_w: f64,
     pub t_batt_k: f64,
     pub t_motor_k: f64,
 }
 
-vehron_core::impl_mean!(HeatSample { abs_current_a, model_heat_w, motor_loss_w, t_batt_k, t_motor_k });
+vehron_core::impl_mean!(HeatSample { abs_current_a, model_heat_w, pack_heat_w, motor_loss_w, t_batt_k, t_motor_k });
 
 impl HeatSample {
     pub fn of(b: &Bus, model_heat_w: Option<f64>) -> Self {
+        let pack_heat_w = model_heat_w.unwrap_or(b.p_batt_loss_w);
         let (abs_current_a, model_heat_w) = match model_heat_w {
             Some(q) => (0.0, q),
             None => (b.i_batt_a.abs(), 0.0),
         };
-        Self { abs_current_a, model_heat_w, motor_loss_w: b.motor_loss_w, t_batt_k: b.t_batt_k, t_motor_k: b.t_motor_k }
+        Self { abs_current_a, model_heat_w, pack_heat_w, motor_loss_w: b.motor_loss_w, t_batt_k: b.t_batt_k, t_motor_k: b.t_motor_k }
     }
 
     /// Mean pack heat over the window, W.

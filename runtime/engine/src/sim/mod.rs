@@ -307,7 +307,10 @@ impl Simulation {
         let dtw = self.plan.dt_s * f64::from(n);
         let th = &self.plan.thermal;
         let amb = self.plan.ambient_k;
-        self.bus.t_batt_k = th.battery_k(h.t_batt_k, amb, h.battery_heat_w(th), dtw);
+        self.bus.t_batt_k = match &self.plan.pack_thermal {
+            Some(pack) => pack.step_k(h.t_batt_k, h.pack_heat_w, self.bus.t_coolant_k, amb, dtw),
+            None => th.battery_k(h.t_batt_k, amb, h.battery_heat_w(th), dtw),
+        };
         self.bus.t_motor_k = th.motor_k(h.t_motor_k, amb, h.motor_loss_w, dtw);
     }
 

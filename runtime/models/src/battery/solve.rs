@@ -12,16 +12,37 @@ pub struct PackLimits {
     /// The battery window the limits are stated for, s: the SoC headroom
     /// left is spread over it.
     pub window_s: f64,
+    /// Terminal voltage window, V (`±∞` when the vehicle states none): the
+    /// charge current falls as the terminal voltage reaches the maximum,
+    /// the discharge current as it reaches the minimum.
+    pub max_voltage_v: f64,
+    pub min_voltage_v: f64,
+}
+
+impl PackLimits {
+    /// Highest discharge and charge current (both >= 0) a source `e_eff`
+    /// behind `r_eff` may carry: the current limits and the terminal
+    /// voltage window `e − r·i ∈ [min_voltage_v, max_voltage_v]`. Without
+    /// a window the voltage terms are `+∞` and leave the limits as they
+    /// were, bit for bit.
+    #[inline]
+    fn current_ceilings_a(&self, e_eff: f64, r_eff: f64) -> (f64, f64) {
+        let dis = self.max_discharge_current_a.min(((e_eff - self.min_voltage_v) / r_eff).max(0.0));
+        let chg = self.max_charge_current_a.min(((self.max_voltage_v - e_eff) / r_eff).max(0.0));
+        (dis, chg)
+    }
 }
 
 /// Current (+ discharge) for demand `p_w` over `dt_s`, clipped to the
-/// current limits, to no discharge at soc_min / no charge at soc_max, and
-/// to the SoC headroom left in this step.
+/// current limits and the terminal voltage window, to no discharge at
+/// soc_min / no charge at soc_max, and to the SoC headroom left in this
+/// step.
 #[inline]
 pub fn current_for_power(p_w: f64, e_eff: f64, r_eff: f64, soc: f64, dt_s: f64, lim: &PackLimits) -> f64 {
     let disc = e_eff * e_eff - 4.0 * r_eff * p_w;
     let mut i = if disc < 0.0 { e_eff / (2.0 * r_eff) } else { 2.0 * p_w / (e_eff + disc.sqrt()) };
-    i = i.clamp(-lim.max_charge_current_a, lim.max_discharge_current_a);
+    let (dis_a, chg_a) = lim.current_ceilings_a(e_eff, r_eff);
+    i = i.clamp(-chg_a, dis_a);
     if soc <= lim.soc_min && i > 0.0 {
         i = 0.0;
     }
@@ -38,15 +59,17 @@ pub fn current_for_power(p_w: f64, e_eff: f64, r_eff: f64, soc: f64, dt_s: f64, 
 
 /// Power the pack can deliver and accept over the next window at its
 /// terminals (both >= 0): the same current limits [`current_for_power`]
-/// applies — the current limit, the peak-power current and the SoC
-/// headroom over `window_s` — so a demand within them is met in full.
+/// applies — the current limit, the voltage window, the peak-power
+/// current and the SoC headroom over `window_s` — so a demand within them
+/// is met in full.
 #[inline]
 pub fn power_limits(e_eff: f64, r_eff: f64, soc: f64, lim: &PackLimits) -> (f64, f64) {
     let headroom_dis_a = ((soc - lim.soc_min) * lim.capacity_as / lim.window_s).max(0.0);
     let headroom_chg_a = ((lim.soc_max - soc) * lim.capacity_as / lim.window_s).max(0.0);
-    let id = lim.max_discharge_current_a.min(e_eff / (2.0 * r_eff)).min(headroom_dis_a);
+    let (dis_a, chg_a) = lim.current_ceilings_a(e_eff, r_eff);
+    let id = dis_a.min(e_eff / (2.0 * r_eff)).min(headroom_dis_a);
     let dis = if soc <= lim.soc_min { 0.0 } else { (e_eff - r_eff * id) * id };
-    let ic = lim.max_charge_current_a.min(headroom_chg_a);
+    let ic = chg_a.min(headroom_chg_a);
     let chg = if soc >= lim.soc_max { 0.0 } else { (e_eff + r_eff * ic) * ic };
     (dis, chg)
 }
@@ -56,7 +79,40 @@ mod tests {
     use super::*;
 
     fn lim() -> PackLimits {
-        PackLimits { capacity_as: 150.0 * 3600.0, soc_min: 0.05, soc_max: 0.98, max_charge_current_a: 300.0, max_discharge_current_a: 750.0, window_s: 0.5 }
+        PackLimits {
+            capacity_as: 150.0 * 3600.0,
+            soc_min: 0.05,
+            soc_max: 0.98,
+            max_charge_current_a: 300.0,
+            max_discharge_current_a: 750.0,
+            window_s: 0.5,
+            max_voltage_v: f64::INFINITY,
+            min_voltage_v: f64::NEG_INFINITY,
+        }
+    }
+
+    #[test]
+    fn the_voltage_window_caps_both_currents_at_its_edges() {
+        let l = PackLimits { max_voltage_v: 380.0, min_voltage_v: 340.0, ..lim() };
+        // Charging: V = 360 + 0.08·|i| reaches 380 V at 250 A (below the 300 A limit).
+        let i = current_for_power(-1e6, 360.0, 0.08, 0.5, 0.5, &l);
+        assert!((i + 250.0).abs() < 1e-9 && (360.0 - 0.08 * i - 380.0).abs() < 1e-9, "{i}");
+        // Discharging: V = 360 − 0.08·i falls to 340 V at 250 A (below 750 A and the 2250 A peak).
+        assert!((current_for_power(1e6, 360.0, 0.08, 0.5, 0.5, &l) - 250.0).abs() < 1e-9);
+        // The stated limits are the powers at those currents, and are met in full.
+        let (dis, chg) = power_limits(360.0, 0.08, 0.5, &l);
+        assert!((dis - 340.0 * 250.0).abs() < 1e-6 && (chg - 380.0 * 250.0).abs() < 1e-6, "{dis} {chg}");
+        for p in [dis, -chg] {
+            let i = current_for_power(p, 360.0, 0.08, 0.5, 0.5, &l);
+            assert!(((360.0 - 0.08 * i) * i - p).abs() < 1e-6 * p.abs());
+        }
+        // An OCV at or above the maximum accepts no charge; at or below the minimum, gives none.
+        assert_eq!(power_limits(380.0, 0.08, 0.5, &l).1, 0.0);
+        assert_eq!(current_for_power(-5e3, 385.0, 0.08, 0.5, 0.5, &l), 0.0);
+        assert_eq!(power_limits(340.0, 0.08, 0.5, &l).0, 0.0);
+        assert_eq!(current_for_power(5e3, 335.0, 0.08, 0.5, 0.5, &l), 0.0);
+        // A demand inside the window is untouched.
+        assert_eq!(current_for_power(20e3, 360.0, 0.08, 0.5, 0.5, &l), current_for_power(20e3, 360.0, 0.08, 0.5, 0.5, &lim()));
     }
 
     #[test]

@@ -118,7 +118,7 @@ use Section::{Battery, DcBus, Drivetrain, Total, Wheel};
 use Sign::{Either, Spent, Stored};
 
 /// Every energy term, in `summary.json` order.
-pub static ENERGY_TERMS: [EnergyTerm; 26] = [
+pub static ENERGY_TERMS: [EnergyTerm; 27] = [
     EnergyTerm::new("aero", Wheel, Spent, "Aerodynamic drag (wheel)", "work against air drag at the wheels", |l| l.aero_j).bar(Tint::RoadLoad, "Aerodynamic drag"),
     EnergyTerm::new("rolling", Wheel, Spent, "Rolling resistance (wheel)", "work against tyre rolling resistance at the wheels", |l| l.rolling_j).bar(Tint::RoadLoad, "Rolling resistance"),
     EnergyTerm::new("grade", Wheel, Either, "Grade (wheel)", "work against gravity: positive climbing, negative descending", |l| l.grade_j).bar(Tint::RoadLoad, "Grade"),
@@ -160,7 +160,11 @@ pub static ENERGY_TERMS: [EnergyTerm; 26] = [
     EnergyTerm::new("inverter_loss", Drivetrain, Spent, "Inverter loss", "lost in the inverter", |l| l.inverter_loss_j).bar(Tint::Loss, "Inverter loss"),
     EnergyTerm::new("friction_brake", Drivetrain, Spent, "Friction braking", "braking energy turned to heat by the friction brakes", |l| l.friction_brake_j).bar(Tint::Loss, "Friction braking"),
     EnergyTerm::new("regen_path_loss", Drivetrain, Spent, "Regen path loss", "lost between the wheels and the battery while regenerating", |l| l.regen_path_loss_j).bar(Tint::Loss, "Regen path loss"),
-    EnergyTerm::new("net", Total, Either, "Net from the battery", "drive + aux + HVAC − regen − charge − unserved", |l| l.net_j()).bar(Tint::Battery, "Net from battery").headline("net"),
+    EnergyTerm::new("net", Total, Either, "Net from the battery", "drive + aux + HVAC + pack conditioning − regen − charge − unserved", |l| l.net_j())
+        .bar(Tint::Battery, "Net from battery")
+        .headline("net"),
+    EnergyTerm::new("battery_conditioning", DcBus, Spent, "Pack conditioning (DC)", "DC energy the pack's heater or cooler drew (thermal.battery_model: lumped)", |l| l.battery_conditioning_j)
+        .bar_if_positive(Tint::DcBus, "Pack conditioning"),
 ];
 
 /// The terms in the README's order: by [`Section`], each in table order.

@@ -1,12 +1,13 @@
 //! Cross-field checks of `battery:` that the section reader cannot make
 //! alone: the terminal voltage window, stated per pack or per cell, and
-//! the tables a native pack reads from `battery.params`.
+//! the tables a native pack reads from `battery.params`, and the lumped
+//! pack's thermal keys.
 
 use crate::choice::BatteryKind;
 use crate::diag::Diags;
 use crate::params::ParamValue;
 use crate::schema::compact;
-use crate::vehicle::Battery;
+use crate::vehicle::{Battery, BatteryThermalKind, Thermal};
 use crate::yaml::Node;
 
 /// A cell limit needs the cell count; a side is stated per pack or per
@@ -140,4 +141,28 @@ pub fn mean_table_ocv_v(b: &Battery) -> Option<f64> {
     knots.push(1.0);
     // Trapezoids between kinks integrate a piecewise-linear curve exactly.
     Some(knots.windows(2).map(|w| 0.5 * (at(w[0]) + at(w[1])) * (w[1] - w[0])).sum())
+}
+
+/// The lumped pack's keys act only with `battery_model: lumped`, and its
+/// heater must switch off below where its cooler switches on.
+pub(crate) fn check_pack_thermal(th: &Thermal, d: &mut Diags, node: Option<&Node>) {
+    let pos = |k| crate::key_pos(node, k);
+    const LUMPED_ONLY: [&str; 7] =
+        ["battery_coolant_ua_w_per_k", "battery_ambient_ua_w_per_k", "battery_heater_w", "battery_cooler_w", "battery_cooler_cop", "battery_heat_below_c", "battery_cool_above_c"];
+    if th.battery_model != BatteryThermalKind::Lumped {
+        for key in LUMPED_ONLY {
+            if pos(key).is_some() {
+                d.warn(pos(key), &format!("thermal.{key}"), "only affects thermal.battery_model: lumped; this pack follows the trend", Some("add `battery_model: lumped` to thermal:".into()));
+            }
+        }
+        return;
+    }
+    if th.battery_heater_w > 0.0 && th.battery_cooler_w > 0.0 && th.battery_heat_below_c >= th.battery_cool_above_c {
+        d.error(
+            pos("battery_cool_above_c").or(pos("battery_heat_below_c")),
+            "thermal.battery_cool_above_c",
+            format!("must be above battery_heat_below_c ({} °C), found {} °C: the heater and the cooler would fight", compact(th.battery_heat_below_c), compact(th.battery_cool_above_c)),
+            Some("the pack is conditioned toward the window battery_heat_below_c < T < battery_cool_above_c".into()),
+        );
+    }
 }

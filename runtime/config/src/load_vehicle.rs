@@ -125,6 +125,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     let mut inputs = vec![crate::named_input("vehicle", display, bytes, files)];
     let (mut battery, mut motor, mut charging) = (battery, motor, charging);
     check_battery(&mut battery, &mut d, sect("battery"));
+    crate::battery_checks::check_pack_thermal(&thermal, &mut d, sect("thermal"));
     // Parameters first: the slot choice warns about them on a native model.
     let tables = crate::params::ParamFiles { files, base_dir };
     let mut hvac = hvac;

@@ -168,6 +168,11 @@ section! {
         battery_model: BatteryThermalKind = (BatteryThermalKind::Trend), Check::OneOf(BatteryThermalKind::SPELLINGS), "", "Pack temperature: trend (battery_tau_s, battery_loss_w_per_a, battery_heat_gain_k_per_j) or lumped (heat capacity battery.thermal_mass_kjk, warmed by the battery model's stated loss, exchanging heat with coolant and ambient; integrated exactly per window)";
         battery_coolant_ua_w_per_k: f64 = (100.0), Check::Range(0.0, 100_000.0), "W/K", "Lumped pack: thermal conductance to the coolant";
         battery_ambient_ua_w_per_k: f64 = (0.0), Check::Range(0.0, 100_000.0), "W/K", "Lumped pack: thermal conductance to ambient air";
+        battery_heater_w: f64 = (0.0), Check::Range(0.0, 100_000.0), "W", "Lumped pack: electric heater, on for a thermal window that opens below battery_heat_below_c; drawn from the HV bus (energy term battery_conditioning)";
+        battery_cooler_w: f64 = (0.0), Check::Range(0.0, 100_000.0), "W", "Lumped pack: heat the cooler removes, on for a thermal window that opens above battery_cool_above_c; draws battery_cooler_w / battery_cooler_cop from the HV bus";
+        battery_cooler_cop: f64 = (2.5), Check::Range(0.1, 10.0), "", "Lumped pack: cooler coefficient of performance";
+        battery_heat_below_c: f64 = (10.0), Check::Range(-60.0, 100.0), "degC", "Lumped pack: the heater runs below this pack temperature";
+        battery_cool_above_c: f64 = (35.0), Check::Range(-60.0, 100.0), "degC", "Lumped pack: the cooler runs above this pack temperature";
     }
 }
 

@@ -132,12 +132,15 @@ pub struct Bus {
     pub t_coolant_k: f64,
     pub t_cabin_k: f64,
     pub t_ambient_k: f64,
+    /// DC power the pack's heater or cooler draws (`thermal.battery_model:
+    /// lumped` with conditioning).
+    pub p_batt_conditioning_w: f64,
 }
 
 impl Bus {
     /// Net power the loads ask of the battery terminals (+ discharge).
     #[inline]
     pub fn net_battery_demand_w(&self) -> f64 {
-        self.p_drive_w + self.p_hvac_w + self.p_aux_w - self.p_regen_w - self.p_external_charge_w
+        self.p_drive_w + self.p_hvac_w + self.p_aux_w + self.p_batt_conditioning_w - self.p_regen_w - self.p_external_charge_w
     }
 }

@@ -57,14 +57,17 @@ pub struct EnergyLedger {
     pub battery_terminal_j: f64,
     /// Internal losses (I²R and polarisation).
     pub battery_loss_j: f64,
+    /// Drawn by the pack's heater or cooler (DC side).
+    pub battery_conditioning_j: f64,
 }
 
 impl EnergyLedger {
     /// Net energy drawn from the battery terminals by the loads:
-    /// drive + aux + HVAC − stored regen − stored charge − unserved.
+    /// drive + aux + HVAC + pack conditioning − stored regen − stored
+    /// charge − unserved.
     #[inline]
     pub fn net_j(&self) -> f64 {
-        self.drive_j + self.aux_j + self.hvac_j - self.regen_j - self.charge_j - self.unserved_j
+        self.drive_j + self.aux_j + self.hvac_j + self.battery_conditioning_j - self.regen_j - self.charge_j - self.unserved_j
     }
 
     /// Energy taken from the cells: terminal energy plus internal losses.

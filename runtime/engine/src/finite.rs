@@ -79,11 +79,12 @@ channels!(BUS, bus_values, bus_sum, Bus, [
     t_coolant_k => "coolant_loop",
     t_cabin_k => "hvac",
     t_ambient_k => "environment",
+    p_batt_conditioning_w => "battery_thermal",
 ]);
 
 // Every account of the books.
 channels!(LEDGER, ledger_values, ledger_sum, EnergyLedger, [
-    aero_j => "ledger", rolling_j => "ledger", grade_j => "ledger", inertia_j => "ledger", inertia_accel_j => "ledger", wheel_traction_j => "ledger", wheel_braking_j => "ledger", traction_short_j => "ledger", traction_short_s => "ledger", traction_limited_j => "ledger", traction_limited_s => "ledger", transmission_loss_j => "ledger", motor_loss_j => "ledger", inverter_loss_j => "ledger", friction_brake_j => "ledger", regen_path_loss_j => "ledger", drive_j => "ledger", regen_j => "ledger", regen_refused_j => "ledger", regen_limited_j => "ledger", aux_j => "ledger", hvac_j => "ledger", charge_j => "ledger", charge_refused_j => "ledger", charge_limited_j => "ledger", charger_input_j => "ledger", unserved_j => "ledger", battery_terminal_j => "ledger", battery_loss_j => "ledger",
+    aero_j => "ledger", rolling_j => "ledger", grade_j => "ledger", inertia_j => "ledger", inertia_accel_j => "ledger", wheel_traction_j => "ledger", wheel_braking_j => "ledger", traction_short_j => "ledger", traction_short_s => "ledger", traction_limited_j => "ledger", traction_limited_s => "ledger", transmission_loss_j => "ledger", motor_loss_j => "ledger", inverter_loss_j => "ledger", friction_brake_j => "ledger", regen_path_loss_j => "ledger", drive_j => "ledger", regen_j => "ledger", regen_refused_j => "ledger", regen_limited_j => "ledger", aux_j => "ledger", hvac_j => "ledger", charge_j => "ledger", charge_refused_j => "ledger", charge_limited_j => "ledger", charger_input_j => "ledger", unserved_j => "ledger", battery_terminal_j => "ledger", battery_loss_j => "ledger", battery_conditioning_j => "ledger",
 ]);
 
 /// The first non-finite value: bus channels first (a bad book follows a

@@ -16,7 +16,7 @@ use vehron_models::{
     motor_slot::NativeMotor,
     reducer::Reducer,
     regen::RegenParams,
-    thermal::{LumpedPack, ThermalParams},
+    thermal::{LumpedPack, PackConditioning, ThermalParams},
 };
 
 /// Brake force limit as a multiple of the drive force limit (VEHRON).
@@ -43,8 +43,10 @@ pub struct Plan {
     pub reducer: Reducer,
     pub regen: RegenParams,
     pub thermal: ThermalParams,
-    /// The lumped pack replacing the battery trend, when the vehicle asks.
+    /// The lumped pack replacing the battery trend, when the vehicle asks,
+    /// and its heater and cooler (none when both are 0 W).
     pub pack_thermal: Option<LumpedPack>,
+    pub pack_conditioning: Option<PackConditioning>,
     pub charger: Option<ChargerParams>,
     pub constant_charge: Option<ConstantCharge>,
     pub aux_w: f64,
@@ -277,6 +279,7 @@ impl Plan {
                 }
             },
             pack_thermal: lumped_pack(v),
+            pack_conditioning: pack_conditioning(v),
             charger,
             constant_charge,
             aux_w: {
@@ -319,6 +322,18 @@ fn lumped_pack(v: &VehicleConfig) -> Option<LumpedPack> {
         heat_capacity_j_per_k: v.battery.thermal_mass_kjk * 1000.0,
         coolant_ua_w_per_k: th.battery_coolant_ua_w_per_k,
         ambient_ua_w_per_k: th.battery_ambient_ua_w_per_k,
+    })
+}
+
+fn pack_conditioning(v: &VehicleConfig) -> Option<PackConditioning> {
+    let th = &v.thermal;
+    let wanted = lumped_pack(v).is_some() && (th.battery_heater_w > 0.0 || th.battery_cooler_w > 0.0);
+    wanted.then_some(PackConditioning {
+        heater_w: th.battery_heater_w,
+        cooler_w: th.battery_cooler_w,
+        cooler_cop: th.battery_cooler_cop,
+        heat_below_k: th.battery_heat_below_c + ZERO_C_K,
+        cool_above_k: th.battery_cool_above_c + ZERO_C_K,
     })
 }
 

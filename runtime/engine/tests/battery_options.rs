@@ -158,3 +158,30 @@ fn a_lumped_pack_settles_toward_its_sinks_and_leaves_the_energy_alone() {
     // No temperature feeds back into the energy books of a table-free pack.
     assert_eq!(linked.ledger, trend.ledger);
 }
+
+#[test]
+fn a_pack_heater_holds_its_threshold_and_books_what_it_drew() {
+    // Adiabatic 50 kJ/K pack at 25 °C, a 2 kW heater below 40 °C: 0.04 K/s
+    // until 40 °C (about 375 s), then on only below it. Its heat is its DC
+    // draw, so C·ΔT = conditioning + internal loss.
+    let r = run(&lumped("rint", "  thermal_mass_kjk: 50\n", "  battery_coolant_ua_w_per_k: 0\n  battery_heater_w: 2000\n  battery_heat_below_c: 40\n"));
+    let stored_j = 50e3 * (r.last.t_batt_k - r.initial.t_batt_k);
+    let l = &r.ledger;
+    assert!(l.battery_conditioning_j > 2000.0 * 300.0, "{}", l.battery_conditioning_j);
+    assert!((stored_j - (l.battery_conditioning_j + l.battery_loss_j)).abs() < 1e-3 * stored_j, "{stored_j} J vs {} + {}", l.battery_conditioning_j, l.battery_loss_j);
+    // Past 40 °C only the pack's own loss warms it (no link to cool it).
+    assert!(r.last.t_batt_k > 313.15 - 0.1 && l.battery_conditioning_j < 0.5 * 2000.0 * 1800.0, "{} K", r.last.t_batt_k);
+    // The heater's draw is a DC load: in the net, and the books close.
+    let plain = run(&vehicle("", "rint"));
+    assert!((l.net_j() - plain.ledger.net_j() - l.battery_conditioning_j).abs() < 1e-6 * l.net_j());
+    let [road, dc] = l.balance_residuals();
+    assert!(road < 1e-9 && dc < 1e-9, "{road:e} {dc:e}");
+}
+
+#[test]
+fn a_pack_cooler_draws_its_heat_over_its_cop() {
+    // Above 20 °C the 3 kW cooler runs from the first window: 3000 / 2.5 W.
+    let r = run(&lumped("rint", "  thermal_mass_kjk: 500\n", "  battery_coolant_ua_w_per_k: 0\n  battery_cooler_w: 3000\n  battery_cool_above_c: 20\n"));
+    let removed_j = 500e3 * (r.initial.t_batt_k - r.last.t_batt_k) + r.ledger.battery_loss_j;
+    assert!((r.ledger.battery_conditioning_j - removed_j / 2.5).abs() < 1e-3 * r.ledger.battery_conditioning_j, "{} vs {}", r.ledger.battery_conditioning_j, removed_j / 2.5);
+}

@@ -90,9 +90,49 @@ impl LumpedPack {
     }
 }
 
+/// Pack conditioning of the lumped pack: a heater below a temperature,
+/// a cooler above another, each at full power for a thermal window when
+/// the window opens outside its threshold. Its electrical power is drawn
+/// from the HV bus.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PackConditioning {
+    /// Heat put in (electric heater: thermal = electrical), W.
+    pub heater_w: f64,
+    /// Heat taken out, W; it draws `cooler_w / cooler_cop`.
+    pub cooler_w: f64,
+    pub cooler_cop: f64,
+    pub heat_below_k: f64,
+    pub cool_above_k: f64,
+}
+
+impl PackConditioning {
+    /// (heat into the pack, DC power drawn), W, for a window that opens at
+    /// pack temperature `t_k`.
+    #[inline]
+    pub fn at(&self, t_k: f64) -> (f64, f64) {
+        if t_k < self.heat_below_k && self.heater_w > 0.0 {
+            (self.heater_w, self.heater_w)
+        } else if t_k > self.cool_above_k && self.cooler_w > 0.0 {
+            (-self.cooler_w, self.cooler_w / self.cooler_cop)
+        } else {
+            (0.0, 0.0)
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn conditioning_heats_below_and_cools_above_its_window() {
+        let c = PackConditioning { heater_w: 3000.0, cooler_w: 4000.0, cooler_cop: 2.5, heat_below_k: 283.15, cool_above_k: 308.15 };
+        assert_eq!(c.at(270.0), (3000.0, 3000.0));
+        assert_eq!(c.at(295.0), (0.0, 0.0));
+        assert_eq!(c.at(283.15), (0.0, 0.0));
+        assert_eq!(c.at(310.0), (-4000.0, 1600.0));
+        assert_eq!(PackConditioning { heater_w: 0.0, ..c }.at(270.0), (0.0, 0.0));
+    }
 
     #[test]
     fn lumped_pack_follows_the_exponential_and_stores_the_heat() {

@@ -98,6 +98,9 @@ pub struct Simulation {
     limits: Limits,
     /// The pack heat stated with the last battery output, if any.
     battery_heat_w: Option<f64>,
+    /// Heat the pack's heater (+) or cooler (−) puts in over the current
+    /// thermal window, W.
+    conditioning_heat_w: f64,
 }
 
 impl Simulation {
@@ -113,6 +116,7 @@ impl Simulation {
         let n_extra = n_bat_extra + n_hvac_extra + motor.info().channels.len();
         let b0 = battery.initial();
         let v0 = plan.route.speed_ms(0.0);
+        let (conditioning_heat_w, p_batt_conditioning_w) = plan.pack_conditioning.map_or((0.0, 0.0), |c| c.at(plan.ambient_k));
         let bus = Bus {
             v_ms: v0,
             target_v_ms: v0,
@@ -127,6 +131,7 @@ impl Simulation {
             t_coolant_k: plan.ambient_k,
             t_cabin_k: plan.hvac_setup.cabin_temp_init_k,
             t_ambient_k: plan.ambient_k,
+            p_batt_conditioning_w,
             ..Bus::default()
         };
         Ok(Self {
@@ -148,6 +153,7 @@ impl Simulation {
             trig: (0.0, 1.0, 0.0),
             limits: Limits::of(&b0),
             battery_heat_w: b0.heat_w,
+            conditioning_heat_w,
         })
     }
 
@@ -308,9 +314,13 @@ impl Simulation {
         let th = &self.plan.thermal;
         let amb = self.plan.ambient_k;
         self.bus.t_batt_k = match &self.plan.pack_thermal {
-            Some(pack) => pack.step_k(h.t_batt_k, h.pack_heat_w, self.bus.t_coolant_k, amb, dtw),
+            Some(pack) => pack.step_k(h.t_batt_k, h.pack_heat_w + self.conditioning_heat_w, self.bus.t_coolant_k, amb, dtw),
             None => th.battery_k(h.t_batt_k, amb, h.battery_heat_w(th), dtw),
         };
+        // The heater or cooler is switched for the window that opens now.
+        if let Some(c) = self.plan.pack_conditioning {
+            (self.conditioning_heat_w, self.bus.p_batt_conditioning_w) = c.at(self.bus.t_batt_k);
+        }
         self.bus.t_motor_k = th.motor_k(h.t_motor_k, amb, h.motor_loss_w, dtw);
     }
 

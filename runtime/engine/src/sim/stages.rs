@@ -213,4 +213,5 @@ pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenO
     l.hvac_j += b.p_hvac_w * dt;
     l.charge_j += b.p_external_charge_w * dt;
     l.charger_input_j += b.charger_input_power_w * dt;
+    l.battery_conditioning_j += b.p_batt_conditioning_w * dt;
 }

@@ -70,9 +70,11 @@ const R0_CSV_SHA256: &str = "791d5213d8ede295c557ce37b1af06f70bcabd269b9119e9760
 fn a_csv_table_parameter_is_copied_into_the_package_and_hashed() {
     let t = tempfile::tempdir().unwrap();
     write(t.path(), "r0_table.csv", R0_CSV);
-    let vehicle = BARE_VEHICLE.replace("  model: ecm_2rc\n", "  model: rint\n  params:\n    r0_ohm: { csv: r0_table.csv }\n");
+    // The native rint reads an R0 table over (temperature, SoC) since issue 12.
+    let vehicle = BARE_VEHICLE.replace("  model: ecm_2rc\n", "  model: rint\n  params:\n    r0_table_ohm: { csv: r0_table.csv }\n");
     let (r, package) = run_pair(t.path(), &vehicle);
-    r.assert_ok().assert_stderr_contains("battery.params: only used by wasm models; this battery is `rint`");
+    r.assert_ok();
+    assert!(!r.stderr.contains("battery.params"), "the table is read, not warned about:\n{}", r.stderr);
     let package = package.expect("a case package");
     assert_eq!(std::fs::read_to_string(package.join("inputs/r0_table.csv")).unwrap(), R0_CSV);
     let manifest: serde_json::Value = serde_json::from_slice(&std::fs::read(package.join("manifest.json")).unwrap()).unwrap();
@@ -90,7 +92,7 @@ fn a_csv_table_parameter_is_copied_into_the_package_and_hashed() {
 fn a_bad_csv_table_is_refused_at_its_line_before_any_run() {
     let t = tempfile::tempdir().unwrap();
     write(t.path(), "r0_table.csv", &R0_CSV.replace("298.15,", "200.0,"));
-    let vehicle = BARE_VEHICLE.replace("  model: ecm_2rc\n", "  model: rint\n  params:\n    r0_ohm: { csv: r0_table.csv }\n");
+    let vehicle = BARE_VEHICLE.replace("  model: ecm_2rc\n", "  model: rint\n  params:\n    r0_table_ohm: { csv: r0_table.csv }\n");
     let (r, package) = run_pair(t.path(), &vehicle);
     r.assert_refused().assert_stderr_contains("r0_table.csv:1:1: axis `temperature` is not strictly increasing at point 2 (263.15 then 200)");
     assert!(package.is_none(), "nothing written for bad input");

@@ -150,4 +150,6 @@ params:
 
 A table CSV (at most 8 MiB; `#` lines and blank lines are skipped) is, for 1-D, two columns under the header `soc[1],ocv[V]` (axis `name[unit]`, value `name[unit]`), one row per point; for 2-D, a grid whose first header cell is `temperature[K]\\soc[1]` followed by the second axis' points, then one row per first-axis point (`263.15,0.20,0.15,0.16`). Every axis needs at least 2 finite, strictly increasing points and the table one finite value per grid point. A CSV table is copied into the case package's `inputs/` and hashed in its manifest; `*_resolved.yaml` writes every table inline.
 
+The native `rint` and `ecm_2rc` packs read these tables from `battery.params` in place of their scalars, over `soc` [\"1\"], `temperature` [\"K\"] (the pack temperature) or `temperature` then `soc`, linear or bilinear and held at the grid's edges (never extrapolated): `ocv_table_v` and `r0_table_ohm` (both), `r1_table_ohm`, `c1_table_f`, `r2_table_ohm`, `c2_table_f` (ecm_2rc), and `max_charge_power_table_w` / `max_discharge_power_table_w` (both), which cap the power the pack states it can take and give each window, so they limit regen, charging and traction. Any other name, or a number, is refused for a native pack.
+
 ";

@@ -1,7 +1,10 @@
 //! First-order temperature trends (explicit Euler over the module's own
 //! step): battery and motor relax to ambient and warm with their losses;
-//! the coolant relaxes toward the mean of the two. They feed back only
-//! into the charger's temperature guard.
+//! the coolant relaxes toward the mean of the two. They feed back into
+//! the charger's temperature guard and, where a native pack reads a table
+//! over temperature, into its OCV, resistances and limits. The pack may
+//! instead be a [`LumpedPack`] (heat capacity, conductances, optional
+//! [`PackConditioning`]).
 //!
 //! Each trend is `T ← T + (T∞ − T)·w/τ + forcing`, so the distance to the
 //! target is multiplied by `1 − w/τ` per window `w`: it decays without
@@ -9,9 +12,10 @@
 //! bound for `w ≥ 2τ` (coolant_tau_s 4 s over a 10 s window gave −7e17 °C).
 //! [`ThermalParams::unstable_taus`] lists the time constants not strictly
 //! above their window, so a pair is refused before it runs. The heat
-//! gains only force the trends (no temperature feeds back into a loss),
-//! so they cannot destabilise them; their load-time ceilings bound the
-//! steady rise.
+//! gains only force the trends (no temperature feeds back into a loss,
+//! unless a pack's R0 table does: a weak feedback, a few per cent of the
+//! loss per kelvin), so they cannot destabilise them; their load-time
+//! ceilings bound the steady rise.
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ThermalParams {

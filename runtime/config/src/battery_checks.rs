@@ -79,7 +79,8 @@ pub const NATIVE_TABLES: &[(&str, &[BatteryKind], bool)] = &[
 
 /// The axis layouts a native table may have, as (name, unit) lists.
 const LAYOUTS: &[&[(&str, &str)]] = &[&[("soc", "1")], &[("temperature", "K")], &[("temperature", "K"), ("soc", "1")]];
-const LAYOUT_RULE: &str = "axes `soc` [\"1\"], or `temperature` [\"K\"], or `temperature` [\"K\"] then `soc` [\"1\"]; the pack reads them at its temperature and SoC, held at the grid's edges";
+const LAYOUT_RULE: &str = "axes `soc` [\"1\"], `temperature` [\"K\"], or `temperature` [\"K\"] then `soc` [\"1\"]";
+const LAYOUT_HINT: &str = "the pack reads a table at its temperature in kelvin (°C + 273.15) and its SoC as a fraction, held at the grid's edges";
 
 /// Each `battery.params` entry of a native pack names a table it reads,
 /// over one of the [`LAYOUTS`], with values of the right sign.
@@ -108,7 +109,7 @@ pub(crate) fn check_native_tables(b: &Battery, d: &mut Diags, node: Option<&Node
         let layout: Vec<(&str, &str)> = t.axes.iter().map(|a| (a.name.as_str(), a.unit.as_str())).collect();
         if !LAYOUTS.contains(&layout.as_slice()) {
             let found: Vec<String> = layout.iter().map(|(n, u)| format!("`{n}` [\"{u}\"]")).collect();
-            d.error(pos, &path, format!("expected {LAYOUT_RULE}; found {}", found.join(" then ")), None);
+            d.error(pos, &path, format!("expected {LAYOUT_RULE}, found {}", found.join(" then ")), Some(LAYOUT_HINT.into()));
             continue;
         }
         let bad = t.values.iter().position(|&v| if positive { v <= 0.0 } else { v < 0.0 });

@@ -39,7 +39,7 @@ section! {
     pub struct Battery {
         model: BatteryKind = (BatteryKind::Rint), Check::OneOf(BatteryKind::SPELLINGS), "", "Battery model: rint, ecm_2rc, or wasm (a WebAssembly component)";
         wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
-        params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table); for rint and ecm_2rc, optional tables over temperature [K] and/or soc [1], clamped at the grid's edges: ocv_table_v, r0_table_ohm, max_charge_power_table_w, max_discharge_power_table_w, and for ecm_2rc r1_table_ohm, c1_table_f, r2_table_ohm, c2_table_f";
+        params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table); rint and ecm_2rc read the tables named under Table parameters";
         external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
         external_class_name: Option<String> = (None), Check::Label, "", "VEHRON's external class name (unused for .wasm)";
         capacity_kwh: f64 = required, Check::PositiveUpTo(10_000.0), "kWh", "Energy from SoC 1 to 0 (∫ OCV dQ); sets capacity_ah by default";

@@ -75,6 +75,8 @@ pub const NATIVE_TABLES: &[(&str, &[BatteryKind], bool)] = &[
     ("c2_table_f", &[BatteryKind::Ecm2Rc], true),
     ("max_charge_power_table_w", &[BatteryKind::Rint, BatteryKind::Ecm2Rc], false),
     ("max_discharge_power_table_w", &[BatteryKind::Rint, BatteryKind::Ecm2Rc], false),
+    ("max_charge_current_table_a", &[BatteryKind::Rint, BatteryKind::Ecm2Rc], false),
+    ("max_discharge_current_table_a", &[BatteryKind::Rint, BatteryKind::Ecm2Rc], false),
 ];
 
 /// The axis layouts a native table may have, as (name, unit) lists.

@@ -185,3 +185,18 @@ fn a_pack_cooler_draws_its_heat_over_its_cop() {
     let removed_j = 500e3 * (r.initial.t_batt_k - r.last.t_batt_k) + r.ledger.battery_loss_j;
     assert!((r.ledger.battery_conditioning_j - removed_j / 2.5).abs() < 1e-3 * r.ledger.battery_conditioning_j, "{} vs {}", r.ledger.battery_conditioning_j, removed_j / 2.5);
 }
+
+#[test]
+fn current_tables_lower_the_c_rate_limits() {
+    // 40 A charge everywhere; discharge 100 A above SoC 0.5 (the run stays there; the free peak is ~130 A).
+    let tables = "  params:\n    max_charge_current_table_a: { axes: [{ name: soc, unit: \"1\", points: [0.0, 1.0] }], values: [40.0, 40.0] }\n    max_discharge_current_table_a: { axes: [{ name: soc, unit: \"1\", points: [0.0, 0.5, 1.0] }], values: [20.0, 100.0, 100.0] }\n";
+    for model in ["rint", "ecm_2rc"] {
+        let r = run(&vehicle(tables, model));
+        let (i_min, i_max) = extremes(&r, |b| b.i_batt_a);
+        assert!((-40.0 - 1e-9..-39.0).contains(&i_min), "{model}: {i_min}");
+        assert!(i_max <= 100.0 + 1e-9 && i_max > 99.0, "{model}: {i_max}");
+        assert!(r.ledger.regen_limited_j > 0.0 && r.ledger.traction_limited_j > 0.0, "{model}");
+        let [road, dc] = r.ledger.balance_residuals();
+        assert!(road < 1e-9 && dc < 1e-9, "{model}");
+    }
+}

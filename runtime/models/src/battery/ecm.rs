@@ -125,7 +125,8 @@ impl Ecm2Rc {
         let (ocv, q) = self.point(self.limit_temp_k);
         let (a1, a2) = self.alphas(dt_s, &q);
         let (e, r) = self.thevenin(ocv, &q, a1, a2);
-        stated_limits(e, r, self.soc, &self.lim, &self.tables, self.limit_temp_k)
+        let lim = self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc);
+        stated_limits(e, r, self.soc, &lim, &self.tables, self.limit_temp_k)
     }
 }
 
@@ -147,7 +148,8 @@ impl BatteryModel for Ecm2Rc {
         let (ocv, q) = self.point(input.pack_temp_k);
         let (a1, a2) = self.alphas(input.dt_s, &q);
         let (e, r) = self.thevenin(ocv, &q, a1, a2);
-        let i = current_for_power(p_w, e, r, self.soc, input.dt_s, &self.lim);
+        let lim = self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc);
+        let i = current_for_power(p_w, e, r, self.soc, input.dt_s, &lim);
         self.limit_temp_k = input.pack_temp_k;
         let out = self.advance(ocv, &q, i, a1, a2, input.dt_s);
         channels[0] = self.v1;

@@ -52,7 +52,8 @@ impl Rint {
     /// with the limits of the next window at the new SoC.
     fn output(&self, i: f64, ocv_v: f64, r_ohm: f64) -> BatteryOutput {
         let (e, r) = self.source(self.limit_temp_k);
-        let (dis, chg) = stated_limits(e, r, self.soc, &self.lim, &self.tables, self.limit_temp_k);
+        let lim = self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc);
+        let (dis, chg) = stated_limits(e, r, self.soc, &lim, &self.tables, self.limit_temp_k);
         BatteryOutput { current_a: i, terminal_voltage_v: ocv_v - r_ohm * i, soc: self.soc, ocv_v, loss_power_w: r_ohm * i * i, max_discharge_power_w: dis, max_charge_power_w: chg, heat_w: None }
     }
 }
@@ -99,8 +100,9 @@ impl BatteryModel for Rint {
 
     fn step(&mut self, input: &BatteryInput, _channels: &mut [f64]) -> Result<BatteryOutput, SlotError> {
         let p_w = within_power_tables(input.power_demand_w, &self.tables, self.limit_temp_k, self.soc);
+        let lim = self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc);
         let (ocv, r) = self.source(input.pack_temp_k);
-        let i = current_for_power(p_w, ocv, r, self.soc, input.dt_s, &self.lim);
+        let i = current_for_power(p_w, ocv, r, self.soc, input.dt_s, &lim);
         self.soc = (self.soc - i * input.dt_s / self.lim.capacity_as).clamp(self.lim.soc_min, self.lim.soc_max);
         self.limit_temp_k = input.pack_temp_k;
         Ok(self.output(i, ocv, r))

@@ -4,6 +4,7 @@
 //! Lookups are linear / bilinear and held at the grid's edges (clamped,
 //! never extrapolated), as the wasm guests' tables are.
 
+use super::solve::PackLimits;
 use vehron_core::params::Table;
 
 /// Which coordinates a table reads, from the names of its axes.
@@ -67,6 +68,9 @@ pub struct PackTables {
     /// voltage and SoC limits.
     pub max_charge_power_w: Option<PackTable>,
     pub max_discharge_power_w: Option<PackTable>,
+    /// Ceilings on the current, A (>= 0), besides the C-rate limits.
+    pub max_charge_current_a: Option<PackTable>,
+    pub max_discharge_current_a: Option<PackTable>,
 }
 
 impl PackTables {
@@ -82,6 +86,8 @@ impl PackTables {
             "c2_table_f" => &mut self.c2_f,
             "max_charge_power_table_w" => &mut self.max_charge_power_w,
             "max_discharge_power_table_w" => &mut self.max_discharge_power_w,
+            "max_charge_current_table_a" => &mut self.max_charge_current_a,
+            "max_discharge_current_table_a" => &mut self.max_discharge_current_a,
             _ => return None,
         })
     }
@@ -97,6 +103,20 @@ impl PackTables {
     pub fn power_ceilings_w(&self, temp_k: f64, soc: f64) -> (f64, f64) {
         let at = |t: &Option<PackTable>| t.as_ref().map_or(f64::INFINITY, |t| t.at(temp_k, soc).max(0.0));
         (at(&self.max_discharge_power_w), at(&self.max_charge_power_w))
+    }
+}
+
+impl PackTables {
+    /// `lim` with its current limits lowered to the current tables' values
+    /// at the point (unchanged, bit for bit, without those tables).
+    #[inline]
+    pub fn limits_at(&self, lim: &PackLimits, temp_k: f64, soc: f64) -> PackLimits {
+        let at = |t: &Option<PackTable>| t.as_ref().map_or(f64::INFINITY, |t| t.at(temp_k, soc).max(0.0));
+        PackLimits {
+            max_charge_current_a: lim.max_charge_current_a.min(at(&self.max_charge_current_a)),
+            max_discharge_current_a: lim.max_discharge_current_a.min(at(&self.max_discharge_current_a)),
+            ..*lim
+        }
     }
 }
 

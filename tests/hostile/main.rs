@@ -20,6 +20,7 @@ mod physics;
 mod recorder;
 mod regen_path;
 mod road_load;
+mod soc_basis;
 mod tables;
 mod wasm;
 mod wasm_v0_2;

@@ -56,6 +56,9 @@ pub fn resolve_vehicle(battery: &mut Battery, motor: &mut Motor, charging: &mut 
     let given_ocv_full_v = (!battery.ocv_full_v.is_nan()).then_some(battery.ocv_full_v);
     charging.charge_resistance_ohm = or_derived(charging.charge_resistance_ohm, || battery.internal_resistance_ohm);
     resolve_ecm(battery);
+    battery.capacity_ah = or_derived(battery.capacity_ah, || battery.capacity_kwh * 1000.0 / mean_ocv_v(battery));
+    resolve_voltage_window(battery);
+    // After the charge basis: a rint's CV default reads its charge current limit.
     charging.target_voltage_v = or_derived(charging.target_voltage_v, || cv_voltage_default(battery, charging, given_ocv_full_v));
     resolve_motor(motor);
 }
@@ -64,6 +67,10 @@ pub fn resolve_vehicle(battery: &mut Battery, motor: &mut Motor, charging: &mut 
 /// computes it (the ECM's parameters resolved), V; `None` for a model whose
 /// curve is its own (wasm). The one place the config layer evaluates an OCV.
 pub fn pack_ocv_v(b: &Battery, soc: f64) -> Option<f64> {
+    let native = matches!(b.model, BatteryKind::Rint | BatteryKind::Ecm2Rc);
+    if let Some(v) = crate::battery_checks::table_ocv_v(b, soc).filter(|_| native) {
+        return Some(v);
+    }
     match b.model {
         BatteryKind::Rint => Some(b.nominal_voltage_v),
         BatteryKind::Ecm2Rc => {
@@ -79,7 +86,7 @@ pub fn pack_ocv_v(b: &Battery, soc: f64) -> Option<f64> {
 /// Whether the pack's OCV rises with SoC, so the terminal voltage tells the
 /// charger how full it is (a rint OCV is flat).
 fn ocv_rises_with_soc(b: &Battery) -> bool {
-    b.model == BatteryKind::Ecm2Rc
+    b.model == BatteryKind::Ecm2Rc || (b.model == BatteryKind::Rint && crate::battery_checks::table_ocv_v(b, 0.5).is_some())
 }
 
 /// The lowest CV voltage that charges the pack to `target_soc`: the OCV at
@@ -114,7 +121,25 @@ fn cv_voltage_default(b: &Battery, c: &Charging, given_ocv_full_v: Option<f64>) 
 
 /// The battery's own charge current limit (C-rate × capacity), A.
 pub fn pack_max_charge_current_a(b: &Battery) -> f64 {
-    b.capacity_kwh * 1000.0 / b.nominal_voltage_v * b.max_charge_rate_c
+    b.capacity_ah * b.max_charge_rate_c
+}
+
+/// Mean open-circuit voltage over SoC 0..1, V: the charge basis that makes
+/// ∫ OCV dQ from full to empty equal `capacity_kwh`. The ECM curve is the
+/// line from `ocv_empty_v` to `ocv_full_v` plus a tanh term odd about
+/// SoC 0.5, which integrates to zero, so its mean is the line's. A wasm
+/// guest owns its OCV, which the host cannot see: it keeps the nominal
+/// voltage (as the rint, whose OCV is the nominal voltage).
+/// A native pack with an `ocv_table_v` reads its OCV from the table.
+fn mean_ocv_v(b: &Battery) -> f64 {
+    let native = matches!(b.model, BatteryKind::Rint | BatteryKind::Ecm2Rc);
+    if let Some(v) = crate::battery_checks::mean_table_ocv_v(b).filter(|_| native) {
+        return v;
+    }
+    match b.model {
+        BatteryKind::Ecm2Rc => 0.5 * (b.ocv_empty_v + b.ocv_full_v),
+        BatteryKind::Rint | BatteryKind::Wasm | BatteryKind::External => b.nominal_voltage_v,
+    }
 }
 
 fn resolve_ecm(b: &mut Battery) {
@@ -127,6 +152,16 @@ fn resolve_ecm(b: &mut Battery) {
     b.ocv_empty_v = or_derived(b.ocv_empty_v, || ECM_OCV_EMPTY_SHARE * b.nominal_voltage_v);
     b.ocv_full_v = or_derived(b.ocv_full_v, || ECM_OCV_FULL_SHARE * b.nominal_voltage_v);
     b.ocv_shape_gain = or_derived(b.ocv_shape_gain, || ECM_OCV_SHAPE_GAIN);
+}
+
+/// The pack voltage window from the per-cell one, when the file states
+/// the window per cell (the loader refuses a cell limit without
+/// `cells_in_series`, and a pack and a cell limit on the same side).
+fn resolve_voltage_window(b: &mut Battery) {
+    let Some(n) = b.cells_in_series else { return };
+    let n = f64::from(n);
+    b.max_voltage_v = b.max_voltage_v.or(b.max_cell_voltage_v.map(|v| v * n));
+    b.min_voltage_v = b.min_voltage_v.or(b.min_cell_voltage_v.map(|v| v * n));
 }
 
 fn resolve_motor(m: &mut Motor) {

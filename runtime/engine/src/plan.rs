@@ -16,7 +16,7 @@ use vehron_models::{
     motor_slot::NativeMotor,
     reducer::Reducer,
     regen::{RegenParams, Routing},
-    thermal::ThermalParams,
+    thermal::{LumpedPack, PackConditioning, ThermalParams},
 };
 
 /// Brake force limit as a multiple of the drive force limit (VEHRON).
@@ -43,6 +43,10 @@ pub struct Plan {
     pub reducer: Reducer,
     pub regen: RegenParams,
     pub thermal: ThermalParams,
+    /// The lumped pack replacing the battery trend, when the vehicle asks,
+    /// and its heater and cooler (none when both are 0 W).
+    pub pack_thermal: Option<LumpedPack>,
+    pub pack_conditioning: Option<PackConditioning>,
     pub charger: Option<Charger>,
     pub constant_charge: Option<ConstantCharge>,
     pub aux_w: f64,
@@ -173,11 +177,24 @@ fn regen_routing(v: &VehicleConfig) -> Routing {
 
 pub fn native_battery(v: &VehicleConfig, s: &BatterySetup) -> Option<Box<dyn BatteryModel>> {
     let b = &v.battery;
+    let (min_v, max_v) = (b.min_voltage_v.unwrap_or(f64::NEG_INFINITY), b.max_voltage_v.unwrap_or(f64::INFINITY));
     match v.battery_choice {
-        BatteryChoice::Rint => Some(Box::new(Rint::new(s))),
-        BatteryChoice::Ecm2Rc => Some(Box::new(Ecm2Rc::new(s, ecm_params(b)))),
+        BatteryChoice::Rint => Some(Box::new(Rint::new(s).with_voltage_window(min_v, max_v).with_tables(pack_tables(b)))),
+        BatteryChoice::Ecm2Rc => Some(Box::new(Ecm2Rc::new(s, ecm_params(b)).with_voltage_window(min_v, max_v).with_tables(pack_tables(b)))),
         BatteryChoice::Wasm { .. } => None,
     }
+}
+
+/// The native pack's tables from `battery.params` (the loader checked
+/// their names, axes and values).
+pub fn pack_tables(b: &vehron_config::vehicle::Battery) -> PackTables {
+    let mut tables = PackTables::default();
+    for (name, value) in &b.params {
+        if let (Some(slot), ParamValue::Table(t)) = (tables.slot(name), value) {
+            *slot = PackTable::new(t.clone());
+        }
+    }
+    tables
 }
 
 /// The ECM's parameters as the vehicle resolved them.
@@ -248,7 +265,7 @@ impl Plan {
         let regen_power_w = regen_power_w(v);
         let motor = motor_params(v);
         let b = &v.battery;
-        let capacity_ah = b.capacity_kwh * 1000.0 / b.nominal_voltage_v;
+        let capacity_ah = b.capacity_ah;
         let rates = Rates {
             battery: divisor(t.rates.battery),
             hvac: divisor(t.rates.hvac),
@@ -316,6 +333,8 @@ impl Plan {
                     motor_heat_gain_k_per_j: th.motor_heat_gain_k_per_j,
                 }
             },
+            pack_thermal: lumped_pack(v),
+            pack_conditioning: pack_conditioning(v),
             charger,
             constant_charge,
             aux_w: {
@@ -348,6 +367,29 @@ impl Plan {
         crate::stability::check_windows(v, t, &plan)?;
         Ok(plan)
     }
+}
+
+/// `thermal.battery_model: lumped` in SI: the pack's heat capacity is
+/// `battery.thermal_mass_kjk`.
+fn lumped_pack(v: &VehicleConfig) -> Option<LumpedPack> {
+    let th = &v.thermal;
+    (th.battery_model == vehron_config::vehicle::BatteryThermalKind::Lumped).then_some(LumpedPack {
+        heat_capacity_j_per_k: v.battery.thermal_mass_kjk * 1000.0,
+        coolant_ua_w_per_k: th.battery_coolant_ua_w_per_k,
+        ambient_ua_w_per_k: th.battery_ambient_ua_w_per_k,
+    })
+}
+
+fn pack_conditioning(v: &VehicleConfig) -> Option<PackConditioning> {
+    let th = &v.thermal;
+    let wanted = lumped_pack(v).is_some() && (th.battery_heater_w > 0.0 || th.battery_cooler_w > 0.0);
+    wanted.then_some(PackConditioning {
+        heater_w: th.battery_heater_w,
+        cooler_w: th.battery_cooler_w,
+        cooler_cop: th.battery_cooler_cop,
+        heat_below_k: th.battery_heat_below_c + ZERO_C_K,
+        cool_above_k: th.battery_cool_above_c + ZERO_C_K,
+    })
 }
 
 /// The motor slot steps every master step. A testcase asking for a slower

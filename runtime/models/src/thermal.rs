@@ -1,7 +1,10 @@
 //! First-order temperature trends (explicit Euler over the module's own
 //! step): battery and motor relax to ambient and warm with their losses;
-//! the coolant relaxes toward the mean of the two. They feed back only
-//! into the charger's temperature guard.
+//! the coolant relaxes toward the mean of the two. They feed back into
+//! the charger's temperature guard and, where a native pack reads a table
+//! over temperature, into its OCV, resistances and limits. The pack may
+//! instead be a [`LumpedPack`] (heat capacity, conductances, optional
+//! [`PackConditioning`]).
 //!
 //! Each trend is `T ← T + (T∞ − T)·w/τ + forcing`, so the distance to the
 //! target is multiplied by `1 − w/τ` per window `w`: it decays without
@@ -9,9 +12,10 @@
 //! bound for `w ≥ 2τ` (coolant_tau_s 4 s over a 10 s window gave −7e17 °C).
 //! [`ThermalParams::unstable_taus`] lists the time constants not strictly
 //! above their window, so a pair is refused before it runs. The heat
-//! gains only force the trends (no temperature feeds back into a loss),
-//! so they cannot destabilise them; their load-time ceilings bound the
-//! steady rise.
+//! gains only force the trends (no temperature feeds back into a loss,
+//! unless a pack's R0 table does: a weak feedback, a few per cent of the
+//! loss per kelvin), so they cannot destabilise them; their load-time
+//! ceilings bound the steady rise.
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ThermalParams {
@@ -63,9 +67,96 @@ impl ThermalParams {
     }
 }
 
+/// Lumped pack (`thermal.battery_model: lumped`): one heat capacity `C`
+/// warmed by the battery model's stated loss `Q` (I²R and polarisation)
+/// and linked by conductances to the coolant and to ambient air:
+/// `C dT/dt = Q − UA_c (T − T_c) − UA_a (T − T_a)`. Over a window with
+/// constant `Q` and sink temperatures this is integrated exactly, so any
+/// window is stable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LumpedPack {
+    pub heat_capacity_j_per_k: f64,
+    pub coolant_ua_w_per_k: f64,
+    pub ambient_ua_w_per_k: f64,
+}
+
+impl LumpedPack {
+    /// Pack temperature after `dt_s` from `t_k`, K.
+    #[inline]
+    pub fn step_k(&self, t_k: f64, heat_w: f64, coolant_k: f64, ambient_k: f64, dt_s: f64) -> f64 {
+        let ua = self.coolant_ua_w_per_k + self.ambient_ua_w_per_k;
+        if ua <= 0.0 {
+            return t_k + heat_w * dt_s / self.heat_capacity_j_per_k;
+        }
+        let sink_k = (self.coolant_ua_w_per_k * coolant_k + self.ambient_ua_w_per_k * ambient_k) / ua;
+        let steady_k = sink_k + heat_w / ua;
+        steady_k + (t_k - steady_k) * (-ua * dt_s / self.heat_capacity_j_per_k).exp()
+    }
+}
+
+/// Pack conditioning of the lumped pack: a heater below a temperature,
+/// a cooler above another, each at full power for a thermal window when
+/// the window opens outside its threshold. Its electrical power is drawn
+/// from the HV bus.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PackConditioning {
+    /// Heat put in (electric heater: thermal = electrical), W.
+    pub heater_w: f64,
+    /// Heat taken out, W; it draws `cooler_w / cooler_cop`.
+    pub cooler_w: f64,
+    pub cooler_cop: f64,
+    pub heat_below_k: f64,
+    pub cool_above_k: f64,
+}
+
+impl PackConditioning {
+    /// (heat into the pack, DC power drawn), W, for a window that opens at
+    /// pack temperature `t_k`.
+    #[inline]
+    pub fn at(&self, t_k: f64) -> (f64, f64) {
+        if t_k < self.heat_below_k && self.heater_w > 0.0 {
+            (self.heater_w, self.heater_w)
+        } else if t_k > self.cool_above_k && self.cooler_w > 0.0 {
+            (-self.cooler_w, self.cooler_w / self.cooler_cop)
+        } else {
+            (0.0, 0.0)
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn conditioning_heats_below_and_cools_above_its_window() {
+        let c = PackConditioning { heater_w: 3000.0, cooler_w: 4000.0, cooler_cop: 2.5, heat_below_k: 283.15, cool_above_k: 308.15 };
+        assert_eq!(c.at(270.0), (3000.0, 3000.0));
+        assert_eq!(c.at(295.0), (0.0, 0.0));
+        assert_eq!(c.at(283.15), (0.0, 0.0));
+        assert_eq!(c.at(310.0), (-4000.0, 1600.0));
+        assert_eq!(PackConditioning { heater_w: 0.0, ..c }.at(270.0), (0.0, 0.0));
+    }
+
+    #[test]
+    fn lumped_pack_follows_the_exponential_and_stores_the_heat() {
+        let p = LumpedPack { heat_capacity_j_per_k: 400e3, coolant_ua_w_per_k: 80.0, ambient_ua_w_per_k: 20.0 };
+        // Constant 1 kW into C with UA 100 W/K to 300 K sinks: T(t) = 310 − 10 e^(−t/4000 s).
+        let (mut t, dt) = (300.0, 2.0);
+        for k in 1..=10_000 {
+            t = p.step_k(t, 1000.0, 300.0, 300.0, dt);
+            let exact = 310.0 - 10.0 * (-(k as f64) * dt / 4000.0).exp();
+            assert!((t - exact).abs() < 1e-9, "step {k}: {t} vs {exact}");
+        }
+        // The sink is the conductance-weighted mean of coolant and ambient.
+        let steady = (0..100_000).fold(300.0, |t, _| p.step_k(t, 0.0, 290.0, 340.0, 60.0));
+        assert!((steady - (0.8 * 290.0 + 0.2 * 340.0)).abs() < 1e-9, "{steady}");
+        // With no link, all the heat stays: Q·t / C.
+        let adiabatic = LumpedPack { coolant_ua_w_per_k: 0.0, ambient_ua_w_per_k: 0.0, ..p };
+        assert!((adiabatic.step_k(300.0, 4000.0, 0.0, 0.0, 100.0) - 301.0).abs() < 1e-12);
+        // A window far longer than C/UA lands on the steady state, never past it.
+        assert!((p.step_k(300.0, 1000.0, 300.0, 300.0, 1e7) - 310.0).abs() < 1e-9);
+    }
 
     #[test]
     fn relaxation_and_heating() {

@@ -12,7 +12,7 @@
 
 use crate::choice::{BatteryKind, RouteMode};
 use crate::testcase::{Environment, Route, Simulation};
-use crate::vehicle::{Battery, Charging, Motor};
+use crate::vehicle::{Battery, BatteryThermalKind, Charging, Motor};
 use vehron_core::RPM_TO_RADS;
 
 /// Regen power ceiling as a share of peak motoring power (VEHRON).
@@ -34,6 +34,12 @@ pub const ECM_OCV_SHAPE_GAIN: f64 = 0.08;
 /// curve the config layer does not know (a wasm model), when the file
 /// gives neither `charging.target_voltage_v` nor `battery.ocv_full_v`.
 pub const CV_VOLTAGE_SHARE: f64 = 1.05;
+/// Heat capacity of a lumped pack per kWh when the file gives none, kJ/K:
+/// about 6.5 kg of pack per kWh (150 Wh/kg) at about 1 kJ/(kg K).
+pub const PACK_HEAT_CAPACITY_KJK_PER_KWH: f64 = 6.5;
+/// VEHRON's `thermal_mass_kjk`, stated for a pack on the trend model,
+/// which does not read it.
+pub const VEHRON_THERMAL_MASS_KJK: f64 = 25.0;
 /// Highest default charging target SoC (below the battery's soc_max).
 pub const TARGET_SOC_CAP: f64 = 0.8;
 /// Longest a range test may run when the file sets no limit: 200 h.
@@ -51,7 +57,13 @@ fn or_derived(x: f64, default: impl FnOnce() -> f64) -> f64 {
 }
 
 /// Fills the vehicle's derived defaults in place.
-pub fn resolve_vehicle(battery: &mut Battery, motor: &mut Motor, charging: &mut Charging) {
+pub fn resolve_vehicle(battery: &mut Battery, motor: &mut Motor, charging: &mut Charging, pack_thermal: BatteryThermalKind) {
+    // A lumped pack needs a realistic heat capacity (VEHRON's 25 kJ/K
+    // would be a 25 kg pack); the trend model ignores the value.
+    battery.thermal_mass_kjk = or_derived(battery.thermal_mass_kjk, || match pack_thermal {
+        BatteryThermalKind::Lumped => PACK_HEAT_CAPACITY_KJK_PER_KWH * battery.capacity_kwh,
+        BatteryThermalKind::Trend => VEHRON_THERMAL_MASS_KJK,
+    });
     // Before ocv_full_v is filled: outside the ECM, the CV default follows a given one only.
     let given_ocv_full_v = (!battery.ocv_full_v.is_nan()).then_some(battery.ocv_full_v);
     charging.charge_resistance_ohm = or_derived(charging.charge_resistance_ohm, || battery.internal_resistance_ohm);

@@ -172,7 +172,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     }
 
     let warnings = d.finish()?;
-    crate::defaults::resolve_vehicle(&mut battery, &mut motor, &mut charging);
+    crate::defaults::resolve_vehicle(&mut battery, &mut motor, &mut charging, thermal.battery_model);
     Ok(VehicleConfig {
         body,
         battery,

@@ -48,7 +48,7 @@ section! {
         capacity_ah: f64 = derived, Check::PositiveUpTo(1e7), "A*h", "Charge from SoC 1 to 0, which SoC counts (default capacity_kwh / mean OCV over SoC 0..1: the nominal voltage for rint and wasm, (ocv_empty_v + ocv_full_v) / 2 for ecm_2rc, the mean of params.ocv_table_v at 25 °C when a native pack has one)";
         nominal_voltage_v: f64 = required, Check::Range(1.0, 2000.0), "V", "Nominal pack voltage; also the Rint open-circuit voltage";
         internal_resistance_ohm: f64 = required, Check::Range(1e-6, 10.0), "ohm", "Pack internal resistance (R0 of the ECM by default); resistances lie in 1 µohm..10 ohm";
-        thermal_mass_kjk: f64 = (25.0), Check::PositiveUpTo(100_000.0), "kJ/K", "Pack heat capacity of thermal.battery_model: lumped (about 1 kJ/K per kg of pack); the default trend model uses thermal.battery_heat_gain_k_per_j instead";
+        thermal_mass_kjk: f64 = derived, Check::PositiveUpTo(100_000.0), "kJ/K", "Pack heat capacity of thermal.battery_model: lumped (about 1 kJ/K per kg of pack; default 6.5 kJ/K per kWh of capacity_kwh, about 150 Wh/kg at pack level); the trend model uses thermal.battery_heat_gain_k_per_j instead (default there 25, VEHRON's, which has no effect)";
         max_charge_rate_c: f64 = (2.0), Check::PositiveUpTo(100.0), "1/h", "Charge current limit as a C-rate";
         max_discharge_rate_c: f64 = (4.0), Check::PositiveUpTo(100.0), "1/h", "Discharge current limit as a C-rate";
         soc_init: f64 = (1.0), Check::Fraction, "", "Initial state of charge; must lie in [soc_min, soc_max]";

@@ -110,6 +110,14 @@ fn resolved(v: &VehicleConfig, path: &str) -> Json {
 }
 
 #[test]
+fn a_lumped_pack_defaults_to_a_realistic_heat_capacity() {
+    // 60 kWh at 6.5 kJ/K per kWh: 390 kJ/K (about a 400 kg pack), not VEHRON's 25.
+    assert_eq!(resolved(&vehicle("thermal.battery_model: lumped"), "battery.thermal_mass_kjk"), serde_json::json!(6.5 * 60.0));
+    assert_eq!(resolved(&vehicle(""), "battery.thermal_mass_kjk"), serde_json::json!(25.0));
+    assert_eq!(resolved(&vehicle("thermal.battery_model: lumped\nbattery.thermal_mass_kjk: 80"), "battery.thermal_mass_kjk"), serde_json::json!(80.0));
+}
+
+#[test]
 fn regen_ceiling_defaults_to_045_of_peak_power_and_torque_to_peak_torque() {
     let v = vehicle("");
     assert_eq!(resolved(&v, "motor.max_regen_power_kw"), serde_json::json!(0.45 * 150.0));

@@ -130,11 +130,12 @@ fn below_top_speed_nothing_is_cut() {
 }
 
 /// Every packaged vehicle at constant speeds 10..=250 km/h (every 30), then on a
-/// ramp to 250 km/h and back (braking above and below top speed).
+/// ramp to 300 km/h and back (braking above and below top speed; the
+/// FASTSim Tesla tops out at 252 km/h).
 #[test]
 fn no_packaged_vehicle_books_a_negative_loss_from_10_to_250_kmh() {
     let dir = tempfile::tempdir().unwrap();
-    write(dir.path(), "ramp.csv", "time_s,speed_kmh\n0,0\n40,250\n50,250\n70,0\n");
+    write(dir.path(), "ramp.csv", "time_s,speed_kmh\n0,0\n48,300\n58,300\n82,0\n");
     for (i, vehicle) in packaged_vehicles().iter().enumerate() {
         let name = vehicle.file_stem().unwrap().to_string_lossy().into_owned();
         for kmh in (10..=250).step_by(30) {
@@ -142,8 +143,8 @@ fn no_packaged_vehicle_books_a_negative_loss_from_10_to_250_kmh() {
             assert_sound_books(&s, &format!("{name} at {kmh} km/h"));
         }
         let (_, s) = summary_of(dir.path(), vehicle, &cycle_testcase("ramp.csv"), &format!("v{i}_ramp"));
-        assert_sound_books(&s, &format!("{name} on the ramp to 250 km/h"));
-        assert!(term(&s, "traction_overspeed") > 0.0, "{name}: every packaged vehicle tops out below 250 km/h");
+        assert_sound_books(&s, &format!("{name} on the ramp to 300 km/h"));
+        assert!(term(&s, "traction_overspeed") > 0.0, "{name}: every packaged vehicle tops out below 300 km/h");
     }
 }
 

@@ -114,21 +114,7 @@ mod tests {
     use crate::hvac::CabinLoad;
 
     fn cabin() -> CabinParams {
-        CabinParams {
-            rated_power_w: 5000.0,
-            cabin_volume_m3: 2.8,
-            cop_cooling: 2.5,
-            cop_heating: 2.0,
-            interior_thermal_mass_jk: 75e3,
-            body_ua_wk: 120.0,
-            speed_ua_per_ms_wk: 3.0,
-            glazed_area_m2: 2.2,
-            solar_transmittance: 0.55,
-            fresh_air_ach: 8.0,
-            occupant_sensible_w: 75.0,
-            control_tau_s: 240.0,
-            deadband_k: 0.25,
-        }
+        CabinParams { rated_power_w: 5000.0, ..crate::hvac::test_cabin() }
     }
 
     fn hp() -> HeatPumpParams {

@@ -145,26 +145,32 @@ impl HvacModel for CabinLoad {
     }
 }
 
+/// A sedan cabin (4.5 kW) that unit tests across the crate start from.
+#[cfg(test)]
+pub(crate) fn test_cabin() -> CabinParams {
+    CabinParams {
+        rated_power_w: 4500.0,
+        cabin_volume_m3: 2.8,
+        cop_cooling: 2.5,
+        cop_heating: 2.0,
+        interior_thermal_mass_jk: 75e3,
+        body_ua_wk: 120.0,
+        speed_ua_per_ms_wk: 3.0,
+        glazed_area_m2: 2.2,
+        solar_transmittance: 0.55,
+        fresh_air_ach: 8.0,
+        occupant_sensible_w: 75.0,
+        control_tau_s: 240.0,
+        deadband_k: 0.25,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn sedan() -> CabinParams {
-        CabinParams {
-            rated_power_w: 4500.0,
-            cabin_volume_m3: 2.8,
-            cop_cooling: 2.5,
-            cop_heating: 2.0,
-            interior_thermal_mass_jk: 75e3,
-            body_ua_wk: 120.0,
-            speed_ua_per_ms_wk: 3.0,
-            glazed_area_m2: 2.2,
-            solar_transmittance: 0.55,
-            fresh_air_ach: 8.0,
-            occupant_sensible_w: 75.0,
-            control_tau_s: 240.0,
-            deadband_k: 0.25,
-        }
+        super::test_cabin()
     }
 
     #[test]

@@ -151,27 +151,33 @@ fn bracket(axis: &[f64], x: f64) -> (usize, f64) {
     (i, (x - axis[i]) / (axis[i + 1] - axis[i]))
 }
 
+/// A 160 kW, 320 N·m, 14 000 rpm motor that unit tests across the crate
+/// start from (struct update syntax changes what a test needs).
+#[cfg(test)]
+pub(crate) fn test_motor() -> MotorParams {
+    let max = 14_000.0 * vehron_core::RPM_TO_RADS;
+    MotorParams {
+        peak_power_w: 160e3,
+        peak_torque_nm: 320.0,
+        max_speed_rads: max,
+        base_speed_rads: MotorParams::derive_base_speed(160e3, 320.0, max, None),
+        regen_power_w: 160e3,
+        regen_torque_nm: 320.0,
+        base_efficiency: 0.93,
+        min_efficiency: 0.7,
+        max_efficiency: 0.98,
+        regen_efficiency: None,
+        inverter_efficiency: 0.97,
+        map: None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use vehron_core::RPM_TO_RADS;
 
     fn sedan() -> MotorParams {
-        let max = 14_000.0 * RPM_TO_RADS;
-        MotorParams {
-            peak_power_w: 160e3,
-            peak_torque_nm: 320.0,
-            max_speed_rads: max,
-            base_speed_rads: MotorParams::derive_base_speed(160e3, 320.0, max, None),
-            regen_power_w: 160e3,
-            regen_torque_nm: 320.0,
-            base_efficiency: 0.93,
-            min_efficiency: 0.7,
-            max_efficiency: 0.98,
-            regen_efficiency: None,
-            inverter_efficiency: 0.97,
-            map: None,
-        }
+        super::test_motor()
     }
 
     #[test]

@@ -68,7 +68,7 @@ impl MotorDerate {
 mod tests {
     use super::*;
     use crate::motor::MotorParams;
-    use vehron_core::{RPM_TO_RADS, ZERO_C_K};
+    use vehron_core::ZERO_C_K;
 
     fn derate() -> MotorDerate {
         // 160 kW / 320 N·m peak, 80 kW / 200 N·m continuous, 120 → 160 °C.
@@ -76,21 +76,7 @@ mod tests {
     }
 
     fn peak() -> MotorParams {
-        let max = 14_000.0 * RPM_TO_RADS;
-        MotorParams {
-            peak_power_w: 160e3,
-            peak_torque_nm: 320.0,
-            max_speed_rads: max,
-            base_speed_rads: MotorParams::derive_base_speed(160e3, 320.0, max, None),
-            regen_power_w: 72e3,
-            regen_torque_nm: 250.0,
-            base_efficiency: 0.93,
-            min_efficiency: 0.7,
-            max_efficiency: 0.98,
-            regen_efficiency: None,
-            inverter_efficiency: 0.97,
-            map: None,
-        }
+        MotorParams { regen_power_w: 72e3, regen_torque_nm: 250.0, ..crate::motor::test_motor() }
     }
 
     #[test]

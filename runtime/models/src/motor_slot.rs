@@ -101,20 +101,7 @@ mod tests {
             let efficiency = speeds.iter().flat_map(|s| torques.iter().map(move |t| 0.8 + 1e-4 * s + 1e-4 * t)).collect();
             EfficiencyMap { speeds_rads: speeds, torques_nm: torques, efficiency }
         });
-        MotorParams {
-            peak_power_w: 160e3,
-            peak_torque_nm: 320.0,
-            max_speed_rads: max,
-            base_speed_rads: MotorParams::derive_base_speed(160e3, 320.0, max, None),
-            regen_power_w: 72e3,
-            regen_torque_nm: 250.0,
-            base_efficiency: 0.93,
-            min_efficiency: 0.7,
-            max_efficiency: 0.98,
-            regen_efficiency: None,
-            inverter_efficiency: 0.97,
-            map,
-        }
+        MotorParams { regen_power_w: 72e3, regen_torque_nm: 250.0, map, ..crate::motor::test_motor() }
     }
 
     #[test]

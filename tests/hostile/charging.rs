@@ -124,8 +124,9 @@ fn calibrate_on_the_wall_basis_hits_the_wall_figure_of_the_summary() {
     let beta_dc = cal("dc", "dc.yaml");
     let beta_wall = cal("wall", "wall.yaml");
     assert!(beta_wall > beta_dc, "the wall figure carries the recharge losses, so less braking is left to absorb: {beta_wall} vs {beta_dc}");
-    let r = vehron(tmp.path(), &["run", "--vehicle", "wall.yaml", "--testcase", "t.yaml", "--quiet", "--output", "out"], DEADLINE);
-    r.assert_ok();
+    let r = vehron(tmp.path(), &["run", "--vehicle", "wall.yaml", "--testcase", "t.yaml", "--output", "out"], DEADLINE);
+    // The headline gives both bases, so a user compares with the published figure.
+    r.assert_ok().assert_stderr_contains(" kWh/100 km at the battery terminals, 14.50 at the wall");
     let s = summary(tmp.path());
     let wall = s["kwh_per_100km_wall"].as_f64().unwrap();
     assert!((wall - 14.5).abs() < 14.5 * 1e-4, "{wall}");

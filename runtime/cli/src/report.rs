@@ -65,7 +65,7 @@ impl Progress {
     }
 }
 
-pub fn headline(run: &RunResult, dir: &Path) {
+pub fn headline(run: &RunResult, vehicle: &vehron_config::VehicleConfig, dir: &Path) {
     for w in &run.warnings {
         say(&format!("warning: {w}"));
     }
@@ -75,6 +75,9 @@ pub fn headline(run: &RunResult, dir: &Path) {
         eprintln!("range     {:.1} km from SoC {:.3} to soc_min", run.distance_km(), run.soc_initial);
     }
     eprintln!("energy    {}", vehron_case::energy_terms::headline(&run.ledger));
-    eprintln!("          {:.2} kWh/100 km", run.kwh_per_100km());
+    // Published WLTP figures are wall energy, so the headline gives both.
+    let km = run.distance_km();
+    let wall = if km > 0.0 { vehron_engine::plan::wall_energy_j(vehicle, &run.ledger) / 3.6e6 / km * 100.0 } else { 0.0 };
+    eprintln!("          {:.2} kWh/100 km at the battery terminals, {wall:.2} at the wall", run.kwh_per_100km());
     eprintln!("case      {}", shown(&dir.display().to_string()));
 }

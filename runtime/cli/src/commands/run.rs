@@ -88,7 +88,7 @@ pub fn execute(v: &VehicleConfig, t: &TestcaseConfig, parent: &Path, flags: &Out
         println!("{}", serde_json::to_string_pretty(&s).expect("summary serialises"));
     }
     if !quiet {
-        report::headline(&run, &dir);
+        report::headline(&run, inputs.vehicle, &dir);
     }
     if !flags.json {
         // For scripts: `dir=$(vehron run ...)`.

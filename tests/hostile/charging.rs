@@ -130,6 +130,8 @@ fn calibrate_on_the_wall_basis_hits_the_wall_figure_of_the_summary() {
     let s = summary(tmp.path());
     let wall = s["kwh_per_100km_wall"].as_f64().unwrap();
     assert!((wall - 14.5).abs() < 14.5 * 1e-4, "{wall}");
+    let readme = std::fs::read_to_string(visible_dirs(&tmp.path().join("out")).pop().unwrap().join("README.md")).unwrap();
+    assert!(readme.contains(", 14.50 kWh/100 km at the wall (`kwh_per_100km_wall`)"), "{readme}");
     let from_wh = s["wall_energy_wh"].as_f64().unwrap() / 10.0 / s["distance_km"].as_f64().unwrap();
     assert!((wall - from_wh).abs() < 1e-6 * wall, "distance_km is rounded to 6 decimals");
     assert!(wall > s["kwh_per_100km"].as_f64().unwrap());

@@ -85,7 +85,9 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     let _ = writeln!(s, "- Initial SoC: {:.4}", run.soc_initial);
     let _ = writeln!(s, "- Final SoC: {:.4}", last.soc);
     let _ = writeln!(s, "- Net energy: {:.2} Wh", wh(l.net_j()));
-    let _ = writeln!(s, "- Consumption: {:.2} kWh/100 km", run.kwh_per_100km());
+    let km = run.distance_km();
+    let wall = if km > 0.0 { vehron_engine::plan::wall_energy_j(v, l) / 3.6e6 / km * 100.0 } else { 0.0 };
+    let _ = writeln!(s, "- Consumption: {:.2} kWh/100 km at the battery terminals, {wall:.2} kWh/100 km at the wall (`kwh_per_100km_wall`)", run.kwh_per_100km());
     let _ = writeln!(s, "- Regen stored: {:.2} Wh", wh(l.regen_j));
     if let Some(p) = run.cycle_passes {
         let _ = writeln!(s, "- Drive-cycle passes: {p:.3}");

@@ -64,18 +64,26 @@ impl Table {
         let Some(cols) = self.axes.get(1) else {
             return self.values[i] + (self.values[i + 1] - self.values[i]) * fi;
         };
-        let n = cols.points.len();
-        let (j, fj) = bracket(&cols.points, at[1]);
-        let v = |a: usize, b: usize| self.values[a * n + b];
-        let lo = v(i, j) + (v(i, j + 1) - v(i, j)) * fj;
-        let hi = v(i + 1, j) + (v(i + 1, j + 1) - v(i + 1, j)) * fj;
-        lo + (hi - lo) * fi
+        grid_at(&self.values, cols.points.len(), (i, fi), bracket(&cols.points, at[1]))
     }
 }
 
+/// Bilinear interpolation on a row-major grid of `n_cols` columns, between
+/// the cells [`bracket`] found on each axis (the one formula the tables and
+/// the motor's efficiency map share).
+#[inline]
+pub fn grid_at(values: &[f64], n_cols: usize, (i, fi): (usize, f64), (j, fj): (usize, f64)) -> f64 {
+    let v = |a: usize, b: usize| values[a * n_cols + b];
+    let lo = v(i, j) + (v(i, j + 1) - v(i, j)) * fj;
+    let hi = v(i + 1, j) + (v(i + 1, j + 1) - v(i + 1, j)) * fj;
+    lo + (hi - lo) * fi
+}
+
 /// The grid cell holding `x` (its lower index) and the fraction across it,
-/// clamped to the axis; NaN reads as the first point.
-fn bracket(points: &[f64], x: f64) -> (usize, f64) {
+/// clamped to the axis; NaN reads as the first point. The axis has at
+/// least two strictly increasing points.
+#[inline]
+pub fn bracket(points: &[f64], x: f64) -> (usize, f64) {
     let n = points.len();
     if x.is_nan() || x <= points[0] {
         return (0, 0.0);

@@ -2,6 +2,8 @@
 //! speed, constant power above it; separate generating limits), a scalar
 //! efficiency model or a bilinear efficiency map, and the inverter.
 
+use vehron_core::params::{bracket, grid_at};
+
 /// Envelope and efficiency parameters, SI.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotorParams {
@@ -127,28 +129,8 @@ impl EfficiencyMap {
     #[inline]
     pub fn lookup(&self, speed_rads: f64, torque_nm: f64) -> f64 {
         let t = if self.torques_nm[0] >= 0.0 { torque_nm.abs() } else { torque_nm };
-        let (i, fx) = bracket(&self.speeds_rads, speed_rads);
-        let (j, fy) = bracket(&self.torques_nm, t);
-        let nt = self.torques_nm.len();
-        let e = |a: usize, b: usize| self.efficiency[a * nt + b];
-        let lo = e(i, j) + (e(i, j + 1) - e(i, j)) * fy;
-        let hi = e(i + 1, j) + (e(i + 1, j + 1) - e(i + 1, j)) * fy;
-        lo + (hi - lo) * fx
+        grid_at(&self.efficiency, self.torques_nm.len(), bracket(&self.speeds_rads, speed_rads), bracket(&self.torques_nm, t))
     }
-}
-
-/// Index of the cell containing `x` and the fraction across it.
-fn bracket(axis: &[f64], x: f64) -> (usize, f64) {
-    let n = axis.len();
-    if x <= axis[0] {
-        return (0, 0.0);
-    }
-    if x >= axis[n - 1] {
-        return (n - 2, 1.0);
-    }
-    let i = axis.partition_point(|a| *a <= x) - 1;
-    let i = i.min(n - 2);
-    (i, (x - axis[i]) / (axis[i + 1] - axis[i]))
 }
 
 /// A 160 kW, 320 N·m, 14 000 rpm motor that unit tests across the crate

@@ -27,6 +27,11 @@ impl PackLimits {
     /// were, bit for bit.
     #[inline]
     fn current_ceilings_a(&self, e_eff: f64, r_eff: f64) -> (f64, f64) {
+        // No window (the common case): skip the two divisions per call,
+        // which cost a tenth of a native battery step.
+        if self.min_voltage_v == f64::NEG_INFINITY && self.max_voltage_v == f64::INFINITY {
+            return (self.max_discharge_current_a, self.max_charge_current_a);
+        }
         let dis = self.max_discharge_current_a.min(((e_eff - self.min_voltage_v) / r_eff).max(0.0));
         let chg = self.max_charge_current_a.min(((self.max_voltage_v - e_eff) / r_eff).max(0.0));
         (dis, chg)

@@ -88,15 +88,7 @@ pub fn read_dc_curve(path: Option<&str>, d: &mut Diags, node: Option<&Node>, fil
         yaml_path: "charging.dc_curve_file",
         hint: "relative paths are resolved against the vehicle file's folder",
     };
-    let at = reference.read(path, d, inputs)?;
-    let input = &inputs[at];
-    match parse_dc_curve(&String::from_utf8_lossy(&input.bytes), &input.display) {
-        Ok(c) => Some(c),
-        Err(e) => {
-            d.items.extend(e.diagnostics);
-            None
-        }
-    }
+    reference.read_parsed(path, d, inputs, parse_dc_curve)
 }
 
 #[cfg(test)]

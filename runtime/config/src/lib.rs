@@ -140,6 +140,20 @@ pub(crate) struct Reference<'a> {
 }
 
 impl Reference<'_> {
+    /// [`Reference::read`], then `parse(text, display)` of the file's bytes;
+    /// the parser's diagnostics join `d`.
+    pub fn read_parsed<T>(self, rel: &str, d: &mut Diags, inputs: &mut Vec<InputFile>, parse: impl FnOnce(&str, &str) -> Result<T, ConfigError>) -> Option<T> {
+        let at = self.read(rel, d, inputs)?;
+        let input = &inputs[at];
+        match parse(&String::from_utf8_lossy(&input.bytes), &input.display) {
+            Ok(x) => Some(x),
+            Err(e) => {
+                d.items.extend(e.diagnostics);
+                None
+            }
+        }
+    }
+
     pub fn read(self, rel: &str, d: &mut Diags, inputs: &mut Vec<InputFile>) -> Option<usize> {
         match self.files.resolve(self.base_dir, rel, self.kind) {
             Ok(r) => {

@@ -167,17 +167,8 @@ fn check_route(route: &Route, d: &mut Diags, rpos: &dyn Fn(&str) -> Option<crate
         yaml_path: "route.drive_cycle_file",
         hint: "relative paths are resolved against the testcase file's folder; `vehron list-examples` shows the packaged cycles",
     };
-    let at = reference.read(path, d, inputs)?;
-    let input = &inputs[at];
-    let text = String::from_utf8_lossy(&input.bytes);
     let name = Path::new(path).file_stem().map_or(path.clone(), |s| s.to_string_lossy().into_owned());
-    match parse_cycle(&text, &input.display, &name) {
-        Ok(c) => Some(c),
-        Err(e) => {
-            d.items.extend(e.diagnostics);
-            None
-        }
-    }
+    reference.read_parsed(path, d, inputs, |text, display| parse_cycle(text, display, &name))
 }
 
 /// Density and pressure are two ways to state the same thing: one only.

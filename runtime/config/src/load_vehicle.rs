@@ -359,15 +359,7 @@ fn check_motor(m: &Motor, d: &mut Diags, node: Option<&Node>, files: &dyn FileSo
                 yaml_path: "motor.map_file",
                 hint: "relative paths are resolved against the vehicle file's folder",
             };
-            let at = reference.read(path, d, inputs)?;
-            let input = &inputs[at];
-            match parse_motor_map(&String::from_utf8_lossy(&input.bytes), &input.display) {
-                Ok(map) => Some(map),
-                Err(e) => {
-                    d.items.extend(e.diagnostics);
-                    None
-                }
-            }
+            reference.read_parsed(path, d, inputs, parse_motor_map)
         }
         (_, Some(_)) => {
             d.warn(pos("map_file"), "motor.map_file", format!("ignored because motor.model is `{}`", m.model), Some("set `model: efficiency_map` to use the map".into()));

@@ -303,15 +303,7 @@ fn csv_table(d: &mut Diags, entries: &[(Key, Node)], path: &str, src: &ParamFile
         yaml_path: &csv_path,
         hint: "relative paths are resolved against the vehicle file's folder",
     };
-    let at = reference.read(&rel, d, inputs)?;
-    let input = &inputs[at];
-    match parse_table_csv(&String::from_utf8_lossy(&input.bytes), &input.display) {
-        Ok(t) => Some(t),
-        Err(e) => {
-            d.items.extend(e.diagnostics);
-            None
-        }
-    }
+    reference.read_parsed(&rel, d, inputs, parse_table_csv)
 }
 
 /// `name[unit]` of a CSV header cell.

@@ -6,28 +6,50 @@
 //! [`VehicleConfig::inputs`]), so loading carries no position tables.
 
 use crate::diag::{ConfigError, Diags};
+use crate::files::InputFile;
+use crate::load_testcase::TestcaseConfig;
 use crate::load_vehicle::VehicleConfig;
 use crate::yaml::{Node, Pos};
 
-/// Collects located errors against a loaded vehicle's file.
+/// Collects located errors against one loaded file of the pair (the
+/// vehicle's, or the testcase's).
 pub struct PairCheck<'v> {
-    vehicle: &'v VehicleConfig,
-    /// The vehicle's YAML tree, parsed again on the first error only.
+    inputs: &'v [InputFile],
+    /// The role of the file the errors point into (`vehicle`, `testcase`).
+    role: &'static str,
+    /// The file's YAML tree, parsed again on the first error only.
     root: Option<Option<Node>>,
     d: Diags,
 }
 
 impl<'v> PairCheck<'v> {
+    /// Errors against the vehicle file.
     pub fn new(vehicle: &'v VehicleConfig) -> Self {
-        let file = vehicle.inputs.iter().find(|f| f.role == "vehicle").map_or_else(|| "vehicle".to_string(), |f| f.display.clone());
-        Self { vehicle, root: None, d: Diags::new(file) }
+        Self::of(&vehicle.inputs, "vehicle", "vehicle")
     }
 
-    /// Records an error at `section.key` of the vehicle file: the key's
-    /// position when the file sets it, else the section's, else none.
+    /// Errors against the testcase file.
+    pub fn for_testcase(testcase: &'v TestcaseConfig) -> Self {
+        Self::of(&testcase.inputs, "testcase", "the testcase")
+    }
+
+    fn of(inputs: &'v [InputFile], role: &'static str, unnamed: &str) -> Self {
+        let file = inputs.iter().find(|f| f.role == role).map_or_else(|| unnamed.to_string(), |f| f.display.clone());
+        Self { inputs, role, root: None, d: Diags::new(file) }
+    }
+
+    /// Records an error at `section.key` of the file: the key's position
+    /// when the file sets it, else the section's, else none.
     pub fn error(&mut self, section: &str, key: &str, message: impl Into<String>, hint: Option<String>) {
-        let pos = self.locate(section, key);
+        let pos = self.locate(&[section, key]).or_else(|| self.locate(&[section]));
         self.d.error(pos, &format!("{section}.{key}"), message, hint);
+    }
+
+    /// Records an error at the value of the key `path` names (any depth),
+    /// positioned only when the file sets that key.
+    pub fn error_at_value(&mut self, path: &[&str], message: impl Into<String>, hint: Option<String>) {
+        let pos = self.tree().and_then(|root| crate::entry(root, path)).map(|(_, value)| value.pos);
+        self.d.error(pos, &path.join("."), message, hint);
     }
 
     /// `Err` with every recorded error, in the usual located form.
@@ -35,11 +57,19 @@ impl<'v> PairCheck<'v> {
         self.d.finish().map(|_| ())
     }
 
-    fn locate(&mut self, section: &str, key: &str) -> Option<Pos> {
-        let vehicle = self.vehicle;
-        let root = self.root.get_or_insert_with(|| crate::reparse(vehicle.inputs.iter().find(|f| f.role == "vehicle")?));
-        let root = root.as_ref()?;
-        crate::entry(root, &[section, key]).or_else(|| crate::entry(root, &[section])).map(|(key_pos, _)| key_pos)
+    /// The recorded errors as one message, for a caller that refuses the
+    /// pair after recording at least one.
+    pub fn into_message(self) -> String {
+        self.finish().map_or_else(|e| e.to_string(), |_| String::new())
+    }
+
+    fn locate(&mut self, path: &[&str]) -> Option<Pos> {
+        crate::entry(self.tree()?, path).map(|(key_pos, _)| key_pos)
+    }
+
+    fn tree(&mut self) -> Option<&Node> {
+        let (inputs, role) = (self.inputs, self.role);
+        self.root.get_or_insert_with(|| crate::reparse(inputs.iter().find(|f| f.role == role)?)).as_ref()
     }
 }
 

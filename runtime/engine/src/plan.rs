@@ -403,18 +403,13 @@ fn motor_divisor(t: &TestcaseConfig) -> Result<RateDivisor, String> {
     if asked <= 1 {
         return Ok(divisor(1));
     }
-    let file = t.inputs.iter().find(|f| f.role == "testcase");
-    let tree = file.and_then(vehron_config::reparse);
-    let pos = tree.as_ref().and_then(|n| vehron_config::entry(n, &["simulation", "rate_divisors", "motor"])).map(|(_, v)| v.pos);
-    Err(vehron_config::Diagnostic {
-        severity: vehron_config::Severity::Error,
-        file: file.map_or_else(|| "the testcase".into(), |f| f.display.clone()),
-        pos,
-        yaml_path: "simulation.rate_divisors.motor".into(),
-        message: format!("must be 1, found {asked}: the motor slot answers every master step's torque request, so the speed trace can be followed"),
-        hint: Some("remove the key or set it to 1; make a slow motor model cheaper instead, or raise simulation.dt_s".into()),
-    }
-    .to_string())
+    let mut p = vehron_config::PairCheck::for_testcase(t);
+    p.error_at_value(
+        &["simulation", "rate_divisors", "motor"],
+        format!("must be 1, found {asked}: the motor slot answers every master step's torque request, so the speed trace can be followed"),
+        Some("remove the key or set it to 1; make a slow motor model cheaper instead, or raise simulation.dt_s".into()),
+    );
+    Err(p.into_message())
 }
 
 /// The coastdown curve in SI (the file gives it per km/h).
@@ -480,7 +475,7 @@ fn no_charger(v: &VehicleConfig, key: &str, supply: &str) -> String {
         format!("is 0 but the testcase charges on {supply} (charging.mode)"),
         Some(format!("give the vehicle's {supply} power limit in kW, or set the testcase's charging.enabled: false")),
     );
-    p.finish().map_or_else(|e| e.to_string(), |_| String::new())
+    p.into_message()
 }
 
 /// The pack takes no charge above its soc_max, so a higher target would
@@ -490,18 +485,13 @@ fn check_target_below_soc_max(v: &VehicleConfig, t: &TestcaseConfig, target_soc:
     if target_soc <= soc_max {
         return Ok(());
     }
-    let file = t.inputs.iter().find(|f| f.role == "testcase");
-    let tree = file.and_then(vehron_config::reparse);
-    let pos = tree.as_ref().and_then(|n| vehron_config::entry(n, &["charging", "target_soc"])).map(|(_, v)| v.pos);
-    Err(vehron_config::Diagnostic {
-        severity: vehron_config::Severity::Error,
-        file: file.map_or_else(|| "the testcase".into(), |f| f.display.clone()),
-        pos,
-        yaml_path: "charging.target_soc".into(),
-        message: format!("must not exceed the vehicle's battery.soc_max ({soc_max}), found {target_soc}: the pack takes no charge above it, so the charge would never end"),
-        hint: Some(format!("set it to at most {soc_max}, or raise battery.soc_max in the vehicle file")),
-    }
-    .to_string())
+    let mut p = vehron_config::PairCheck::for_testcase(t);
+    p.error_at_value(
+        &["charging", "target_soc"],
+        format!("must not exceed the vehicle's battery.soc_max ({soc_max}), found {target_soc}: the pack takes no charge above it, so the charge would never end"),
+        Some(format!("set it to at most {soc_max}, or raise battery.soc_max in the vehicle file")),
+    );
+    Err(p.into_message())
 }
 
 /// With CV on, the CV current at the target SoC is (V_cv − OCV) / R; at or

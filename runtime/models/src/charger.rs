@@ -38,7 +38,7 @@ impl Supply {
 }
 
 /// Inlet power by SoC: linear between points, flat beyond the ends. At
-/// least one point, SoC strictly increasing (checked at load).
+/// least two points, SoC strictly increasing (checked at load).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PowerCurve {
     pub soc: Vec<f64>,
@@ -47,16 +47,10 @@ pub struct PowerCurve {
 
 impl PowerCurve {
     pub fn at(&self, soc: f64) -> f64 {
-        let (x, y) = (&self.soc, &self.power_w);
-        let n = x.len();
-        if soc <= x[0] {
-            return y[0];
-        }
-        if soc >= x[n - 1] {
-            return y[n - 1];
-        }
-        let i = x.partition_point(|&s| s <= soc) - 1;
-        y[i] + (y[i + 1] - y[i]) * (soc - x[i]) / (x[i + 1] - x[i])
+        // The same clamped lookup as the tables' (vehron-core).
+        let (i, f) = vehron_core::params::bracket(&self.soc, soc);
+        let y = &self.power_w;
+        y[i] + (y[i + 1] - y[i]) * f
     }
 }
 

@@ -1,0 +1,10 @@
+//! The go build: project sources → core wasm module.
+
+use super::{BuildOptions, CoreModule};
+use crate::error::AuthorError;
+use crate::project::Project;
+
+pub(super) fn core_module(project: &Project, opts: &BuildOptions) -> Result<CoreModule, AuthorError> {
+    let _ = (project, opts);
+    Err(AuthorError::new("the go build is not written yet"))
+}

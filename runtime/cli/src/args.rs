@@ -152,6 +152,12 @@ fn slot_names() -> clap::builder::PossibleValuesParser {
 
 #[derive(Subcommand, Debug)]
 pub enum ModelCommand {
+    /// Write a new model project (slot × language) with its SDK, WIT, README, test and trace.
+    New(ModelNewArgs),
+    /// Build a model project (written by `model new`) into a component in DIR/out/.
+    Build(ModelBuildArgs),
+    /// Run a component on a trace of its input records; write and check its outputs.
+    Test(ModelTestArgs),
     /// World, version, exports, imports, declared parameters and sha256.
     Inspect {
         /// A component file, or a packaged model by name (`ecm_2rc_battery`; `vehron list-examples` lists them).
@@ -263,4 +269,59 @@ mod tests {
             walk(sub, &sub_path, missing);
         }
     }
+}
+
+#[derive(clap::Args, Debug)]
+pub struct ModelNewArgs {
+    /// The model's name: lower-case letters, digits and dashes (`my-battery`); also the folder written.
+    pub name: String,
+    /// The slot the model fills.
+    #[arg(long, value_parser = slot_names())]
+    pub slot: String,
+    /// The language of the project.
+    #[arg(long, value_parser = ["rust", "c", "go"])]
+    pub lang: String,
+    /// The folder to write the project into (default: ./NAME). It must not exist or be empty.
+    #[arg(long)]
+    pub dir: Option<PathBuf>,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct ModelBuildArgs {
+    /// The project folder (holding vehron-model.toml).
+    #[arg(default_value = ".")]
+    pub dir: PathBuf,
+    /// A build cache shared between projects (Cargo target dir, Go build cache). The output does not depend on it.
+    #[arg(long)]
+    pub cache_dir: Option<PathBuf>,
+    /// Show the toolchain's commands and output.
+    #[arg(long, short)]
+    pub verbose: bool,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct ModelTestArgs {
+    /// A component file, or a packaged model by name.
+    pub file: PathBuf,
+    /// The slot to load it into (default: the one its WIT world names).
+    #[arg(long, value_parser = slot_names())]
+    pub slot: Option<String>,
+    /// A scalar parameter, `name=value` (repeatable).
+    #[arg(long = "param", value_name = "NAME=VALUE")]
+    pub params: Vec<String>,
+    /// A YAML file of parameters, as the vehicle's `params:` map (tables as CSV references).
+    #[arg(long = "params", value_name = "FILE")]
+    pub params_file: Option<PathBuf>,
+    /// A setup field, `name=value`, over the reference setup (repeatable).
+    #[arg(long = "setup", value_name = "NAME=VALUE")]
+    pub setup: Vec<String>,
+    /// CSV of input records: one column per WIT input field (`power_demand_w`, ...).
+    #[arg(long)]
+    pub trace: PathBuf,
+    /// Where to write the outputs (CSV): every output field and channel per row.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Also run the native twin of the slot on the same trace and report the differences.
+    #[arg(long, value_name = "MODEL")]
+    pub against: Option<String>,
 }

@@ -1,88 +1,13 @@
-//! `vehron model inspect|check`.
+//! `vehron model check`: initialise a component with defaults, drive the
+//! standard load profile of its slot, check every output.
 
-use crate::args::ModelCommand;
+use super::read;
 use crate::error::CliError;
-use crate::report::shown;
-use crate::{packaged, slots};
+use crate::slots;
 use std::path::Path;
 use std::time::Instant;
-use vehron_core::slots::{ModelInfo, MotorInput, MotorModel, MotorOutput, MotorSetup, SlotDef, SlotError, SLOTS};
-use vehron_core::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup, ParamShape};
-
-pub fn model(m: ModelCommand) -> Result<(), CliError> {
-    match m {
-        ModelCommand::Inspect { file } => inspect(&file),
-        ModelCommand::Check { file, slot } => check(&file, &slot),
-    }
-}
-
-/// The component's bytes and the name to show: the file when it exists
-/// (read bounded: a device, FIFO or sparse giant is refused before it is
-/// read), else a packaged model named by its file name (`ecm_2rc_battery`,
-/// with or without `.wasm`, or the repository path `resources/models/NAME`).
-fn read(file: &Path) -> Result<(Vec<u8>, String), CliError> {
-    let display = file.display().to_string();
-    if std::fs::symlink_metadata(file).is_err() {
-        return packaged_model(file).ok_or_else(|| {
-            let models = packaged::of_kind("models").map(|(n, _)| n).filter(|n| n.ends_with(".wasm")).collect::<Vec<_>>().join(", ");
-            CliError::input(format!("{display}: cannot read: no such file"), Some(format!("give a component file, or a packaged model by name: {models}")))
-        });
-    }
-    vehron_config::read_bounded(file, vehron_config::InputKind::Wasm).map(|b| (b, display.clone())).map_err(|e| CliError::input(format!("{display}: {}", e.message), e.hint))
-}
-
-fn packaged_model(file: &Path) -> Option<(Vec<u8>, String)> {
-    let parent = file.parent().map(Path::to_path_buf).unwrap_or_default();
-    if !(parent.as_os_str().is_empty() || parent.ends_with("resources/models")) {
-        return None;
-    }
-    let name = file.file_name()?.to_str()?;
-    let name = if name.ends_with(".wasm") { name.to_string() } else { format!("{name}.wasm") };
-    packaged::lookup("wasm", &name).map(|(n, b)| (b.to_vec(), format!("packaged:{n}")))
-}
-
-fn inspect(file: &Path) -> Result<(), CliError> {
-    let (bytes, display) = read(file)?;
-    let host = slots::new_host().map_err(CliError::run)?;
-    let i = host.inspect(&bytes, &display).map_err(|e| CliError::input(e.to_string(), None))?;
-    println!("file       {}", i.path);
-    println!("sha256     {}", i.sha256);
-    println!("size       {} bytes", i.size_bytes);
-    println!("world      {}:{}@{} ({})", i.package, i.world, i.version, i.interface);
-    println!("slot       {} (WIT {}@{})", i.slot, i.package, i.version);
-    println!("model      {} {} — {}", shown(&i.info.name), shown(&i.info.version), shown(&i.info.description));
-    match &i.info.provenance {
-        Some(p) => println!("provenance {}; licence {}{}", shown(&p.author), shown(&p.license), p.url.as_deref().map_or_else(String::new, |u| format!("; {}", shown(u)))),
-        None => println!("provenance (not stated: WIT {} has no provenance)", i.version),
-    }
-    println!("wasi       {}", if i.uses_wasi { "imports WASI (runs in the locked-down deterministic WASI context)" } else { "none" });
-    println!("exports    {}", i.exports.join(", "));
-    println!("imports    {}", if i.imports.is_empty() { "(none)".to_string() } else { i.imports.join(", ") });
-    print_params(&i.info);
-    if !i.info.channels.is_empty() {
-        println!("channels   {}", i.info.channels.iter().map(|c| format!("{} [{}]", shown(&c.name), shown(&c.unit))).collect::<Vec<_>>().join(", "));
-    }
-    Ok(())
-}
-
-/// One line per parameter: a scalar with its default, a table with its
-/// axes (names and units, in order) and whether the YAML must give it.
-fn print_params(info: &ModelInfo) {
-    println!("parameters");
-    for p in &info.params {
-        match &p.shape {
-            ParamShape::Scalar => {
-                let default = p.default_value.map_or_else(|| "-".to_string(), |v| v.to_string());
-                println!("  {:<24} {:>12} {:<6} {}", shown(&p.name), default, shown(&p.unit), shown(&p.description));
-            }
-            ParamShape::Table(axes) => {
-                let over = axes.iter().map(|a| format!("{} [{}]", shown(&a.name), shown(&a.unit))).collect::<Vec<_>>().join(" × ");
-                let need = if p.required { "required" } else { "optional" };
-                println!("  {:<24} {:>12} {:<6} {} (table over {over}; {need})", shown(&p.name), "(table)", shown(&p.unit), shown(&p.description));
-            }
-        }
-    }
-}
+use vehron_core::slots::{MotorInput, MotorModel, MotorOutput, MotorSetup, SlotDef, SlotError, SLOTS};
+use vehron_core::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup};
 
 /// A reference pack and cabin for the standard load profile.
 fn battery_setup() -> BatterySetup {
@@ -124,7 +49,7 @@ type DriveFn = fn(&vehron_wasm_host::Host, &[u8], &str) -> Drive;
 /// The standard drive of each slot kind, by slot definition.
 const DRIVES: [(&SlotDef, DriveFn); 3] = [(&vehron_core::slots::BATTERY_SLOT, drive_battery), (&vehron_core::slots::HVAC_SLOT, drive_hvac), (&vehron_core::slots::MOTOR_SLOT, drive_motor)];
 
-fn check(file: &Path, slot: &str) -> Result<(), CliError> {
+pub(super) fn check(file: &Path, slot: &str) -> Result<(), CliError> {
     let (bytes, display) = read(file)?;
     let def = SLOTS.iter().find(|d| d.name == slot).ok_or_else(|| CliError::input(format!("no slot named {slot}"), None))?;
     let drive = DRIVES.iter().find(|(d, _)| d.name == def.name).map(|(_, f)| *f).ok_or_else(|| CliError::run(format!("no standard drive for the {slot} slot")))?;

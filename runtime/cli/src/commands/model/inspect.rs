@@ -1,0 +1,53 @@
+//! `vehron model inspect`: what a component is and what it declares.
+
+use super::read;
+use crate::error::CliError;
+use crate::report::shown;
+use crate::slots;
+use std::path::Path;
+use vehron_core::slots::ModelInfo;
+use vehron_core::ParamShape;
+
+pub(super) fn inspect(file: &Path) -> Result<(), CliError> {
+    let (bytes, display) = read(file)?;
+    let host = slots::new_host().map_err(CliError::run)?;
+    let i = host.inspect(&bytes, &display).map_err(|e| CliError::input(e.to_string(), None))?;
+    println!("file       {}", i.path);
+    println!("sha256     {}", i.sha256);
+    println!("size       {} bytes", i.size_bytes);
+    println!("world      {}:{}@{} ({})", i.package, i.world, i.version, i.interface);
+    println!("slot       {} (WIT {}@{})", i.slot, i.package, i.version);
+    println!("model      {} {} — {}", shown(&i.info.name), shown(&i.info.version), shown(&i.info.description));
+    match &i.info.provenance {
+        Some(p) => println!("provenance {}; licence {}{}", shown(&p.author), shown(&p.license), p.url.as_deref().map_or_else(String::new, |u| format!("; {}", shown(u)))),
+        None => println!("provenance (not stated: WIT {} has no provenance)", i.version),
+    }
+    println!("wasi       {}", if i.uses_wasi { "imports WASI (runs in the locked-down deterministic WASI context)" } else { "none" });
+    println!("exports    {}", i.exports.join(", "));
+    println!("imports    {}", if i.imports.is_empty() { "(none)".to_string() } else { i.imports.join(", ") });
+    print_params(&i.info);
+    if !i.info.channels.is_empty() {
+        println!("channels   {}", i.info.channels.iter().map(|c| format!("{} [{}]", shown(&c.name), shown(&c.unit))).collect::<Vec<_>>().join(", "));
+    }
+    Ok(())
+}
+
+/// One line per parameter: a scalar with its default, a table with its
+/// axes (names and units, in order) and whether the YAML must give it.
+fn print_params(info: &ModelInfo) {
+    println!("parameters");
+    for p in &info.params {
+        match &p.shape {
+            ParamShape::Scalar => {
+                let default = p.default_value.map_or_else(|| "-".to_string(), |v| v.to_string());
+                println!("  {:<24} {:>12} {:<6} {}", shown(&p.name), default, shown(&p.unit), shown(&p.description));
+            }
+            ParamShape::Table(axes) => {
+                let over = axes.iter().map(|a| format!("{} [{}]", shown(&a.name), shown(&a.unit))).collect::<Vec<_>>().join(" × ");
+                let need = if p.required { "required" } else { "optional" };
+                println!("  {:<24} {:>12} {:<6} {} (table over {over}; {need})", shown(&p.name), "(table)", shown(&p.unit), shown(&p.description));
+            }
+        }
+    }
+}
+

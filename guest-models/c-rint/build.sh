@@ -1,31 +1,25 @@
 #!/usr/bin/env bash
-# Build the rint-c core module (wasm32-wasi preview 1, reactor).
+# Builds the rint-c core module (wasm32-wasi preview 1, reactor) for
+# vehron:models@0.2.0, on the C SDK in ../sdk/c (vehron_sdk.c and the
+# committed battery-world bindings in ../sdk/c/gen/battery_model/).
 #
-#   guest-models/c-rint/build.sh OUT_DIR [WIT_VERSION]     -> OUT_DIR/rint-c.core.wasm
-#   guest-models/c-rint/build.sh FILE.wasm [WIT_VERSION]   -> FILE.wasm
-#
-# WIT_VERSION is 0.1.0 (default: rint.c with gen/) or 0.2.0 (rint_v0_2.c
-# with gen/v0_2/); the physics (rint_model.h, rint_step.inc) is shared.
+#   guest-models/c-rint/build.sh OUT_DIR     -> OUT_DIR/rint-c.core.wasm
+#   guest-models/c-rint/build.sh FILE.wasm   -> FILE.wasm
 #
 # Needs Debian's clang-16, lld-16, wasi-libc, libclang-rt-16-dev-wasm32.
-# The bindings in gen/ are committed; regenerate them with gen-bindings.sh
-# (needs cargo) when the WIT changes. Componentise the result with
-#   vehron-guest-build componentize --wit wit/since_v0.1.0 \
+# The flags are those `vehron model build` uses for a C project
+# (runtime/author/src/build/c.rs). Componentise the result with
+#   vehron-guest-build componentize --wit wit/since_v0.2.0 \
 #       --world battery-model --adapter none IN OUT
-# (the module makes no WASI calls, so no adapter is needed; wasi-reactor
-# gives the same bytes).
+# (the module makes no WASI calls, so it needs no adapter).
 set -euo pipefail
 
-if [ $# -lt 1 ] || [ $# -gt 2 ]; then
-    echo "usage: $0 OUT_DIR|FILE.wasm [0.1.0|0.2.0]" >&2
+if [ $# -ne 1 ]; then
+    echo "usage: $0 OUT_DIR|FILE.wasm" >&2
     exit 2
 fi
-case "${2:-0.1.0}" in
-    0.1.0) GLUE=rint.c; GEN=gen ;;
-    0.2.0) GLUE=rint_v0_2.c; GEN=gen/v0_2 ;;
-    *) echo "error: no bindings for WIT version '$2' (have 0.1.0, 0.2.0)" >&2; exit 2 ;;
-esac
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+ROOT=$(cd "$HERE/.." && pwd) # guest-models/
 # OUT_DIR -> OUT_DIR/rint-c.core.wasm; a path ending in .wasm is the file
 # itself (what vehron-guest-build's {core} passes).
 case "$1" in
@@ -48,10 +42,12 @@ command -v wasm-ld-16 >/dev/null 2>&1 || missing "wasm-ld-16 (package lld-16) no
 RT=$("$CC" --target=wasm32-wasi -print-libgcc-file-name 2>/dev/null || true)
 [ -n "$RT" ] && [ -f "$RT" ] || missing "clang runtime for wasm32 not found (${RT:-?})"
 
+SDK=sdk/c
+GEN=$SDK/gen/battery_model
 # Deterministic, IEEE-exact build: no -g, no fast-math, no FMA contraction,
 # source paths mapped away, symbols stripped at link time. -fno-math-errno
 # only lets sqrt become the (exact) f64.sqrt instruction.
-CFLAGS=(
+FLAGS=(
     --target=wasm32-wasi
     -mexec-model=reactor
     -O2
@@ -60,21 +56,20 @@ CFLAGS=(
     -ffp-contract=off
     -fno-fast-math
     -fno-math-errno
-    -ffile-prefix-map="$HERE"=.
-    -fdebug-prefix-map="$HERE"=.
-    -fmacro-prefix-map="$HERE"=.
+    -ffile-prefix-map="$ROOT"=.
+    -fdebug-prefix-map="$ROOT"=.
+    -fmacro-prefix-map="$ROOT"=.
     -fno-ident
-    -I"$HERE/$GEN"
-)
-LDFLAGS=(
+    -I"$SDK"
+    -I"$GEN"
     -Wl,--strip-all
     -Wl,--no-export-dynamic
 )
 
-cd "$HERE"
+cd "$ROOT"
 # Relative source paths, so nothing of the checkout location is recorded.
 export SOURCE_DATE_EPOCH=0
-"$CC" "${CFLAGS[@]}" "${LDFLAGS[@]}" \
-    "$GLUE" "$GEN/battery_model.c" "$GEN/battery_model_component_type.o" \
+"$CC" "${FLAGS[@]}" \
+    c-rint/rint.c "$SDK/vehron_sdk.c" "$GEN/battery_model.c" "$GEN/battery_model_component_type.o" \
     -o "$OUTFILE"
 echo "built $OUTFILE ($(wc -c < "$OUTFILE") bytes)"

@@ -1,134 +1,97 @@
-// Rint traction battery as a WebAssembly component guest (world
-// vehron:models/battery-model@0.1.0), written against the C bindings that
-// wit-bindgen 0.63 generates into gen/.
+// Rint traction battery as a WebAssembly component guest of the world
+// vehron:models/battery-model@0.2.0, written on the C SDK
+// (guest-models/sdk/c: vehron_sdk.h over the generated battery_model.h).
+// The equations are SPEC.md's "Rint"; the current solver, the clamp and
+// the limits are the SDK's, which keep the native model's floating-point
+// order, so the results match runtime/models' Rint to the bit.
 //
-// This file is the 0.1.0 glue; the physics (guest-models/SPEC.md, "Current
-// from a power demand" and "Rint") is in rint_model.h and rint_step.inc,
-// shared with the 0.2.0 glue rint_v0_2.c.
-//
-// Memory ownership follows the canonical ABI as wit-bindgen's C generator
-// sets it up: arguments (the params list and its strings) are owned by us
-// and freed here; returned strings and lists are heap-allocated and freed by
-// the generated cabi_post_* functions after the host has copied them.
+// Ownership: vehron_sdk.h's rules; in short, `params` is freed here, and
+// every string and list returned is malloc'd by the SDK and freed by the
+// generated cabi_post_* functions after the host has copied it.
+// SPDX-License-Identifier: Apache-2.0 OR MIT
 
-#include <stdlib.h>
-#include <string.h>
-
-#include "battery_model.h"
-
-typedef exports_vehron_models_battery_battery_setup_t setup_t;
-typedef exports_vehron_models_battery_battery_input_t input_t;
-typedef exports_vehron_models_battery_battery_output_t output_t;
+#include "vehron_sdk.h"
 
 static struct {
     bool initialized;
-    setup_t setup;
-    double q_as;   // capacity in A*s
+    vehron_battery_setup_t setup;
     double soc;
     double loss_w; // loss of the last step, for the "loss" channel
 } S;
 
-// NaN and +-inf fail (x - x) == 0.
-static bool is_finite(double x) { return (x - x) == 0.0; }
-
-static void set_error(battery_model_string_t *err, const char *msg) {
-    battery_model_string_dup(err, msg);
+// The state's extras: the loss channel, and no heat (the host keeps its
+// own estimate).
+static void finish_state(vehron_battery_state_t *out) {
+    vehron_channels_set(&out->channels, &S.loss_w, 1);
+    out->heat_power_w.is_some = false;
+    out->heat_power_w.val = 0.0;
 }
 
-// ---------------------------------------------------------------- describe
-
-void exports_vehron_models_battery_describe(exports_vehron_models_battery_model_info_t *ret) {
-    battery_model_string_dup(&ret->name, "rint-c");
-    battery_model_string_dup(&ret->version, "0.1.0");
-    battery_model_string_dup(&ret->description,
-        "Rint battery (constant OCV = nominal voltage behind the internal "
-        "resistance), written in C; equations of guest-models/SPEC.md");
-    ret->params.ptr = NULL;
-    ret->params.len = 0;
-    vehron_models_types_channel_spec_t *ch = malloc(sizeof *ch);
-    if (!ch) abort();
-    battery_model_string_dup(&ch->name, "loss");
-    battery_model_string_dup(&ch->unit, "W");
-    ret->channels.ptr = ch;
-    ret->channels.len = 1;
+void exports_vehron_models_battery_describe(vehron_model_info_t *ret) {
+    vehron_info_init(ret, "rint-c", "0.2.0",
+                     "Rint battery (constant OCV = nominal voltage behind the internal "
+                     "resistance), written in C; equations of guest-models/SPEC.md",
+                     "VEHRON-rs example models", "Apache-2.0 OR MIT", NULL);
+    vehron_info_add_channel(ret, "loss", "W");
 }
 
-// -------------------------------------------------------------------- init
-
-static bool unknown_param(const battery_model_string_t *name, battery_model_string_t *err) {
-    static const char pre[] = "unknown parameter '";
-    static const char post[] = "'";
-    size_t n = (sizeof pre - 1) + name->len + (sizeof post - 1);
-    char *buf = malloc(n);
-    if (!buf) abort();
-    memcpy(buf, pre, sizeof pre - 1);
-    if (name->len) memcpy(buf + sizeof pre - 1, name->ptr, name->len);
-    memcpy(buf + sizeof pre - 1 + name->len, post, sizeof post - 1);
-    err->ptr = (uint8_t *)buf;
-    err->len = n;
-    return false;
-}
-
-// Setup checks and the limits (at this point of the file, so the 0.1.0
-// build keeps its function and data order, and so its bytes).
-#define RINT_MAX_DISCHARGE max_discharge_power_w
-#define RINT_MAX_CHARGE max_charge_power_w
-#include "rint_model.h"
-
-bool exports_vehron_models_battery_init(setup_t *setup,
-                                        exports_vehron_models_battery_list_param_t *params,
-                                        battery_model_string_t *err) {
+bool exports_vehron_models_battery_init(vehron_battery_setup_t *setup, vehron_param_list_t *params,
+                                        vehron_battery_state_t *ret, vehron_string_t *err) {
     S.initialized = false;
-    bool ok = true;
-    if (params->len > 0) {
-        // This model takes no parameters beyond the setup.
-        ok = unknown_param(&params->ptr[0].name, err);
-    } else {
-        const char *msg = check_setup(setup);
-        if (msg) {
-            set_error(err, msg);
-            ok = false;
-        }
-    }
-    exports_vehron_models_battery_list_param_free(params);
+    // This model takes no parameters beyond the setup.
+    bool ok = vehron_params_only(params, NULL, 0, err);
+    vehron_params_free(params);
     if (!ok) return false;
+    const char *msg = vehron_battery_check_setup(setup);
+    if (msg) return vehron_fail(err, "%s", msg);
 
     S.setup = *setup;
-    S.q_as = setup->capacity_ah * 3600.0;
     S.soc = setup->soc_init;
     S.loss_w = 0.0;
     S.initialized = true;
+
+    // At rest: no current, the terminals at the OCV, the limits at soc-init.
+    const double e = setup->nominal_voltage_v;
+    ret->current_a = 0.0;
+    ret->terminal_voltage_v = e;
+    ret->soc = S.soc;
+    ret->ocv_v = e;
+    ret->loss_power_w = 0.0;
+    ret->limits = vehron_battery_limits(&S.setup, e, setup->internal_resistance_ohm, S.soc);
+    finish_state(ret);
     return true;
 }
 
-// -------------------------------------------------------------------- step
-
-bool exports_vehron_models_battery_step(input_t *in, output_t *out, battery_model_string_t *err) {
-    if (!S.initialized) {
-        set_error(err, "step called before a successful init");
-        return false;
-    }
+bool exports_vehron_models_battery_step(vehron_battery_input_t *in, vehron_battery_state_t *out,
+                                        vehron_string_t *err) {
+    if (!S.initialized) return vehron_fail(err, "step called before a successful init");
     const double dt = in->dt_s;
     const double p = in->power_demand_w;
-    if (!is_finite(dt) || !(dt > 0.0)) {
-        set_error(err, "dt_s must be finite and > 0");
-        return false;
-    }
-    if (!is_finite(p)) {
-        set_error(err, "power_demand_w must be finite");
-        return false;
-    }
+    if (!vehron_is_finite(dt) || !(dt > 0.0)) return vehron_fail(err, "dt_s must be finite and > 0");
+    if (!vehron_is_finite(p)) return vehron_fail(err, "power_demand_w must be finite");
 
-#include "rint_step.inc"
+    const vehron_battery_setup_t *s = &S.setup;
+    const double e = s->nominal_voltage_v;
+    const double r = s->internal_resistance_ohm;
+    const double q_as = s->capacity_ah * 3600.0;
+
+    double i = vehron_current_for_power(e, r, p);
+    i = vehron_battery_clamp_current(s, i, S.soc, dt);
+
+    // SoC update; the clamp only removes rounding.
+    double soc = S.soc - i * dt / q_as;
+    if (soc < s->soc_min) soc = s->soc_min;
+    if (soc > s->soc_max) soc = s->soc_max;
+    S.soc = soc;
+    S.loss_w = r * i * i;
+
+    out->current_a = i;
+    out->terminal_voltage_v = e - r * i;
+    out->soc = soc;
+    out->ocv_v = e;
+    out->loss_power_w = S.loss_w;
+    // The limits at the SoC after this step (what the pack can do next).
+    out->limits = vehron_battery_limits(s, e, r, soc);
+    finish_state(out);
     return true;
-}
-
-// ---------------------------------------------------------------- channels
-
-void exports_vehron_models_battery_channels(battery_model_list_f64_t *ret) {
-    double *v = malloc(sizeof *v);
-    if (!v) abort();
-    v[0] = S.loss_w;
-    ret->ptr = v;
-    ret->len = 1;
 }

@@ -57,18 +57,38 @@ static void put_uint(msg_t *m, unsigned long long v) {
 // enough for a message; printf itself would pull wasi-libc's stdio, and
 // with it WASI imports, into the module.
 static void put_g(msg_t *m, double x) {
-    if (x != x) return put_n(m, "NaN", 3);
+    if (x != x) {
+        put_n(m, "NaN", 3);
+        return;
+    }
     if (x < 0.0 || (x == 0.0 && 1.0 / x < 0.0)) {
         put_c(m, '-');
         x = -x;
     }
-    if (x - x != 0.0) return put_n(m, "inf", 3);
-    if (x == 0.0) return put_c(m, '0');
-    int e10 = 0;
-    while (x >= 10.0) x /= 10.0, e10++;
-    while (x < 1.0) x *= 10.0, e10--;
-    unsigned long long digits = (unsigned long long)(x * 1e5 + 0.5);
-    if (digits >= 1000000ULL) digits /= 10, e10++;
+    if (x - x != 0.0) {
+        put_n(m, "inf", 3);
+        return;
+    }
+    if (x == 0.0) {
+        put_c(m, '0');
+        return;
+    }
+    // The decimal exponent, then the 6 digits from x over an exact power of
+    // ten (one rounding), fixing the exponent when the first guess was off.
+    int e10 = 0, shift = 0;
+    if (x < 1e-290) x *= 1e300, shift = -300; // keep 10^k finite below
+    for (double y = x; y >= 10.0; y /= 10.0) e10++;
+    for (double y = x; y < 1.0; y *= 10.0) e10--;
+    unsigned long long digits = 0;
+    for (int tries = 0; tries < 3; tries++) {
+        double scale = 1.0;
+        for (int k = e10 - 5 < 0 ? 5 - e10 : e10 - 5; k > 0; k--) scale *= 10.0;
+        digits = (unsigned long long)((e10 >= 5 ? x / scale : x * scale) + 0.5);
+        if (digits >= 1000000ULL) e10++;
+        else if (digits < 100000ULL) e10--;
+        else break;
+    }
+    e10 += shift;
     char d[6];
     for (int k = 5; k >= 0; k--) d[k] = (char)('0' + digits % 10), digits /= 10;
     int last = 5;

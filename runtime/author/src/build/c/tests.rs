@@ -102,26 +102,78 @@ fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// The battery template as `vehron model new NAME --slot battery --lang c`
-/// writes it (placeholders, the SDK minus other worlds, the WIT).
-fn battery_project(parent: &Path, name: &str) -> Project {
+/// The `slot` template as `vehron model new NAME --slot SLOT --lang c`
+/// writes it (placeholders, the SDK with only its world, the WIT).
+fn template_project(parent: &Path, name: &str, slot: Slot) -> Project {
     let dir = parent.join(name);
-    copy_tree(&repo().join("guest-models/templates/c/battery"), &dir, &|text| text.replace("{{name}}", name).replace("{{ident}}", &name.replace('-', "_")).replace("{{vehron_version}}", "0.1.0"));
+    let ident = name.replace('-', "_");
+    copy_tree(&repo().join("guest-models/templates/c").join(slot.name()), &dir, &|text| text.replace("{{name}}", name).replace("{{ident}}", &ident).replace("{{vehron_version}}", "0.1.0"));
     let sdk = repo().join("guest-models/sdk/c");
     let vendor = dir.join("vendor/vehron");
+    let world = slot.world().replace('-', "_");
     std::fs::create_dir_all(vendor.join("gen")).unwrap();
-    for f in ["vehron_sdk.h", "vehron_sdk.c"] {
+    for f in ["vehron_sdk.h", "vehron_sdk.c", "README.md"] {
         std::fs::copy(sdk.join(f), vendor.join(f)).unwrap();
     }
-    copy_tree(&sdk.join("gen/battery_model"), &vendor.join("gen/battery_model"), &|t| t.to_string());
+    copy_tree(&sdk.join("gen").join(&world), &vendor.join("gen").join(&world), &|t| t.to_string());
     copy_tree(&repo().join("wit/since_v0.2.0"), &dir.join("wit"), &|t| t.to_string());
-    Project { dir, name: name.into(), slot: Slot::Battery, language: crate::project::Language::C, wit: "0.2.0".into() }
+    Project { dir, name: name.into(), slot, language: crate::project::Language::C, wit: "0.2.0".into() }
+}
+
+fn battery_project(parent: &Path, name: &str) -> Project {
+    template_project(parent, name, Slot::Battery)
+}
+
+/// Compiles `sources` for this machine with `cc` (what the templates'
+/// README gives), runs the program and returns its stdout.
+fn run_native(dir: &Path, world: &str, sources: &[&str]) -> String {
+    let exe = dir.join("native_test");
+    let out = Command::new("cc")
+        .current_dir(dir)
+        .args(["-std=c11", "-O2", "-Wall", "-Wextra", "-Werror"])
+        .arg(format!("-I{SDK_DIR}"))
+        .arg(format!("-I{SDK_DIR}/gen/{world}"))
+        .args(sources)
+        .args(["-lm", "-o"])
+        .arg(&exe)
+        .output()
+        .unwrap_or_else(|e| panic!("cc (the host C compiler) is needed for the native tests: {e}; install it with: apt-get install -y gcc"));
+    assert!(out.status.success(), "cc failed in {}:\n{}", dir.display(), String::from_utf8_lossy(&out.stderr));
+    let run = Command::new(&exe).output().unwrap();
+    let stdout = String::from_utf8_lossy(&run.stdout).into_owned();
+    assert!(run.status.success(), "{} failed:\n{stdout}{}", exe.display(), String::from_utf8_lossy(&run.stderr));
+    stdout
+}
+
+#[test]
+fn the_sdk_helper_passes_its_native_tests() {
+    let d = tempfile::tempdir().unwrap();
+    let vendor = d.path().join(SDK_DIR);
+    copy_tree(&repo().join("guest-models/sdk/c"), &vendor, &|t| t.to_string());
+    let stdout = run_native(d.path(), "battery_model", &["vendor/vehron/vehron_sdk.c", "vendor/vehron/tests/test_sdk.c"]);
+    assert!(stdout.contains(" 0 failed"), "{stdout}");
+}
+
+#[test]
+fn each_template_passes_its_native_tests_and_builds_without_wasi() {
+    for slot in Slot::ALL {
+        let d = tempfile::tempdir().unwrap();
+        let p = template_project(d.path(), &format!("my-{}", slot.name()), slot);
+        let world = slot.world().replace('-', "_");
+        let stdout = run_native(&p.dir, &world, &["model.c", "vendor/vehron/vehron_sdk.c", "tests/test_model.c"]);
+        assert!(stdout.contains(" 0 failed"), "{}: {stdout}", slot.name());
+        let core = core_module(&p, &BuildOptions::default()).unwrap_or_else(|e| panic!("{}: {e}: {:?}", slot.name(), e.hint));
+        assert!(!core.wasi_reactor, "{}: the template imports WASI", slot.name());
+    }
 }
 
 fn copy_tree(from: &Path, to: &Path, text: &dyn Fn(&str) -> String) {
     std::fs::create_dir_all(to).unwrap();
     for e in std::fs::read_dir(from).unwrap().flatten() {
         let (src, dst) = (e.path(), to.join(e.file_name()));
+        if e.file_name() == "target" {
+            continue; // a build folder (the bindgen's), never part of a project
+        }
         if src.is_dir() {
             copy_tree(&src, &dst, text);
         } else if let Ok(s) = std::fs::read_to_string(&src) {

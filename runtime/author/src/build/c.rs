@@ -33,9 +33,10 @@ pub(super) fn core_module(project: &Project, opts: &BuildOptions) -> Result<Core
     let cc = find_toolchain(&env)?;
     let world = project.slot.world().replace('-', "_");
     let sources = sources(&project.dir, &world)?;
-    let out_rel = PathBuf::from(TARGET_DIR).join(format!("{}.core.wasm", project.ident()));
+    let target = project.dir.join(TARGET_DIR);
+    std::fs::create_dir_all(&target).map_err(|e| AuthorError::new(format!("{}: cannot create: {e}", target.display())))?;
+    let out_rel = Path::new(TARGET_DIR).join(format!("{}.core.wasm", project.ident()));
     let out = project.dir.join(&out_rel);
-    std::fs::create_dir_all(out.parent().expect("a file in target/c")).map_err(|e| AuthorError::new(format!("{}: cannot create: {e}", out.parent().unwrap().display())))?;
     // A stale module must never be mistaken for this build's.
     let _ = std::fs::remove_file(&out);
 
@@ -50,7 +51,7 @@ pub(super) fn core_module(project: &Project, opts: &BuildOptions) -> Result<Core
         // Nothing of the build time goes into the module.
         .env("SOURCE_DATE_EPOCH", "0")
         .output()
-        .map_err(|e| AuthorError::missing_tool(&cc.display().to_string(), NEEDED_FOR, C_INSTALL).with_hint(format!("could not run it ({e}); install it with: {C_INSTALL}")))?;
+        .map_err(|e| AuthorError::new(format!("could not run {}: {e}", cc.display())).with_hint(format!("install the C toolchain with: {C_INSTALL}")))?;
     if opts.verbose {
         eprint!("{}", String::from_utf8_lossy(&output.stdout));
     }

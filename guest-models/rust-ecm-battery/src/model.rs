@@ -1,14 +1,11 @@
 //! The 2-RC equivalent-circuit pack of SPEC.md ("ECM, two RC branches"),
-//! with the current solver and clamps shared by both reference batteries.
+//! with the clamps shared by both reference batteries (the current solver is
+//! the SDK's `vehron_guest::current_for_power`).
 //!
 //! `Ecm2Rc` owns the state (SoC and the two polarisation voltages);
 //! `Ecm2Rc::step` turns a power demand into a `StepOutput`.
 
 use crate::params::{EcmParams, PackSetup};
-// The vehron:models@0.2.0 build (../v0_2) compiles this file with the
-// `tables` feature; the 0.1.0 build compiles it without, byte for byte as
-// before the tables existed.
-#[cfg(feature = "tables")]
 use crate::tables::EcmTables;
 
 /// What the host asks of the pack over one step (the fields of the WIT
@@ -58,7 +55,6 @@ pub struct Ecm2Rc {
     /// run, so the two `exp` are computed once (they cost more than the
     /// rest of the step in wasm).
     alphas: std::cell::Cell<(f64, f64, f64)>,
-    #[cfg(feature = "tables")]
     tables: EcmTables,
 }
 
@@ -73,8 +69,7 @@ impl Ecm2Rc {
             v_rc1_v: 0.0,
             v_rc2_v: 0.0,
             alphas: std::cell::Cell::new((f64::NAN, 0.0, 0.0)),
-            #[cfg(feature = "tables")]
-            tables: EcmTables::default(),
+                    tables: EcmTables::default(),
         }
     }
 
@@ -91,8 +86,7 @@ impl Ecm2Rc {
     pub fn ocv(&self, soc: f64) -> f64 {
         let p = &self.params;
         let s = soc.clamp(0.0, 1.0);
-        #[cfg(feature = "tables")]
-        if let Some(table) = &self.tables.ocv_v {
+            if let Some(table) = &self.tables.ocv_v {
             return table.at(s);
         }
         let span = p.ocv_full_v - p.ocv_empty_v;
@@ -134,7 +128,7 @@ impl Ecm2Rc {
         }
         let src = self.source(dt);
         let p = self.params;
-        let raw = solve_current(src.e_eff_v, src.r_eff_ohm, input.power_demand_w);
+        let raw = vehron_guest::current_for_power(src.e_eff_v, src.r_eff_ohm, input.power_demand_w);
         let current_a = self.limit_current(raw, dt);
 
         self.v_rc1_v = src.a1 * self.v_rc1_v + (1.0 - src.a1) * p.r1_ohm * current_a;
@@ -198,7 +192,6 @@ impl Ecm2Rc {
     }
 }
 
-#[cfg(feature = "tables")]
 impl Ecm2Rc {
     /// The pack with its OCV and/or R0 given as tables.
     pub fn with_tables(mut self, tables: EcmTables) -> Self {
@@ -233,17 +226,5 @@ impl Ecm2Rc {
 
     pub fn setup(&self) -> &PackSetup {
         &self.setup
-    }
-}
-
-/// The current that draws `power_w` from an EMF `e_v` behind `r_ohm`:
-/// the stable root of `P = (E - R*I)*I`, or the peak-power current when
-/// the demand is beyond the peak.
-pub fn solve_current(e_v: f64, r_ohm: f64, power_w: f64) -> f64 {
-    let disc = e_v * e_v - 4.0 * r_ohm * power_w;
-    if disc < 0.0 {
-        e_v / (2.0 * r_ohm)
-    } else {
-        2.0 * power_w / (e_v + disc.sqrt())
     }
 }

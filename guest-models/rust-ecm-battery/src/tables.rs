@@ -1,6 +1,5 @@
-//! The optional table forms of the ECM's OCV and R0 (the `vehron:models@0.2.0`
-//! build only): linear interpolation over one axis, bilinear over two,
-//! both clamped to the table's end points (no extrapolation).
+//! The optional table forms of the ECM's OCV and R0: linear interpolation
+//! over one axis, bilinear over two, both clamped to the table's end points (no extrapolation).
 //!
 //! The host has already checked a table against its `table-spec` (axis
 //! names and units, at least two strictly increasing finite points per

@@ -1,7 +1,8 @@
 //! Closed-form checks of the 2-RC model, run on the host
 //! (`cargo test -p rust-ecm-battery`).
 
-use crate::model::{Ecm2Rc, StepInput, solve_current};
+use crate::model::{Ecm2Rc, StepInput};
+use vehron_guest::current_for_power as solve_current;
 use crate::params::{EcmParams, PackSetup, param_infos};
 
 fn setup() -> PackSetup {

@@ -1,9 +1,10 @@
 //! `heat-pump-rust`: a cabin heat pump with a PTC back-up heater, as a
-//! component of the WIT world `vehron:models/hvac-model@0.1.0`.
+//! component of the WIT world `vehron:models/hvac-model@0.2.0`, built on
+//! the `vehron-guest` SDK.
 //!
 //! - [`params`]: the parameter table and checks (`HvacParams`).
 //! - [`model`]: the cabin and the heat pump (`step`, `heating_cop`).
-//! - this file: the glue between the generated bindings and the model.
+//! - this file: the description and the SDK's `Hvac` trait.
 //!
 //! The cabin is the lumped one of the native `cabin_load` model; the
 //! controller asks for `C*(T_set - T_cab)/tau - Q_pass`, clipped to the
@@ -19,88 +20,41 @@ pub mod params;
 #[cfg(test)]
 mod tests;
 
-use std::cell::RefCell;
-
-use exports::vehron::models::hvac::{Guest, HvacInput, HvacOutput, HvacSetup};
-use vehron::models::types::{ChannelSpec, ModelInfo, Param, ParamSpec};
+use vehron_guest::{ChannelSpec, HvacInput, HvacOutput, HvacSetup, ModelInfo, ParamSpec, Params, Provenance};
 
 use params::HvacParams;
 
-wit_bindgen::generate!({
-    path: "../../wit/since_v0.1.0",
-    world: "hvac-model",
-});
+/// The resolved parameters are the whole state: the cabin temperature
+/// comes with every input.
+pub struct HeatPump(HvacParams);
 
-/// What `init` set up and what the last step reported.
-struct State {
-    params: HvacParams,
-    /// Channels: COP of the last step (0 when off) and its thermal power.
-    cop: f64,
-    q_hvac_w: f64,
-}
-
-thread_local! {
-    static STATE: RefCell<Option<State>> = const { RefCell::new(None) };
-}
-
-struct Component;
-
-impl Guest for Component {
+impl vehron_guest::Hvac for HeatPump {
     fn describe() -> ModelInfo {
         ModelInfo {
             name: "heat-pump-rust".into(),
             version: env!("CARGO_PKG_VERSION").into(),
-            description:
-                "Lumped cabin (as the native cabin_load) conditioned by a heat pump whose \
+            description: "Lumped cabin (as the native cabin_load) conditioned by a heat pump whose \
                           heating COP is a fraction of the Carnot COP, clipped to [cop_min, \
                           cop_max], with a PTC heater (COP 1) below ptc_cutoff_c."
-                    .into(),
-            params: params::param_infos()
-                .into_iter()
-                .map(|p| ParamSpec {
-                    name: p.name.into(),
-                    unit: p.unit.into(),
-                    default_value: p.default_value,
-                    description: p.description.into(),
-                })
-                .collect(),
-            channels: vec![
-                ChannelSpec {
-                    name: "cop".into(),
-                    unit: "1".into(),
-                },
-                ChannelSpec {
-                    name: "q_hvac".into(),
-                    unit: "W".into(),
-                },
-            ],
+                .into(),
+            provenance: Provenance { author: "VEHRON-rs example models".into(), license: "Apache-2.0 OR MIT".into(), url: None },
+            params: params::param_infos().into_iter().map(|p| ParamSpec::scalar(p.name, p.unit, p.default_value, p.description)).collect(),
+            channels: vec![ChannelSpec::new("cop", "1"), ChannelSpec::new("q_hvac", "W")],
         }
     }
 
-    fn init(setup: HvacSetup, params: Vec<Param>) -> Result<(), String> {
-        for (name, value) in [
-            ("cabin-temp-init-k", setup.cabin_temp_init_k),
-            ("setpoint-k", setup.setpoint_k),
-            ("ambient-temp-k", setup.ambient_temp_k),
-            ("dt-s", setup.dt_s),
-        ] {
+    fn init(setup: &HvacSetup, params: &Params) -> Result<Self, String> {
+        for (name, value) in [("cabin-temp-init-k", setup.cabin_temp_init_k), ("setpoint-k", setup.setpoint_k), ("ambient-temp-k", setup.ambient_temp_k), ("dt-s", setup.dt_s)] {
             if !(value.is_finite() && value > 0.0) {
                 return Err(format!("setup {name} must be finite and > 0, got {value}"));
             }
         }
-        let given: Vec<(String, f64)> = params.into_iter().map(|p| (p.name, p.value)).collect();
-        let params = HvacParams::resolve(&given)?;
-        STATE.with(|s| {
-            *s.borrow_mut() = Some(State {
-                params,
-                cop: 0.0,
-                q_hvac_w: 0.0,
-            })
-        });
-        Ok(())
+        // The SDK has checked the names; `resolve` checks the ranges.
+        let given: Vec<(String, f64)> = params::param_infos().into_iter().filter_map(|p| params.given(p.name).map(|v| (p.name.to_string(), v))).collect();
+        HvacParams::resolve(&given).map(HeatPump)
     }
 
-    fn step(input: HvacInput) -> Result<HvacOutput, String> {
+    fn step(&mut self, input: &HvacInput) -> Result<HvacOutput, String> {
         let input = model::StepInput {
             dt_s: input.dt_s,
             ambient_temp_k: input.ambient_temp_k,
@@ -110,26 +64,9 @@ impl Guest for Component {
             occupants: input.occupants,
             setpoint_k: input.setpoint_k,
         };
-        STATE.with(|s| {
-            let mut s = s.borrow_mut();
-            let state = s.as_mut().ok_or("step called before a successful init")?;
-            let out = model::step(&state.params, &input)?;
-            state.cop = out.cop;
-            state.q_hvac_w = out.thermal_power_w;
-            Ok(HvacOutput {
-                electrical_power_w: out.electrical_power_w,
-                thermal_power_w: out.thermal_power_w,
-                cabin_temp_k: out.cabin_temp_k,
-            })
-        })
-    }
-
-    fn channels() -> Vec<f64> {
-        STATE.with(|s| match s.borrow().as_ref() {
-            Some(state) => vec![state.cop, state.q_hvac_w],
-            None => vec![0.0, 0.0],
-        })
+        let out = model::step(&self.0, &input)?;
+        Ok(HvacOutput { electrical_power_w: out.electrical_power_w, thermal_power_w: out.thermal_power_w, cabin_temp_k: out.cabin_temp_k, channels: vec![out.cop, out.thermal_power_w] })
     }
 }
 
-export!(Component);
+vehron_guest::export_hvac!(HeatPump);

@@ -81,10 +81,8 @@ impl Motor {
             Some(m) => m.lookup(w, t).clamp(self.min_efficiency, self.max_efficiency),
             None => self.analytical_efficiency(t, w),
         };
-        if generating {
-            if let Some(e) = self.regen_efficiency {
-                eta = e;
-            }
+        if generating && let Some(e) = self.regen_efficiency {
+            eta = e;
         }
         let unmet = if generating { 0.0 } else { (torque_request_nm - t) * w };
         let (dc, motor_loss, inverter_loss) = if p_mech > 0.0 {

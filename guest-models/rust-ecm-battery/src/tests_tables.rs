@@ -1,10 +1,9 @@
-//! Host tests of the 0.2.0 additions: interpolation, the table path, heat
-//! and the rest state (`cargo test -p rust-ecm-battery-v0-2`, which also
-//! runs the 0.1.0 tests of ../src/tests.rs on this build).
+//! Host tests of the tables, heat and the rest state
+//! (`cargo test -p rust-ecm-battery`, with the scalar tests of tests.rs).
 
 use crate::model::{Ecm2Rc, StepInput};
 use crate::params::{EcmParams, PackSetup};
-use crate::params_v0_2::{Axis, Value, resolve};
+use crate::given::{Axis, Value, resolve};
 use crate::tables::{EcmTables, Table1, Table2};
 
 fn setup() -> PackSetup {

@@ -1,6 +1,7 @@
-//! The parameters the 0.2.0 build takes on top of the 0.1.0 scalars: the
-//! optional OCV and R0 tables and the `report_heat` switch. Kept free of
-//! the generated bindings so it is tested on the host.
+//! The given parameters resolved: the scalars of `params.rs`, the optional
+//! OCV and R0 tables and the `report_heat` switch. The SDK has already
+//! checked names, kinds and table axes; this checks the values, and
+//! repeats the name checks so the host tests can call it directly.
 
 use crate::params::{EcmParams, PackSetup, param_infos};
 use crate::tables::{EcmTables, Table1, Table2};
@@ -51,8 +52,8 @@ pub fn accepted_names() -> Vec<&'static str> {
     names
 }
 
-/// Splits the given parameters into the 0.1.0 scalars (resolved as the
-/// 0.1.0 build does), the tables and `report_heat`.
+/// Splits the given parameters into the scalars (resolved by
+/// `EcmParams::resolve`), the tables and `report_heat`.
 pub fn resolve(setup: &PackSetup, given: Vec<(String, Value)>) -> Result<Resolved, String> {
     let mut scalars = Vec::new();
     let mut tables = EcmTables::default();

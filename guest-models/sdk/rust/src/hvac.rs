@@ -52,6 +52,15 @@ pub trait Hvac: Sized + 'static {
 #[macro_export]
 macro_rules! export_hvac {
     ($model:ty) => {
+        // Checked on every target, so a host `cargo test` catches a type
+        // that does not implement the trait.
+        const _: fn() = || {
+            fn implements<T: $crate::Hvac>() {}
+            implements::<$model>();
+        };
+        // The exports exist only in the wasm module: a host cdylib cannot
+        // carry their names (`vehron:models/...#step`) in a linker script.
+        #[cfg(target_arch = "wasm32")]
         const _: () = {
             use $crate::__private::hvac_bindings::exports::vehron::models::hvac as __wit;
             struct __VehronHvac;

@@ -67,6 +67,15 @@ pub trait Motor: Sized + 'static {
 #[macro_export]
 macro_rules! export_motor {
     ($model:ty) => {
+        // Checked on every target, so a host `cargo test` catches a type
+        // that does not implement the trait.
+        const _: fn() = || {
+            fn implements<T: $crate::Motor>() {}
+            implements::<$model>();
+        };
+        // The exports exist only in the wasm module: a host cdylib cannot
+        // carry their names (`vehron:models/...#step`) in a linker script.
+        #[cfg(target_arch = "wasm32")]
         const _: () = {
             use $crate::__private::motor_bindings::exports::vehron::models::motor as __wit;
             struct __VehronMotor;

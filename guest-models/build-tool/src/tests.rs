@@ -152,7 +152,7 @@ fn every_guest_manifest_in_the_checkout_parses() {
     let guests = crate::guests::discover(&Layout::of_this_checkout()).unwrap();
     let names: Vec<&str> = guests.iter().map(|g| g.output.as_str()).collect();
     assert!(
-        names.contains(&"ecm_2rc_battery.wasm") && names.contains(&"heat_pump_hvac.wasm"),
+        names.contains(&"ecm_2rc_battery_v0_2.wasm") && names.contains(&"heat_pump_hvac_v0_2.wasm"),
         "{names:?}"
     );
 }
@@ -167,10 +167,8 @@ fn one_guest_builds_one_output_per_wit_version() {
         .collect();
     assert_eq!(
         ecm,
-        [
-            ("ecm_2rc_battery.wasm", "0.1.0", "battery-model"),
-            ("ecm_2rc_battery_v0_2.wasm", "0.2.0", "battery-model")
-        ]
+        // The 0.1.0 component is a frozen artefact: only 0.2.0 is built.
+        [("ecm_2rc_battery_v0_2.wasm", "0.2.0", "battery-model")]
     );
     let motor = guests.iter().find(|g| g.output == "traction_motor.wasm").unwrap();
     assert_eq!((motor.wit_version.as_str(), motor.world.as_str(), motor.ship), ("0.2.0", "motor-model", true));

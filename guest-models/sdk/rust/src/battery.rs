@@ -6,15 +6,22 @@ use crate::{ModelInfo, Params};
 /// The pack data every battery model gets from the vehicle YAML, in SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BatterySetup {
+    /// Pack capacity, Ah.
     pub capacity_ah: f64,
+    /// Nominal pack voltage, V.
     pub nominal_voltage_v: f64,
+    /// Pack internal resistance from the vehicle file, ohm.
     pub internal_resistance_ohm: f64,
+    /// SoC at the start of the run.
     pub soc_init: f64,
+    /// Lower end of the usable SoC window.
     pub soc_min: f64,
+    /// Upper end of the usable SoC window.
     pub soc_max: f64,
     /// Magnitudes, > 0.
     pub max_charge_current_a: f64,
     pub max_discharge_current_a: f64,
+    /// Ambient temperature, K.
     pub ambient_temp_k: f64,
     /// The model's own step: rate divisor × master dt.
     pub dt_s: f64,
@@ -23,11 +30,15 @@ pub struct BatterySetup {
 /// What the host asks of the pack over one window.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BatteryInput {
+    /// Length of this window, s.
     pub dt_s: f64,
     /// Net power asked of the terminals: + discharges, - charges.
     pub power_demand_w: f64,
+    /// Ambient temperature, K.
     pub ambient_temp_k: f64,
+    /// Pack temperature from the host's thermal model, K.
     pub pack_temp_k: f64,
+    /// Whether the vehicle is on a charger.
     pub plugged_in: bool,
 }
 
@@ -35,7 +46,9 @@ pub struct BatteryInput {
 /// terminals, both >= 0. The engine never asks for more.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct BatteryLimits {
+    /// Largest power the pack can give, W.
     pub max_discharge_power_w: f64,
+    /// Largest power the pack can take, W.
     pub max_charge_power_w: f64,
 }
 
@@ -44,11 +57,15 @@ pub struct BatteryLimits {
 pub struct BatteryState {
     /// + discharge.
     pub current_a: f64,
+    /// Terminal voltage, V.
     pub terminal_voltage_v: f64,
+    /// SoC after the window.
     pub soc: f64,
+    /// Open-circuit voltage, V.
     pub ocv_v: f64,
     /// Internal loss power over the window.
     pub loss_power_w: f64,
+    /// What the pack can give and take over the next window.
     pub limits: BatteryLimits,
     /// Heat generated in the pack, W; `None` keeps the host's estimate.
     pub heat_power_w: Option<f64>,
@@ -121,6 +138,7 @@ pub(crate) mod glue {
     use crate::__private::battery_bindings::vehron::models::types::Param;
     use crate::Params;
 
+    /// `init` as the export macro calls it: records in, checked params, records out.
     pub fn battery_init<T: Battery>(setup: wit::BatterySetup, given: Vec<Param>) -> Result<(T, wit::BatteryState), String> {
         let setup = BatterySetup {
             capacity_ah: setup.capacity_ah,
@@ -139,6 +157,7 @@ pub(crate) mod glue {
         Ok((model, to_wit(state)))
     }
 
+    /// `step` as the export macro calls it.
     pub fn battery_step<T: Battery>(model: &mut T, input: wit::BatteryInput) -> Result<wit::BatteryState, String> {
         let input = BatteryInput { dt_s: input.dt_s, power_demand_w: input.power_demand_w, ambient_temp_k: input.ambient_temp_k, pack_temp_k: input.pack_temp_k, plugged_in: input.plugged_in };
         model.step(&input).map(to_wit)

@@ -6,8 +6,11 @@ use crate::{ModelInfo, Params};
 /// What every HVAC model gets from the vehicle YAML, in SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HvacSetup {
+    /// Cabin temperature at the start of the run, K.
     pub cabin_temp_init_k: f64,
+    /// Cabin temperature the driver asks for, K.
     pub setpoint_k: f64,
+    /// Ambient temperature, K.
     pub ambient_temp_k: f64,
     /// The model's own step: rate divisor × master dt.
     pub dt_s: f64,
@@ -16,12 +19,19 @@ pub struct HvacSetup {
 /// The conditions over one HVAC window.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HvacInput {
+    /// Length of this window, s.
     pub dt_s: f64,
+    /// Ambient temperature, K.
     pub ambient_temp_k: f64,
+    /// Cabin temperature, K.
     pub cabin_temp_k: f64,
+    /// Vehicle speed, m/s.
     pub vehicle_speed_m_per_s: f64,
+    /// Solar irradiance, W/m².
     pub solar_irradiance_w_per_m2: f64,
+    /// People aboard.
     pub occupants: u32,
+    /// Cabin temperature the driver asks for, K.
     pub setpoint_k: f64,
 }
 
@@ -32,6 +42,7 @@ pub struct HvacOutput {
     pub electrical_power_w: f64,
     /// Heat added to the cabin: + heating, - cooling.
     pub thermal_power_w: f64,
+    /// Cabin temperature, K.
     pub cabin_temp_k: f64,
     /// The channels declared in [`ModelInfo::channels`], same order.
     pub channels: Vec<f64>,
@@ -40,6 +51,7 @@ pub struct HvacOutput {
 /// An HVAC model (the system and the cabin air it conditions). The host
 /// calls `describe`, then `init` once, then `step` once per HVAC window.
 pub trait Hvac: Sized + 'static {
+    /// Name, version, provenance, parameters and channels.
     fn describe() -> ModelInfo;
     /// `params` has been checked against `describe().params`.
     fn init(setup: &HvacSetup, params: &Params) -> Result<Self, String>;
@@ -96,12 +108,14 @@ pub(crate) mod glue {
     use crate::__private::hvac_bindings::vehron::models::types::Param;
     use crate::Params;
 
+    /// `init` as the export macro calls it: records in, checked params, records out.
     pub fn hvac_init<T: Hvac>(setup: wit::HvacSetup, given: Vec<Param>) -> Result<T, String> {
         let setup = HvacSetup { cabin_temp_init_k: setup.cabin_temp_init_k, setpoint_k: setup.setpoint_k, ambient_temp_k: setup.ambient_temp_k, dt_s: setup.dt_s };
         let params = Params::new(&T::describe().params, crate::__private::hvac_types::params(given))?;
         T::init(&setup, &params)
     }
 
+    /// `step` as the export macro calls it.
     pub fn hvac_step<T: Hvac>(model: &mut T, input: wit::HvacInput) -> Result<wit::HvacOutput, String> {
         let input = HvacInput {
             dt_s: input.dt_s,

@@ -8,8 +8,11 @@ use crate::params::ParamSpec;
 pub struct ModelInfo {
     /// Shown by `vehron model inspect` and recorded in every run.
     pub name: String,
+    /// The model's own version (e.g. `env!("CARGO_PKG_VERSION")`).
     pub version: String,
+    /// One or two sentences: what the model is.
     pub description: String,
+    /// Who made it and under which licence.
     pub provenance: Provenance,
     /// Every parameter the model accepts; [`crate::Params`] refuses others.
     pub params: Vec<ParamSpec>,
@@ -20,9 +23,11 @@ pub struct ModelInfo {
 /// Who made the model and under which terms it is shared.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Provenance {
+    /// A person or an organisation.
     pub author: String,
     /// An SPDX licence expression, e.g. `Apache-2.0 OR MIT`.
     pub license: String,
+    /// Where the model or its documentation lives, if anywhere.
     pub url: Option<String>,
 }
 
@@ -36,6 +41,7 @@ pub struct ChannelSpec {
 }
 
 impl ChannelSpec {
+    /// A channel `name` in `unit`.
     pub fn new(name: &str, unit: &str) -> Self {
         Self { name: name.into(), unit: unit.into() }
     }

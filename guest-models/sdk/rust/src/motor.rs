@@ -6,14 +6,21 @@ use crate::{ModelInfo, Params};
 /// The motor rating every motor model gets from the vehicle YAML, in SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MotorSetup {
+    /// Peak motoring power, W.
     pub peak_power_w: f64,
+    /// Peak motoring torque, N·m.
     pub peak_torque_nm: f64,
+    /// Maximum shaft speed, rad/s.
     pub max_speed_rad_per_s: f64,
+    /// Speed where constant torque gives way to constant power, rad/s.
     pub base_speed_rad_per_s: f64,
+    /// Peak generating power, W.
     pub max_regen_power_w: f64,
+    /// Peak generating torque, N·m.
     pub max_regen_torque_nm: f64,
     /// In (0, 1].
     pub inverter_efficiency: f64,
+    /// Ambient temperature, K.
     pub ambient_temp_k: f64,
     /// The model's own step: rate divisor × master dt.
     pub dt_s: f64,
@@ -22,14 +29,19 @@ pub struct MotorSetup {
 /// What the drive asks of the shaft over one motor window.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MotorInput {
+    /// Length of this window, s.
     pub dt_s: f64,
     /// >= 0 and at most the setup's max speed.
     pub shaft_speed_rad_per_s: f64,
     /// + motoring, - generating.
     pub torque_request_nm: f64,
+    /// DC bus voltage, V.
     pub dc_bus_voltage_v: f64,
+    /// Motor temperature, K.
     pub motor_temp_k: f64,
+    /// Coolant temperature, K.
     pub coolant_temp_k: f64,
+    /// Ambient temperature, K.
     pub ambient_temp_k: f64,
 }
 
@@ -44,9 +56,11 @@ pub struct MotorOutput {
     pub dc_power_w: f64,
     /// Both >= 0.
     pub motor_loss_power_w: f64,
+    /// Inverter loss, W (>= 0).
     pub inverter_loss_power_w: f64,
     /// The torque envelope at this speed, both >= 0.
     pub max_motoring_torque_nm: f64,
+    /// Largest generating torque at this speed, N·m.
     pub max_generating_torque_nm: f64,
     /// The channels declared in [`ModelInfo::channels`], same order.
     pub channels: Vec<f64>,
@@ -55,6 +69,7 @@ pub struct MotorOutput {
 /// A traction motor and its inverter. The host calls `describe`, then
 /// `init` once, then `step` every motor window.
 pub trait Motor: Sized + 'static {
+    /// Name, version, provenance, parameters and channels.
     fn describe() -> ModelInfo;
     /// `params` has been checked against `describe().params`.
     fn init(setup: &MotorSetup, params: &Params) -> Result<Self, String>;
@@ -111,6 +126,7 @@ pub(crate) mod glue {
     use crate::__private::motor_bindings::vehron::models::types::Param;
     use crate::Params;
 
+    /// `init` as the export macro calls it: records in, checked params, records out.
     pub fn motor_init<T: Motor>(setup: wit::MotorSetup, given: Vec<Param>) -> Result<T, String> {
         let setup = MotorSetup {
             peak_power_w: setup.peak_power_w,
@@ -127,6 +143,7 @@ pub(crate) mod glue {
         T::init(&setup, &params)
     }
 
+    /// `step` as the export macro calls it.
     pub fn motor_step<T: Motor>(model: &mut T, input: wit::MotorInput) -> Result<wit::MotorOutput, String> {
         let input = MotorInput {
             dt_s: input.dt_s,

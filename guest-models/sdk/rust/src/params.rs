@@ -11,6 +11,7 @@ pub struct ParamSpec {
     pub name: String,
     /// Unit of the value (of a table's values), `"1"` for dimensionless.
     pub unit: String,
+    /// A number with its default, or a table over named axes.
     pub kind: ParamKind,
     /// Shown by `vehron model inspect`: what it is, and for an optional
     /// table what the model uses without it.
@@ -20,12 +21,16 @@ pub struct ParamSpec {
 /// A number with its default, or a table over named axes.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ParamKind {
+    /// A number.
     Scalar {
+        /// Used when the vehicle leaves the parameter out.
         default: f64,
     },
-    /// `axes`: (name, unit) of each axis in order, one or two.
+    /// A table.
     Table {
+        /// (name, unit) of each axis in order, one or two.
         axes: Vec<(String, String)>,
+        /// Whether the vehicle must give it (an optional one may be left out).
         required: bool,
     },
 }
@@ -48,18 +53,28 @@ impl ParamSpec {
 /// A value given for a parameter.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ParamValue {
+    /// A number.
     Scalar(f64),
-    Table { axes: Vec<TableAxis>, values: Vec<f64> },
+    /// A table.
+    Table {
+        /// The axes with their points, in the declared order.
+        axes: Vec<TableAxis>,
+        /// Row-major, as on [`Table`].
+        values: Vec<f64>,
+    },
 }
 
 /// A parameter as the host passes it to `init` (name and value).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Param {
+    /// The name the model declared.
     pub name: String,
+    /// The value the vehicle gave.
     pub value: ParamValue,
 }
 
 impl Param {
+    /// The number `value` for the parameter `name`.
     pub fn scalar(name: &str, value: f64) -> Self {
         Self { name: name.into(), value: ParamValue::Scalar(value) }
     }

@@ -21,18 +21,24 @@ pub fn current_for_power(emf_v: f64, r_ohm: f64, power_w: f64) -> f64 {
 /// What bounds the pack's current over the next window.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LimitWindow {
-    /// Current limits, both >= 0 (magnitudes).
+    /// Discharge current limit, A (a magnitude).
     pub max_discharge_current_a: f64,
+    /// Charge current limit, A (a magnitude).
     pub max_charge_current_a: f64,
-    /// Terminal voltage window, if the pack has one.
+    /// Lowest terminal voltage while discharging, if the pack has one.
     pub min_terminal_voltage_v: Option<f64>,
+    /// Highest terminal voltage while charging, if the pack has one.
     pub max_terminal_voltage_v: Option<f64>,
     /// SoC now and its window: the current over `dt_s` may not carry the
     /// SoC past `soc_min` or `soc_max`.
     pub soc: f64,
+    /// Lower end of the SoC window.
     pub soc_min: f64,
+    /// Upper end of the SoC window.
     pub soc_max: f64,
+    /// Pack capacity, Ah.
     pub capacity_ah: f64,
+    /// Length of the next window, s.
     pub dt_s: f64,
 }
 
@@ -40,7 +46,9 @@ pub struct LimitWindow {
 /// the next window, both >= 0.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PowerLimits {
+    /// Largest power the pack can give, W.
     pub max_discharge_power_w: f64,
+    /// Largest power the pack can take, W.
     pub max_charge_power_w: f64,
 }
 

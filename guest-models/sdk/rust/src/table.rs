@@ -5,7 +5,9 @@
 /// One axis of a table: its declared name and unit and its points.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TableAxis {
+    /// The axis name the model declared (e.g. `soc`).
     pub name: String,
+    /// The unit of the points (e.g. `K`, `1`).
     pub unit: String,
     /// At least 2, finite, strictly increasing.
     pub points: Vec<f64>,
@@ -43,6 +45,7 @@ impl Table {
         Ok(Table { axes, values })
     }
 
+    /// The axes, in the declared order.
     pub fn axes(&self) -> &[TableAxis] {
         &self.axes
     }

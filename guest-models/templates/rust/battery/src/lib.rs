@@ -15,10 +15,7 @@
 //! Edit `describe` for the parameters and channels, `init` and `step` for
 //! the physics; `cargo test` runs the tests at the end of this file.
 
-use vehron_guest::{
-    Battery, BatteryInput, BatteryLimits, BatterySetup, BatteryState, ChannelSpec, LimitWindow, ModelInfo, ParamSpec,
-    Params, Provenance, current_for_power, power_limits,
-};
+use vehron_guest::{Battery, BatteryInput, BatteryLimits, BatterySetup, BatteryState, ChannelSpec, LimitWindow, ModelInfo, ParamSpec, Params, Provenance, current_for_power, power_limits};
 
 /// The pack between calls.
 pub struct RintPack {
@@ -65,12 +62,7 @@ impl Battery for RintPack {
             params: vec![
                 ParamSpec::scalar("ocv_empty_ratio", "1", 0.90, "OCV at SoC 0 as a fraction of the nominal voltage."),
                 ParamSpec::scalar("ocv_full_ratio", "1", 1.08, "OCV at SoC 1 as a fraction of the nominal voltage."),
-                ParamSpec::scalar(
-                    "contact_resistance_ohm",
-                    "ohm",
-                    0.0,
-                    "Resistance added to the vehicle's internal resistance (busbars, contactors).",
-                ),
+                ParamSpec::scalar("contact_resistance_ohm", "ohm", 0.0, "Resistance added to the vehicle's internal resistance (busbars, contactors)."),
             ],
             channels: vec![ChannelSpec::new("ocv_drop_v", "V")],
         }
@@ -85,26 +77,13 @@ impl Battery for RintPack {
             return Err(format!("need 0 < ocv_empty_ratio < ocv_full_ratio, got {empty} and {full}"));
         }
         let r_ohm = setup.internal_resistance_ohm + params.scalar("contact_resistance_ohm");
-        if !(r_ohm > 0.0) {
+        // NaN fails this test too.
+        if r_ohm.is_nan() || r_ohm <= 0.0 {
             return Err(format!("the pack resistance must be > 0, got {r_ohm} ohm"));
         }
-        let pack = RintPack {
-            setup: *setup,
-            ocv_empty_v: empty * setup.nominal_voltage_v,
-            ocv_full_v: full * setup.nominal_voltage_v,
-            r_ohm,
-            soc: setup.soc_init,
-        };
+        let pack = RintPack { setup: *setup, ocv_empty_v: empty * setup.nominal_voltage_v, ocv_full_v: full * setup.nominal_voltage_v, r_ohm, soc: setup.soc_init };
         let ocv_v = pack.ocv_v(pack.soc);
-        let rest = BatteryState {
-            terminal_voltage_v: ocv_v,
-            soc: pack.soc,
-            ocv_v,
-            limits: pack.limits(),
-            heat_power_w: Some(0.0),
-            channels: vec![0.0],
-            ..BatteryState::default()
-        };
+        let rest = BatteryState { terminal_voltage_v: ocv_v, soc: pack.soc, ocv_v, limits: pack.limits(), heat_power_w: Some(0.0), channels: vec![0.0], ..BatteryState::default() };
         Ok((pack, rest))
     }
 
@@ -122,16 +101,7 @@ impl Battery for RintPack {
         let drop_v = self.r_ohm * current_a;
         let loss_power_w = drop_v * current_a;
         self.soc = (self.soc - current_a * input.dt_s / q_as).clamp(0.0, 1.0);
-        Ok(BatteryState {
-            current_a,
-            terminal_voltage_v: ocv_v - drop_v,
-            soc: self.soc,
-            ocv_v,
-            loss_power_w,
-            limits: self.limits(),
-            heat_power_w: Some(loss_power_w),
-            channels: vec![drop_v],
-        })
+        Ok(BatteryState { current_a, terminal_voltage_v: ocv_v - drop_v, soc: self.soc, ocv_v, loss_power_w, limits: self.limits(), heat_power_w: Some(loss_power_w), channels: vec![drop_v] })
     }
 }
 

@@ -111,8 +111,7 @@ impl Hvac for Cabin {
             Mode::Heating => (self.heater_capacity_w, self.heater_capacity_w / self.heating_cop, 1.0),
             Mode::Cooling => (-self.cooler_capacity_w, self.cooler_capacity_w / self.cooling_cop, -1.0),
         };
-        let passive_w = self.ua_w_per_k * (input.ambient_temp_k - input.cabin_temp_k)
-            + f64::from(input.occupants) * self.occupant_heat_w;
+        let passive_w = self.ua_w_per_k * (input.ambient_temp_k - input.cabin_temp_k) + f64::from(input.occupants) * self.occupant_heat_w;
         let cabin_temp_k = input.cabin_temp_k + (passive_w + thermal_power_w) * input.dt_s / self.heat_capacity_j_per_k;
         Ok(HvacOutput { electrical_power_w, thermal_power_w, cabin_temp_k, channels: vec![mode] })
     }
@@ -132,15 +131,7 @@ mod tests {
     }
 
     fn input(ambient_c: f64, cabin_c: f64, occupants: u32) -> HvacInput {
-        HvacInput {
-            dt_s: 2.0,
-            ambient_temp_k: ambient_c + C0,
-            cabin_temp_k: cabin_c + C0,
-            vehicle_speed_m_per_s: 10.0,
-            solar_irradiance_w_per_m2: 0.0,
-            occupants,
-            setpoint_k: 22.0 + C0,
-        }
+        HvacInput { dt_s: 2.0, ambient_temp_k: ambient_c + C0, cabin_temp_k: cabin_c + C0, vehicle_speed_m_per_s: 10.0, solar_irradiance_w_per_m2: 0.0, occupants, setpoint_k: 22.0 + C0 }
     }
 
     #[test]

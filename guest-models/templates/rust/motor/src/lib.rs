@@ -27,8 +27,7 @@ impl Drive {
     /// The largest torque at speed `w` (rad/s), motoring or generating.
     pub fn torque_limit_nm(&self, w: f64, generating: bool) -> f64 {
         let s = &self.setup;
-        let (torque_nm, power_w) =
-            if generating { (s.max_regen_torque_nm, s.max_regen_power_w) } else { (s.peak_torque_nm, s.peak_power_w) };
+        let (torque_nm, power_w) = if generating { (s.max_regen_torque_nm, s.max_regen_power_w) } else { (s.peak_torque_nm, s.peak_power_w) };
         if w <= s.base_speed_rad_per_s { torque_nm } else { torque_nm.min(power_w / w) }
     }
 
@@ -60,7 +59,7 @@ impl Motor for Drive {
 
     fn init(setup: &MotorSetup, params: &Params) -> Result<Self, String> {
         let inv = setup.inverter_efficiency;
-        if !(inv > 0.0 && inv <= 1.0) || !(setup.peak_torque_nm > 0.0 && setup.max_speed_rad_per_s > 0.0) {
+        if !(inv > 0.0 && inv <= 1.0 && setup.peak_torque_nm > 0.0 && setup.max_speed_rad_per_s > 0.0) {
             return Err("setup inverter-efficiency must be in (0, 1], peak-torque-nm and max-speed-rad-per-s > 0".into());
         }
         let drive = Drive {
@@ -71,10 +70,7 @@ impl Motor for Drive {
             min_efficiency: params.scalar("min_efficiency"),
         };
         if !(drive.min_efficiency > 0.0 && drive.min_efficiency <= drive.peak_efficiency && drive.peak_efficiency <= 1.0) {
-            return Err(format!(
-                "need 0 < min_efficiency <= peak_efficiency <= 1, got {} and {}",
-                drive.min_efficiency, drive.peak_efficiency
-            ));
+            return Err(format!("need 0 < min_efficiency <= peak_efficiency <= 1, got {} and {}", drive.min_efficiency, drive.peak_efficiency));
         }
         if drive.part_load_penalty < 0.0 || drive.speed_penalty < 0.0 {
             return Err("part_load_penalty and speed_penalty must be >= 0".into());
@@ -138,15 +134,7 @@ mod tests {
     }
 
     fn ask(d: &mut Drive, torque_nm: f64, w: f64) -> MotorOutput {
-        let input = MotorInput {
-            dt_s: 0.1,
-            shaft_speed_rad_per_s: w,
-            torque_request_nm: torque_nm,
-            dc_bus_voltage_v: 400.0,
-            motor_temp_k: 330.0,
-            coolant_temp_k: 320.0,
-            ambient_temp_k: 298.15,
-        };
+        let input = MotorInput { dt_s: 0.1, shaft_speed_rad_per_s: w, torque_request_nm: torque_nm, dc_bus_voltage_v: 400.0, motor_temp_k: 330.0, coolant_temp_k: 320.0, ambient_temp_k: 298.15 };
         d.step(&input).unwrap()
     }
 

@@ -21,16 +21,21 @@ const INSTALL_TARGET: &str = "rustup target add wasm32-unknown-unknown";
 const INSTALL_RUST: &str = "rustup (https://rustup.rs), then: rustup target add wasm32-unknown-unknown";
 
 pub(super) fn core_module(project: &Project, opts: &BuildOptions) -> Result<CoreModule, AuthorError> {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    build_with(project, opts, &cargo)
+}
+
+/// The build with the cargo program given (`$CARGO` or `cargo`).
+fn build_with(project: &Project, opts: &BuildOptions, cargo: &std::ffi::OsStr) -> Result<CoreModule, AuthorError> {
     let sysroot = rustc_sysroot()?;
     require_target(&sysroot)?;
     let target_dir = opts.cache_dir.clone().unwrap_or_else(|| project.dir.join("target"));
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let mut cmd = Command::new(&cargo);
+    let mut cmd = Command::new(cargo);
     cmd.args(cargo_args(&project.dir, &target_dir, opts.verbose));
     scrub_env(&mut cmd);
     cmd.env("CARGO_ENCODED_RUSTFLAGS", encoded_rustflags(&remaps(&project.dir, &target_dir, &sysroot)));
     if opts.verbose {
-        eprintln!("running: {} {}", Path::new(&cargo).display(), shown(&cargo_args(&project.dir, &target_dir, true)));
+        eprintln!("running: {} {}", Path::new(cargo).display(), shown(&cargo_args(&project.dir, &target_dir, true)));
     }
     // stdout and stderr are inherited: the compiler's messages reach the
     // author as cargo prints them.
@@ -38,7 +43,7 @@ pub(super) fn core_module(project: &Project, opts: &BuildOptions) -> Result<Core
         if e.kind() == std::io::ErrorKind::NotFound {
             AuthorError::missing_tool("cargo", "build a Rust model", INSTALL_RUST)
         } else {
-            AuthorError::new(format!("could not start cargo ({}): {e}", Path::new(&cargo).display()))
+            AuthorError::new(format!("could not start cargo ({}): {e}", Path::new(cargo).display()))
         }
     })?;
     if !status.success() {
@@ -203,6 +208,19 @@ mod tests {
         for key in ["CARGO_HOME", "PATH", "RUSTUP_TOOLCHAIN", "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_LINKER"] {
             assert!(!overrides_output(key), "{key}");
         }
+    }
+
+    #[test]
+    fn a_missing_cargo_names_the_tool_and_its_install_command() {
+        let d = tempfile::tempdir().unwrap();
+        let toml = "[model]\nname = \"my-battery\"\nslot = \"battery\"\nlanguage = \"rust\"\nwit = \"0.2.0\"\n";
+        std::fs::write(d.path().join(crate::project::PROJECT_FILE), toml).unwrap();
+        let project = Project::load(d.path()).unwrap();
+        let missing = d.path().join("no-such-cargo");
+        let e = build_with(&project, &BuildOptions::default(), missing.as_os_str()).err().expect("no cargo, no module");
+        assert!(e.message.starts_with("cargo is needed to build a Rust model"), "{e}");
+        assert!(e.hint.as_deref().is_some_and(|h| h.contains("rustup")), "{e:?}");
+        assert!(!d.path().join("target").exists(), "nothing is written when the build cannot start");
     }
 
     #[test]

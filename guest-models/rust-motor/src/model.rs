@@ -26,13 +26,10 @@ pub struct Motor {
     pub map: Option<EfficiencyMap>,
 }
 
-/// Efficiency over speed (rad/s) × torque (N·m), row-major by speed.
+/// Efficiency over speed (rad/s) × torque (N·m), row-major by speed: the
+/// SDK's table, so the bilinear lookup is the one every model shares.
 #[derive(Debug, Clone, PartialEq)]
-pub struct EfficiencyMap {
-    pub speeds_rad_per_s: Vec<f64>,
-    pub torques_nm: Vec<f64>,
-    pub efficiency: Vec<f64>,
-}
+pub struct EfficiencyMap(vehron_guest::Table);
 
 /// One operating point (mirror of the WIT `motor-output`, plus the
 /// quantities the channels report).
@@ -112,32 +109,19 @@ impl Motor {
 }
 
 impl EfficiencyMap {
+    /// The map over `speeds_rad_per_s` × `torques_nm` (each at least 2
+    /// finite, strictly increasing points; one value per grid point).
+    pub fn new(speeds_rad_per_s: Vec<f64>, torques_nm: Vec<f64>, efficiency: Vec<f64>) -> Result<Self, String> {
+        let axis = |name: &str, unit: &str, points| vehron_guest::TableAxis { name: name.into(), unit: unit.into(), points };
+        let axes = vec![axis("speed", "rad/s", speeds_rad_per_s), axis("torque", "N*m", torques_nm)];
+        vehron_guest::Table::new("efficiency_map", axes, efficiency).map(Self)
+    }
+
     /// Bilinear interpolation, clamped to the grid's edges. Torque is
     /// looked up by magnitude unless the map itself has negative torques
     /// (the native rule).
     pub fn lookup(&self, speed_rad_per_s: f64, torque_nm: f64) -> f64 {
-        let t = if self.torques_nm[0] >= 0.0 { torque_nm.abs() } else { torque_nm };
-        let (i, fx) = bracket(&self.speeds_rad_per_s, speed_rad_per_s);
-        let (j, fy) = bracket(&self.torques_nm, t);
-        let nt = self.torques_nm.len();
-        let e = |a: usize, b: usize| self.efficiency[a * nt + b];
-        let lo = e(i, j) + (e(i, j + 1) - e(i, j)) * fy;
-        let hi = e(i + 1, j) + (e(i + 1, j + 1) - e(i + 1, j)) * fy;
-        lo + (hi - lo) * fx
+        let t = if self.0.axes()[1].points[0] >= 0.0 { torque_nm.abs() } else { torque_nm };
+        self.0.at2(speed_rad_per_s, t)
     }
-}
-
-/// Index of the cell containing `x` and the fraction across it (the
-/// native `bracket`; axes have at least 2 points, checked at `init`).
-fn bracket(axis: &[f64], x: f64) -> (usize, f64) {
-    let n = axis.len();
-    if x <= axis[0] {
-        return (0, 0.0);
-    }
-    if x >= axis[n - 1] {
-        return (n - 2, 1.0);
-    }
-    let i = axis.partition_point(|a| *a <= x) - 1;
-    let i = i.min(n - 2);
-    (i, (x - axis[i]) / (axis[i + 1] - axis[i]))
 }

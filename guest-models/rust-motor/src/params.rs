@@ -143,5 +143,5 @@ fn efficiency_map(axes: Vec<(String, String, Vec<f64>)>, values: Vec<f64>) -> Re
     if let Some(v) = values.iter().find(|v| !(v.is_finite() && **v > 0.0 && **v <= 1.0)) {
         return Err(format!("table '{MAP}': every efficiency must be within (0, 1], got {v}"));
     }
-    Ok(EfficiencyMap { speeds_rad_per_s: speeds, torques_nm: torques, efficiency: values })
+    EfficiencyMap::new(speeds, torques, values)
 }

@@ -98,7 +98,7 @@ fn a_bilinear_map_is_exact_on_planes_clamps_and_replaces_the_formula() {
     assert!((lookup(1000.0, 1000.0) - f(300.0, 200.0)).abs() < 1e-12);
     assert_eq!(m.step(120.0, 150.0).efficiency, lookup(150.0, 120.0));
     // A map with negative torques is looked up signed.
-    let signed = EfficiencyMap { speeds_rad_per_s: vec![0.0, 100.0], torques_nm: vec![-100.0, 100.0], efficiency: vec![0.8, 0.9, 0.8, 0.9] };
+    let signed = EfficiencyMap::new(vec![0.0, 100.0], vec![-100.0, 100.0], vec![0.8, 0.9, 0.8, 0.9]).unwrap();
     assert!((signed.lookup(50.0, -100.0) - 0.8).abs() < 1e-12);
     // The clip applies to the map as to the formula.
     let low = resolve(&setup(), vec![("efficiency_map".into(), map_value(&[0.0, 1.0], &[0.0, 1.0], |_, _| 0.5))]).unwrap();

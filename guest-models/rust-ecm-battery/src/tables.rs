@@ -1,5 +1,6 @@
 //! The optional table forms of the ECM's OCV and R0: linear interpolation
-//! over one axis, bilinear over two, both clamped to the table's end points (no extrapolation).
+//! over one axis, bilinear over two, both clamped to the table's end
+//! points (no extrapolation).
 //!
 //! The interpolation is the SDK's (`vehron_guest::Table`). The host has
 //! already checked a table against its `table-spec` (axis names and units,

@@ -245,3 +245,23 @@ fn run_help_explains_every_flag() {
         assert!(!text.is_empty(), "{flag} has no help text: `{line}`\n{help}");
     }
 }
+
+/// A vehicle file against a packaged testcase named on the command line
+/// gives the same package as `run-example` with both packaged; a name
+/// that is neither a file nor a packaged testcase is the loader's
+/// missing-file error.
+#[test]
+fn run_takes_a_packaged_testcase_by_name() {
+    let tmp = tempfile::tempdir().unwrap();
+    std::fs::copy(repo().join("resources/vehicles/case_d_city_hatchback_52kwh.yaml"), tmp.path().join("vehicle.yaml")).unwrap();
+    let o = vehron(tmp.path(), &["run", "--vehicle", "vehicle.yaml", "--testcase", "midc", "--json", "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mine: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let o = vehron(tmp.path(), &["run-example", "case_d_city_hatchback_52kwh", "midc", "--json", "--quiet"]);
+    let packaged: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(mine["energy_wh"], packaged["energy_wh"]);
+    assert!(mine["energy_wh"].as_f64().unwrap() > 0.0);
+    let o = vehron(tmp.path(), &["run", "--vehicle", "vehicle.yaml", "--testcase", "no_such_cycle"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("no_such_cycle"), "{}", stderr(&o));
+}

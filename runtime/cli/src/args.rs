@@ -86,7 +86,7 @@ pub struct RunArgs {
     /// Vehicle YAML file (with --testcase).
     #[arg(long, requires = "testcase")]
     pub vehicle: Option<PathBuf>,
-    /// Testcase YAML file (with --vehicle).
+    /// Testcase YAML file (with --vehicle), or a packaged testcase by name (`wltc_class3b`).
     #[arg(long, requires = "vehicle")]
     pub testcase: Option<PathBuf>,
     /// Parent folder of the case package (default: ./output/cases, or the case's output/).

@@ -25,11 +25,28 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
         (None, Some(v), Some(t)) => (v.clone(), t.clone(), a.output.clone().unwrap_or_else(|| PathBuf::from("output/cases"))),
         _ => return Err(CliError::input("give either --case DIR, or both --vehicle FILE and --testcase FILE", Some("`vehron run --help` shows the options".into()))),
     };
-    let root = crate::root::for_files(a.root.as_deref(), &[&vehicle, &testcase])?;
+    // `--testcase wltc_class3b`: a packaged testcase by name, when no file
+    // of that name exists (a model author's vehicle against a standard cycle).
+    let packaged_testcase = a.case.is_none().then(|| packaged_testcase(&testcase)).flatten();
+    let files: Vec<&Path> = if packaged_testcase.is_some() { vec![&vehicle] } else { vec![&vehicle, &testcase] };
+    let root = crate::root::for_files(a.root.as_deref(), &files)?;
     let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
     let v = vehron_config::load_vehicle(&vehicle, &fs)?;
-    let t = vehron_config::load_testcase(&testcase, &fs)?;
+    let t = match packaged_testcase {
+        Some((name, bytes)) => vehron_config::parse_testcase(bytes, &format!("packaged:{name}"), Path::new(""), &packaged::PackagedOnly)?,
+        None => vehron_config::load_testcase(&testcase, &fs)?,
+    };
     execute(&v, &t, &parent, &a.flags)
+}
+
+/// The packaged testcase a `--testcase` argument names: a bare name (no
+/// folder, no `.yaml`) that is not a file here.
+fn packaged_testcase(arg: &Path) -> Option<(&'static str, &'static [u8])> {
+    let name = arg.to_str()?;
+    if name.contains(['/', '\\']) || name.ends_with(".yaml") || name.ends_with(".yml") || std::fs::symlink_metadata(arg).is_ok() {
+        return None;
+    }
+    packaged::find("testcases", name)
 }
 
 pub fn run_example(a: RunExampleArgs) -> Result<(), CliError> {

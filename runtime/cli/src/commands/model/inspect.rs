@@ -50,4 +50,3 @@ fn print_params(info: &ModelInfo) {
         }
     }
 }
-

@@ -157,21 +157,71 @@ pub enum ModelCommand {
     /// Build a model project (written by `model new`) into a component in DIR/out/.
     Build(ModelBuildArgs),
     /// Run a component on a trace of its input records; write and check its outputs.
+    #[command(after_help = MODEL_TEST_HELP)]
     Test(ModelTestArgs),
     /// World, version, exports, imports, declared parameters and sha256.
     Inspect {
         /// A component file, or a packaged model by name (`ecm_2rc_battery`; `vehron list-examples` lists them).
         file: PathBuf,
+        /// Print everything as one JSON object (stable key order) instead of text.
+        #[arg(long)]
+        json: bool,
     },
-    /// Initialise with defaults, drive a standard load profile, check outputs.
+    /// Initialise on the reference setup, drive a standard load profile, check outputs.
     Check {
         /// A component file, or a packaged model by name.
         file: PathBuf,
-        /// Which slot the component is for (one of the slot kinds).
+        /// The slot to load it into (default: the one its WIT world names).
         #[arg(long, value_parser = slot_names())]
-        slot: String,
+        slot: Option<String>,
+        /// A scalar parameter, `name=value` (repeatable; overrides the same name in --params).
+        #[arg(long = "param", value_name = "NAME=VALUE")]
+        params: Vec<String>,
+        /// A YAML file of parameters, shaped as a vehicle slot's `params:` map (tables inline or `{ csv: FILE }`).
+        #[arg(long = "params", value_name = "FILE")]
+        params_file: Option<PathBuf>,
     },
 }
+
+/// `vehron model test --help`: the trace and output formats.
+const MODEL_TEST_HELP: &str = "\
+Trace (--trace): CSV, a header row, then one row per step; blank lines and lines starting
+with # are skipped. Columns are the WIT input record's fields with `-` as `_`, in any order:
+  battery  dt_s, power_demand_w*, ambient_temp_k, pack_temp_k, plugged_in (0/1 or true/false)
+  hvac     dt_s, ambient_temp_k, cabin_temp_k, vehicle_speed_m_per_s, solar_irradiance_w_per_m2,
+           occupants, setpoint_k
+  motor    dt_s, shaft_speed_rad_per_s*, torque_request_nm*, dc_bus_voltage_v*, motor_temp_k,
+           coolant_temp_k, ambient_temp_k
+* is required. A column left out takes: dt_s and temperatures (setpoint_k too) from the setup
+(pack, motor and coolant temperatures: the setup's ambient), plugged_in false, speed and
+irradiance 0, occupants 1; hvac cabin_temp_k left out feeds back the model's own cabin
+temperature (the setup's initial one on the first row), a closed loop as in a vehicle run.
+An unknown or repeated column, a ragged row, or a cell that is not a finite number of its
+kind is an error at its line and column.
+
+Setup (--setup): the slot's reference setup (`vehron model check` uses it too), any field
+replaced by name: battery capacity_ah, nominal_voltage_v, internal_resistance_ohm, soc_init,
+soc_min, soc_max, max_charge_current_a, max_discharge_current_a, ambient_temp_k, dt_s; hvac
+cabin_temp_init_k, setpoint_k, ambient_temp_k, dt_s; motor peak_power_w, peak_torque_nm,
+max_speed_rad_per_s, base_speed_rad_per_s, max_regen_power_w, max_regen_torque_nm,
+inverter_efficiency, ambient_temp_k, dt_s.
+
+Parameters: checked against what the model declares exactly as a vehicle run checks them.
+
+Every step's output goes through the engine's checks; the first refused one stops the run
+with its trace line (exit 1). --out writes CSV: `step` (1-based), the output record's fields
+with `_` (limits flattened: max_discharge_power_w, max_charge_power_w; an absent option
+empty), then the channels as timeseries.csv names them (`<name>_<unit>`), numbers formatted
+as in timeseries.csv; written whole, then renamed into place.
+
+--against native (or a twin by name: battery rint | ecm_2rc, hvac cabin_load | heat_pump,
+motor analytical) runs the native model on the same setup and trace (parameters the setup
+lacks come from the packaged Case A vehicle) and prints, per output field, the largest
+absolute difference, the same relative to the field's largest |native value|, and its step.
+A comparison is information: exit 0 unless --tolerance is given and exceeded (exit 1).
+
+Example:
+  vehron model test my-battery/out/my_battery.wasm --trace my-battery/traces/input.csv --out o.csv --against native";
 
 #[derive(Subcommand, Debug)]
 pub enum CacheCommand {
@@ -306,16 +356,16 @@ pub struct ModelTestArgs {
     /// The slot to load it into (default: the one its WIT world names).
     #[arg(long, value_parser = slot_names())]
     pub slot: Option<String>,
-    /// A scalar parameter, `name=value` (repeatable).
+    /// A scalar parameter, `name=value` (repeatable; overrides the same name in --params).
     #[arg(long = "param", value_name = "NAME=VALUE")]
     pub params: Vec<String>,
-    /// A YAML file of parameters, as the vehicle's `params:` map (tables as CSV references).
+    /// A YAML file of parameters, shaped as a vehicle slot's `params:` map (tables inline or `{ csv: FILE }`).
     #[arg(long = "params", value_name = "FILE")]
     pub params_file: Option<PathBuf>,
     /// A setup field, `name=value`, over the reference setup (repeatable).
     #[arg(long = "setup", value_name = "NAME=VALUE")]
     pub setup: Vec<String>,
-    /// CSV of input records: one column per WIT input field (`power_demand_w`, ...).
+    /// CSV of input records: one column per WIT input field (`power_demand_w`, ...); see below.
     #[arg(long)]
     pub trace: PathBuf,
     /// Where to write the outputs (CSV): every output field and channel per row.
@@ -324,4 +374,7 @@ pub struct ModelTestArgs {
     /// Also run the native twin of the slot on the same trace and report the differences.
     #[arg(long, value_name = "MODEL")]
     pub against: Option<String>,
+    /// With --against: fail (exit 1) when a field's relative difference exceeds this.
+    #[arg(long, value_name = "REL", requires = "against")]
+    pub tolerance: Option<f64>,
 }

@@ -44,7 +44,7 @@ pub use load_testcase::{load_testcase, parse_testcase, TestcaseConfig};
 pub use load_vehicle::{load_vehicle, parse_vehicle, BatteryChoice, HvacChoice, MotorChoice, VehicleConfig, WasmRef};
 pub use motor_map::{parse_motor_map, MotorMap};
 pub use pair::PairCheck;
-pub use params::{parse_table_csv, ParamMap};
+pub use params::{parse_param_file, parse_table_csv, ParamMap};
 
 use yaml::{Limits, Node, Pos, Value};
 

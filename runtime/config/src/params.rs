@@ -115,9 +115,29 @@ pub(crate) fn read_params(d: &mut Diags, section: Option<&Node>, slot: &str, src
     let Some((_, node)) = section.and_then(|s| crate::entry(s, &["params"])) else { return Vec::new() };
     // Anything but a mapping was reported by the section reader.
     let Value::Map(entries) = &node.value else { return Vec::new() };
+    read_entries(d, entries, &format!("{slot}.params."), src, inputs)
+}
+
+/// A file holding one slot's parameters alone (`vehron model test
+/// --params FILE`): a YAML mapping shaped as a vehicle slot's `params:`,
+/// read by the same code, its CSV tables found relative to the file. The
+/// map is in file order; `inputs` holds the tables it read.
+pub fn parse_param_file(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn FileSource) -> Result<(ParamMap, Vec<InputFile>), ConfigError> {
+    let root = crate::parse_root(bytes, display, crate::yaml::Limits::default())?;
+    // parse_root refuses anything but a mapping.
+    let Value::Map(entries) = &root.value else { return Ok((Vec::new(), Vec::new())) };
+    let mut d = Diags::new(display);
+    let mut inputs = Vec::new();
+    let map = read_entries(&mut d, entries, "", &ParamFiles { files, base_dir }, &mut inputs);
+    d.finish()?;
+    Ok((map, inputs))
+}
+
+/// The entries of a parameter mapping; `prefix` starts each YAML path.
+fn read_entries(d: &mut Diags, entries: &[(Key, Node)], prefix: &str, src: &ParamFiles<'_>, inputs: &mut Vec<InputFile>) -> ParamMap {
     let mut out = Vec::new();
     for (key, value) in entries {
-        let path = format!("{slot}.params.{}", excerpt(&key.name));
+        let path = format!("{prefix}{}", excerpt(&key.name));
         if !valid_param_name(&key.name) {
             d.error(Some(key.pos), &path, format!("parameter name `{}` is not {}", excerpt(&key.name), name_rule()), Some("model parameters are named like `r0_ohm` or `ocv_v`".into()));
             continue;

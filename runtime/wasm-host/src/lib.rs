@@ -57,6 +57,7 @@ pub use error::{LoadError, LoadErrorKind};
 pub use inspect::Inspection;
 pub use limits::*;
 pub use models::{WasmBattery, WasmHvac, WasmMotor};
+pub use params::{check_params, ParamProblem, ParamProblemKind};
 pub use wasi::{CapturedOutput, FIXED_WALL_CLOCK_S, MONOTONIC_START_NS, MONOTONIC_STEP_NS};
 
 use cache::CodeCache;

@@ -93,7 +93,7 @@ impl Host {
         check_description(&info, &ctx)?;
         // From here on, errors also name the model as it described itself.
         let named = |e: LoadError| LoadError { model: Some(crate::error::model_label(&info)), ..e };
-        let resolved = crate::params::resolve(&info.params, params, pre.adapter).map_err(|m| named(ctx.err(LoadErrorKind::BadParams, m)))?;
+        let resolved = crate::params::resolve(&info.params, params, pre.adapter).map_err(|p| named(ctx.err(LoadErrorKind::BadParams, p.message)))?;
         let initial = match inst.call_load(|s| guest.init(s, setup, params)) {
             Ok(Ok(initial)) => initial,
             Ok(Err(m)) => return Err(named(ctx.err(LoadErrorKind::GuestInit, format!("init failed: {m}")))),
@@ -217,7 +217,7 @@ fn check_magic(bytes: &[u8], ctx: &Ctx<'_>) -> Result<(), LoadError> {
     match bytes[4..8] {
         [1, 0, 0, 0] => Err(ctx.err(
             LoadErrorKind::CoreModule,
-            "is a core WebAssembly module, not a component; componentise it with `wasm-tools component new` (with the wasi_snapshot_preview1 reactor adapter if it uses WASI), or build it for wasm32-wasip2",
+            "is a core WebAssembly module, not a component; `vehron model build DIR` builds a model project (from `vehron model new`) into a component; a module built with other tools must be made a component exporting a vehron:models slot interface (with the wasi_snapshot_preview1 reactor adapter if it imports WASI), or be built for wasm32-wasip2",
         )),
         [_, _, 1, 0] => Ok(()),
         _ => Err(ctx.err(LoadErrorKind::Invalid, format!("is a WebAssembly binary of unknown version/layer {:?}", &bytes[4..8]))),

@@ -9,33 +9,82 @@ use vehron_core::{ParamShape, ParamValue, Table};
 
 use crate::slot::WitAdapter;
 
+/// Why the given parameters do not fit a model's declarations: which
+/// parameter, what kind of fault, and the message for people. Callers
+/// that know where each value was written (a YAML key) locate it by
+/// `name`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamProblem {
+    pub name: String,
+    pub kind: ParamProblemKind,
+    pub message: String,
+}
+
+/// The kinds of [`ParamProblem`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParamProblemKind {
+    /// The model declares no parameter of that name.
+    Unknown,
+    /// The same name given twice.
+    Twice,
+    /// A number for a table, a table for a number, wrong axes or shape, a
+    /// non-finite number, or a table to a model whose WIT has none.
+    Value,
+    /// A required table not given.
+    Missing,
+}
+
+impl ParamProblem {
+    fn new(name: &str, kind: ParamProblemKind, message: String) -> Self {
+        Self { name: name.to_string(), kind, message }
+    }
+}
+
+/// Checks `given` against a model's declarations, as a load does before
+/// `init` (`version`: the WIT version the model exports, as
+/// [`crate::Inspection::version`] gives it).
+pub fn check_params(specs: &[ParamSpec], given: &[(String, ParamValue)], version: &str) -> Result<(), ParamProblem> {
+    let adapter = WitAdapter::for_version(version).ok_or_else(|| ParamProblem::new("", ParamProblemKind::Value, format!("unsupported WIT version {version}")))?;
+    resolve(specs, given, adapter).map(|_| ())
+}
+
 /// The values `init` works with, in declaration order: the given ones,
 /// scalars not given at their defaults (an optional table not given is
 /// absent: the model uses its own). The guest itself is passed only the
 /// given ones (`given`), as its WIT says.
-pub(crate) fn resolve(specs: &[ParamSpec], given: &[(String, ParamValue)], adapter: WitAdapter) -> Result<Vec<(String, ParamValue)>, String> {
+pub(crate) fn resolve(specs: &[ParamSpec], given: &[(String, ParamValue)], adapter: WitAdapter) -> Result<Vec<(String, ParamValue)>, ParamProblem> {
+    use ParamProblemKind::*;
     for (i, (name, value)) in given.iter().enumerate() {
         if matches!(value, ParamValue::Table(_)) && !adapter.has_tables() {
-            return Err(format!("parameter `{name}` is a table; table parameters need a vehron:models@0.2.0 model (this one is built against {})", adapter.bound_version()));
+            return Err(ParamProblem::new(
+                name,
+                Value,
+                format!("parameter `{name}` is a table; table parameters need a vehron:models@0.2.0 model (this one is built against {})", adapter.bound_version()),
+            ));
         }
         if given[..i].iter().any(|(n, _)| n == name) {
-            return Err(format!("parameter `{name}` is given twice"));
+            return Err(ParamProblem::new(name, Twice, format!("parameter `{name}` is given twice")));
         }
         let Some(spec) = specs.iter().find(|s| s.name == *name) else {
             if specs.is_empty() {
-                return Err(format!("unknown parameter `{name}`; the model declares no parameters"));
+                return Err(ParamProblem::new(name, Unknown, format!("unknown parameter `{name}`; the model declares no parameters")));
             }
             let declared = specs.iter().map(|s| s.name.as_str()).collect::<Vec<_>>().join(", ");
-            return Err(format!("unknown parameter `{name}`; the model declares: {declared}"));
+            return Err(ParamProblem::new(name, Unknown, format!("unknown parameter `{name}`; the model declares: {declared}")));
         };
-        value_problem(spec, value).map_or(Ok(()), Err)?;
+        if let Some(m) = value_problem(spec, value) {
+            return Err(ParamProblem::new(name, Value, m));
+        }
     }
     let mut resolved = Vec::with_capacity(specs.len());
     for spec in specs {
         let value = match (given.iter().find(|(n, _)| *n == spec.name), spec.default_value) {
             (Some((_, v)), _) => v.clone(),
             (None, Some(d)) => ParamValue::Scalar(d),
-            (None, None) if spec.required => return Err(format!("parameter `{}` ({}) is required: the model has no default for it, give it under `params:`", spec.name, shape_text(&spec.shape))),
+            (None, None) if spec.required => {
+                let m = format!("parameter `{}` ({}) is required: the model has no default for it, give it under `params:`", spec.name, shape_text(&spec.shape));
+                return Err(ParamProblem::new(&spec.name, Missing, m));
+            }
             (None, None) => continue,
         };
         resolved.push((spec.name.clone(), value));
@@ -108,7 +157,7 @@ mod tests {
         let good = table("soc", &[0.0, 1.0], &[0.1, 0.08]);
         let r = resolve(&specs(), &[("r0_ohm".into(), good.clone())], WitAdapter::V0_2).unwrap();
         assert_eq!(r, vec![("r0_ohm".to_string(), good.clone()), ("c1_f".to_string(), ParamValue::Scalar(8000.0))]);
-        let err = |given: Vec<(String, ParamValue)>, adapter| resolve(&specs(), &given, adapter).unwrap_err();
+        let err = |given: Vec<(String, ParamValue)>, adapter| resolve(&specs(), &given, adapter).unwrap_err().message;
         assert!(err(vec![], WitAdapter::V0_2).contains("`r0_ohm` (a table over soc [1]) is required"));
         assert!(err(vec![("nope".into(), ParamValue::Scalar(1.0))], WitAdapter::V0_2).contains("unknown parameter `nope`; the model declares: r0_ohm, c1_f, ocv_v"));
         assert!(err(vec![("r0_ohm".into(), ParamValue::Scalar(1.0))], WitAdapter::V0_2).contains("takes a table over soc [1], a number was given"));

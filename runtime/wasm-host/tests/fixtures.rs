@@ -51,7 +51,8 @@ fn junk_bytes_and_core_modules_are_refused_precisely() {
     let core = wat::parse_str("(module (func (export \"f\")))").unwrap();
     let e = host.load_battery(&core, "core.wasm", &battery_setup(), &[]).err().unwrap();
     assert_eq!(e.kind, LoadErrorKind::CoreModule);
-    assert!(e.to_string().contains("is a core WebAssembly module, not a component; componentise it with"), "{e}");
+    assert!(e.to_string().contains("is a core WebAssembly module, not a component; `vehron model build DIR` builds"), "{e}");
+    assert!(!e.to_string().contains("wasm-tools"), "{e}");
 
     let e = host.load_battery(b"\0asm\x0d\x00\x01\x00garbage", "trunc.wasm", &battery_setup(), &[]).err().unwrap();
     assert_eq!(e.kind, LoadErrorKind::Invalid, "{e}");

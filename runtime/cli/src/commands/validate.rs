@@ -45,8 +45,38 @@ fn check_one(path: &Path, display: &str, fs: &RootedFilesystem) -> Result<(Strin
     if looks_like_testcase(&bytes) {
         vehron_config::parse_testcase(&bytes, display, base, fs).map(|t| (format!("testcase `{}`", t.identity.name), t.warnings))
     } else {
-        vehron_config::parse_vehicle(&bytes, display, base, fs).map(|v| (format!("vehicle `{}`", v.body.name), v.warnings))
+        let v = vehron_config::parse_vehicle(&bytes, display, base, fs)?;
+        check_wasm_params(&v, display)?;
+        Ok((format!("vehicle `{}`", v.body.name), v.warnings))
     }
+}
+
+/// Each wasm slot's `params:` against what its component declares, as a
+/// run checks them before `init`: the component is loaded (through the
+/// compiled-code cache, as a run does) and asked to describe itself, and
+/// a fault is reported at its key in the vehicle file.
+fn check_wasm_params(v: &vehron_config::VehicleConfig, display: &str) -> Result<(), ConfigError> {
+    use vehron_config::{BatteryChoice, HvacChoice, MotorChoice};
+    use vehron_core::slots::{BATTERY_SLOT, HVAC_SLOT, MOTOR_SLOT};
+    let wasm = [
+        (BATTERY_SLOT, if let BatteryChoice::Wasm(w) = &v.battery_choice { Some(w) } else { None }, &v.battery.params),
+        (HVAC_SLOT, if let HvacChoice::Wasm(w) = &v.hvac_choice { Some(w) } else { None }, &v.hvac.params),
+        (MOTOR_SLOT, if let MotorChoice::Wasm(w) = &v.motor_choice { Some(w) } else { None }, &v.motor.params),
+    ];
+    let mut host = None;
+    for (def, w, params) in wasm {
+        let (Some(w), Some(bytes)) = (w, v.wasm_bytes(def.input_role)) else { continue };
+        if host.is_none() {
+            host = Some(crate::slots::new_host().map_err(|m| ConfigError::single(display, None, "", format!("cannot start the WebAssembly host: {m}"), None))?);
+        }
+        let Some(h) = host.as_ref() else { continue };
+        let i = h.inspect(bytes, &w.display).map_err(|e| ConfigError::single(display, None, "", format!("{}: {e}", w.named_at), None))?;
+        let Err(p) = vehron_wasm_host::check_params(&i.info.params, params, &i.version) else { continue };
+        let hint = crate::commands::model::params::problem_hint(&p, &i.info.params, &format!("`{}.params:`", def.yaml_section));
+        let (pos, path) = crate::commands::model::params::vehicle_position(&v.inputs[0], def.yaml_section, &p);
+        return Err(ConfigError::single(display, pos, &path, format!("model {} (`{}` {}): {}", w.display, crate::report::shown(&i.info.name), crate::report::shown(&i.info.version), p.message), hint));
+    }
+    Ok(())
 }
 
 /// A testcase has a `testcase:` or `route:` section at the top level.

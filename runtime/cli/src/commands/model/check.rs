@@ -1,63 +1,38 @@
-//! `vehron model check`: initialise a component with defaults, drive the
-//! standard load profile of its slot, check every output.
+//! `vehron model check`: initialise a component on the reference setup of
+//! its slot (with the parameters given), drive the standard load profile,
+//! check every output.
 
-use super::read;
+use super::{read, setup};
 use crate::error::CliError;
 use crate::slots;
 use std::path::Path;
 use std::time::Instant;
-use vehron_core::slots::{MotorInput, MotorModel, MotorOutput, MotorSetup, SlotDef, SlotError, SLOTS};
-use vehron_core::{BatteryInput, BatteryModel, BatterySetup, HvacInput, HvacModel, HvacSetup};
-
-/// A reference pack and cabin for the standard load profile.
-fn battery_setup() -> BatterySetup {
-    BatterySetup {
-        capacity_ah: 150.0,
-        nominal_voltage_v: 400.0,
-        internal_resistance_ohm: 0.08,
-        soc_init: 0.9,
-        soc_min: 0.05,
-        soc_max: 0.98,
-        max_charge_current_a: 300.0,
-        max_discharge_current_a: 600.0,
-        ambient_temp_k: 298.15,
-        dt_s: 0.5,
-    }
-}
-
-/// A reference 150 kW traction motor.
-fn motor_setup() -> MotorSetup {
-    MotorSetup {
-        peak_power_w: 150e3,
-        peak_torque_nm: 310.0,
-        max_speed_rads: 1500.0,
-        base_speed_rads: 480.0,
-        max_regen_power_w: 80e3,
-        max_regen_torque_nm: 200.0,
-        inverter_efficiency: 0.97,
-        ambient_temp_k: 298.15,
-        dt_s: 0.1,
-    }
-}
+use vehron_core::slots::{MotorInput, MotorModel, MotorOutput, SlotDef, SlotError, SLOTS};
+use vehron_core::{BatteryInput, BatteryModel, HvacInput, HvacModel, ParamValue};
 
 /// What a standard drive of one slot kind reports: steps run and the load time.
 type Drive = Result<(usize, std::time::Duration), CliError>;
 
 /// Loads a component into one slot kind and drives it.
-type DriveFn = fn(&vehron_wasm_host::Host, &[u8], &str) -> Drive;
+type DriveFn = fn(&vehron_wasm_host::Host, &[u8], &str, &[(String, ParamValue)]) -> Drive;
 
 /// The standard drive of each slot kind, by slot definition.
 const DRIVES: [(&SlotDef, DriveFn); 3] = [(&vehron_core::slots::BATTERY_SLOT, drive_battery), (&vehron_core::slots::HVAC_SLOT, drive_hvac), (&vehron_core::slots::MOTOR_SLOT, drive_motor)];
 
-pub(super) fn check(file: &Path, slot: &str) -> Result<(), CliError> {
+pub(super) fn check(file: &Path, slot: Option<&str>, param_flags: &[String], params_file: Option<&Path>) -> Result<(), CliError> {
     let (bytes, display) = read(file)?;
+    let host = slots::new_host().map_err(CliError::run)?;
+    let inspected = host.inspect(&bytes, &display).map_err(refused)?;
+    let slot = super::slot_of(&inspected, slot);
+    let given = super::params::gather(param_flags, params_file)?;
+    given.check(&inspected.info.params, &inspected.version, &display)?;
     let def = SLOTS.iter().find(|d| d.name == slot).ok_or_else(|| CliError::input(format!("no slot named {slot}"), None))?;
     let drive = DRIVES.iter().find(|(d, _)| d.name == def.name).map(|(_, f)| *f).ok_or_else(|| CliError::run(format!("no standard drive for the {slot} slot")))?;
-    let host = slots::new_host().map_err(CliError::run)?;
     let t0 = Instant::now();
-    let (steps, load) = drive(&host, &bytes, &display)?;
+    let (steps, load) = drive(&host, &bytes, &display, &given.values)?;
     let total = t0.elapsed() - load;
-    println!("ok: {display} passed {steps} steps of the standard {slot} profile; outputs finite and in range");
+    let with = if given.values.is_empty() { String::new() } else { format!(" with {} parameter(s) given", given.values.len()) };
+    println!("ok: {} passed {steps} steps of the standard {slot} profile{with}; outputs finite and in range", display);
     println!("load {:.1} ms, {:.0} ns per step (including the output check)", load.as_secs_f64() * 1e3, total.as_secs_f64() * 1e9 / steps as f64);
     Ok(())
 }
@@ -70,9 +45,9 @@ fn failed(display: &str, step: usize, e: SlotError) -> CliError {
     CliError::run(format!("{display}: step {step} of the standard profile: {e}"))
 }
 
-fn drive_battery(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Drive {
+fn drive_battery(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str, params: &[(String, ParamValue)]) -> Drive {
     let t0 = Instant::now();
-    let mut b = host.load_battery(bytes, display, &battery_setup(), &[]).map_err(refused)?;
+    let mut b = host.load_battery(bytes, display, &setup::battery(), params).map_err(refused)?;
     let load = t0.elapsed();
     // 20 kW, -15 kW regen, 0 W rest, 250 kW beyond peak, in a loop.
     let profile = [20e3, -15e3, 0.0, 250e3];
@@ -84,10 +59,9 @@ fn drive_battery(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> 
     Ok((4000, load))
 }
 
-fn drive_hvac(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Drive {
-    let setup = HvacSetup { cabin_temp_init_k: 263.15, setpoint_k: 295.15, ambient_temp_k: 263.15, dt_s: 2.0 };
+fn drive_hvac(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str, params: &[(String, ParamValue)]) -> Drive {
     let t0 = Instant::now();
-    let mut h = host.load_hvac(bytes, display, &setup, &[]).map_err(refused)?;
+    let mut h = host.load_hvac(bytes, display, &setup::hvac(), params).map_err(refused)?;
     let load = t0.elapsed();
     let mut extra = vec![0.0; h.info().channels.len()];
     let mut cabin = 263.15;
@@ -104,10 +78,10 @@ fn drive_hvac(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Dri
 /// Speeds from standstill to the rated maximum × torque requests from
 /// full regen to beyond peak, both quadrants: every output passes the
 /// slot's check and respects the envelope it states.
-fn drive_motor(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str) -> Drive {
-    let setup = motor_setup();
+fn drive_motor(host: &vehron_wasm_host::Host, bytes: &[u8], display: &str, params: &[(String, ParamValue)]) -> Drive {
+    let setup = setup::motor();
     let t0 = Instant::now();
-    let mut m = host.load_motor(bytes, display, &setup, &[]).map_err(refused)?;
+    let mut m = host.load_motor(bytes, display, &setup, params).map_err(refused)?;
     let load = t0.elapsed();
     let mut extra = vec![0.0; m.info().channels.len()];
     let torques = [-250.0, -120.0, -20.0, 0.0, 20.0, 120.0, 250.0, 400.0];

@@ -6,12 +6,18 @@ use crate::report::shown;
 use crate::slots;
 use std::path::Path;
 use vehron_core::slots::ModelInfo;
+use serde_json::{json, Value};
 use vehron_core::ParamShape;
 
-pub(super) fn inspect(file: &Path) -> Result<(), CliError> {
+pub(super) fn inspect(file: &Path, json: bool) -> Result<(), CliError> {
     let (bytes, display) = read(file)?;
     let host = slots::new_host().map_err(CliError::run)?;
     let i = host.inspect(&bytes, &display).map_err(|e| CliError::input(e.to_string(), None))?;
+    if json {
+        let text = serde_json::to_string_pretty(&as_json(&i)).map_err(|e| CliError::run(format!("cannot write JSON: {e}")))?;
+        println!("{text}");
+        return Ok(());
+    }
     println!("file       {}", i.path);
     println!("sha256     {}", i.sha256);
     println!("size       {} bytes", i.size_bytes);
@@ -51,3 +57,41 @@ fn print_params(info: &ModelInfo) {
     }
 }
 
+
+/// Everything the text form prints, as one object whose keys keep this
+/// order: file, sha256, size_bytes, package, world, version, slot, model
+/// {name, version, description, provenance}, uses_wasi, exports, imports,
+/// params [{name, unit, kind, default, axes, required, description}],
+/// channels [{name, unit, column}]. Text the model gave is passed as it
+/// is (JSON escapes it); `provenance` is null where its WIT has none.
+fn as_json(i: &vehron_wasm_host::Inspection) -> Value {
+    let info = &i.info;
+    let provenance = info.provenance.as_ref().map_or(Value::Null, |p| json!({"author": p.author, "license": p.license, "url": p.url}));
+    let params: Vec<Value> = info
+        .params
+        .iter()
+        .map(|p| {
+            let (kind, axes) = match &p.shape {
+                ParamShape::Scalar => ("scalar", Vec::new()),
+                ParamShape::Table(axes) => ("table", axes.iter().map(|a| json!({"name": a.name, "unit": a.unit})).collect()),
+            };
+            json!({"name": p.name, "unit": p.unit, "kind": kind, "default": p.default_value, "axes": axes, "required": p.required, "description": p.description})
+        })
+        .collect();
+    let channels: Vec<Value> = info.channels.iter().map(|c| json!({"name": c.name, "unit": c.unit, "column": c.column(&i.slot)})).collect();
+    json!({
+        "file": i.path,
+        "sha256": i.sha256,
+        "size_bytes": i.size_bytes,
+        "package": i.package,
+        "world": i.world,
+        "version": i.version,
+        "slot": i.slot,
+        "model": {"name": info.name, "version": info.version, "description": info.description, "provenance": provenance},
+        "uses_wasi": i.uses_wasi,
+        "exports": i.exports,
+        "imports": i.imports,
+        "params": params,
+        "channels": channels,
+    })
+}

@@ -2,9 +2,15 @@
 
 mod build;
 mod check;
+mod compare;
 mod inspect;
+mod kinds;
 mod new;
+mod outputs;
+pub(crate) mod params;
+mod setup;
 mod test;
+mod trace;
 
 use crate::args::ModelCommand;
 use crate::error::CliError;
@@ -16,11 +22,17 @@ pub fn model(m: ModelCommand) -> Result<(), CliError> {
         ModelCommand::New(a) => new::new(a),
         ModelCommand::Build(a) => build::build(a),
         ModelCommand::Test(a) => test::test(a),
-        ModelCommand::Inspect { file } => inspect::inspect(&file),
-        ModelCommand::Check { file, slot } => check::check(&file, &slot),
+        ModelCommand::Inspect { file, json } => inspect::inspect(&file, json),
+        ModelCommand::Check { file, slot, params, params_file } => check::check(&file, slot.as_deref(), &params, params_file.as_deref()),
     }
 }
 
+/// The slot to load a component into: the one its WIT world names, or
+/// `--slot` when given (the load then refuses a component of another
+/// kind, naming both).
+fn slot_of(i: &vehron_wasm_host::Inspection, asked: Option<&str>) -> String {
+    asked.unwrap_or(&i.slot).to_string()
+}
 /// The component's bytes and the name to show: the file when it exists
 /// (read bounded: a device, FIFO or sparse giant is refused before it is
 /// read), else a packaged model named by its file name (`ecm_2rc_battery`,

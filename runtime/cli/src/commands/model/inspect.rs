@@ -4,9 +4,9 @@ use super::read;
 use crate::error::CliError;
 use crate::report::shown;
 use crate::slots;
+use serde_json::{json, Value};
 use std::path::Path;
 use vehron_core::slots::ModelInfo;
-use serde_json::{json, Value};
 use vehron_core::ParamShape;
 
 pub(super) fn inspect(file: &Path, json: bool) -> Result<(), CliError> {
@@ -56,7 +56,6 @@ fn print_params(info: &ModelInfo) {
         }
     }
 }
-
 
 /// Everything the text form prints, as one object whose keys keep this
 /// order: file, sha256, size_bytes, package, world, version, slot, model

@@ -176,8 +176,7 @@ impl Kind for Motor {
         col("coolant_temp_k", Cell::Kelvin, Fallback::Setup),
         col("ambient_temp_k", Cell::Kelvin, Fallback::Setup),
     ];
-    const OUTPUTS: &'static [&'static str] =
-        &["torque_nm", "efficiency", "dc_power_w", "motor_loss_power_w", "inverter_loss_power_w", "max_motoring_torque_nm", "max_generating_torque_nm"];
+    const OUTPUTS: &'static [&'static str] = &["torque_nm", "efficiency", "dc_power_w", "motor_loss_power_w", "inverter_loss_power_w", "max_motoring_torque_nm", "max_generating_torque_nm"];
     const NATIVE: &'static [&'static str] = &["analytical"];
     fn reference_setup() -> MotorSetup {
         setup::motor()

@@ -57,4 +57,3 @@ fn packaged_model(file: &Path) -> Option<(Vec<u8>, String)> {
     let name = if name.ends_with(".wasm") { name.to_string() } else { format!("{name}.wasm") };
     packaged::lookup("wasm", &name).map(|(n, b)| (b.to_vec(), format!("packaged:{n}")))
 }
-

@@ -57,7 +57,13 @@ fn number(out: &mut Vec<u8>, ryu: &mut ryu::Buffer, x: f64) {
         out.extend_from_slice(ryu.format_finite(x).as_bytes());
     } else {
         // The slot checks refuse non-finite outputs; a channel may carry one.
-        out.extend_from_slice(if x.is_nan() { b"nan" as &[u8] } else if x > 0.0 { b"inf" } else { b"-inf" });
+        out.extend_from_slice(if x.is_nan() {
+            b"nan" as &[u8]
+        } else if x > 0.0 {
+            b"inf"
+        } else {
+            b"-inf"
+        });
     }
 }
 

@@ -80,9 +80,10 @@ pub(super) fn apply(overrides: &[String], slot: &str, mut fields: Vec<(&'static 
     let names: Vec<&'static str> = fields.iter().map(|(n, _)| *n).collect();
     let mut seen: Vec<&str> = Vec::new();
     for o in overrides {
-        let (name, value) = o.split_once('=').map(|(n, v)| (n.trim(), v.trim())).ok_or_else(|| {
-            CliError::input(format!("--setup `{o}`: expected NAME=VALUE"), Some(format!("the {slot} setup's fields are: {}", names.join(", "))))
-        })?;
+        let (name, value) = o
+            .split_once('=')
+            .map(|(n, v)| (n.trim(), v.trim()))
+            .ok_or_else(|| CliError::input(format!("--setup `{o}`: expected NAME=VALUE"), Some(format!("the {slot} setup's fields are: {}", names.join(", ")))))?;
         let Some((_, slot_value)) = fields.iter_mut().find(|(n, _)| *n == name) else {
             let hint = match vehron_config::diag::did_you_mean(name, names.iter().copied()) {
                 Some(s) => format!("did you mean `{s}`? the {slot} setup's fields are: {}", names.join(", ")),

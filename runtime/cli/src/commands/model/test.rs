@@ -74,7 +74,11 @@ fn run<K: Kind>(c: &Ctx<'_>) -> Result<(), CliError> {
 /// The native twin named by `--against` (`native`: the slot's first).
 fn native<K: Kind>(name: &str, setup: &K::Setup) -> Result<(String, Box<K::Model>), CliError> {
     let known = || format!("the {} slot's native twins: native (= {}), {}", K::SLOT, K::NATIVE[0], K::NATIVE.join(", "));
-    let chosen = if name == "native" { K::NATIVE[0] } else { K::NATIVE.iter().copied().find(|n| *n == name).ok_or_else(|| CliError::input(format!("--against `{name}`: no such native model"), Some(known())))? };
+    let chosen = if name == "native" {
+        K::NATIVE[0]
+    } else {
+        K::NATIVE.iter().copied().find(|n| *n == name).ok_or_else(|| CliError::input(format!("--against `{name}`: no such native model"), Some(known())))?
+    };
     let model = K::native(chosen, setup).map_err(|m| CliError::run(format!("native `{chosen}`: {m}")))?;
     Ok((chosen.to_string(), model))
 }

@@ -92,7 +92,13 @@ fn parse(text: &str, display: &str, slot: &str, cols: &[InputCol]) -> Result<Tra
         filled.push(i);
     }
     if let Some(missing) = cols.iter().enumerate().find(|(i, c)| c.fallback == Fallback::Required && !filled.contains(i)).map(|(_, c)| c) {
-        return Err(at(display, Some(Pos { line: header_line, col: 1 }), "", format!("the {slot} trace needs a `{}` column", missing.name), Some(format!("a {slot} trace has the columns {}", names()))));
+        return Err(at(
+            display,
+            Some(Pos { line: header_line, col: 1 }),
+            "",
+            format!("the {slot} trace needs a `{}` column", missing.name),
+            Some(format!("a {slot} trace has the columns {}", names())),
+        ));
     }
     let mut rows = Vec::new();
     for (line, text) in lines {
@@ -102,9 +108,8 @@ fn parse(text: &str, display: &str, slot: &str, cols: &[InputCol]) -> Result<Tra
         }
         let mut values = vec![None; cols.len()];
         for ((cell, col), &i) in got.into_iter().zip(&filled) {
-            let v = value(cell, cols[i].cell).map_err(|expected| {
-                at(display, Some(Pos { line, col }), cols[i].name, format!("expected {expected}, found `{}`", vehron_config::diag::excerpt(cell)), None)
-            })?;
+            let v = value(cell, cols[i].cell)
+                .map_err(|expected| at(display, Some(Pos { line, col }), cols[i].name, format!("expected {expected}, found `{}`", vehron_config::diag::excerpt(cell)), None))?;
             values[i] = Some(v);
         }
         rows.push((line, values));
@@ -167,7 +172,7 @@ mod tests {
     #[test]
     fn columns_in_any_order_and_left_out() {
         let t = parse("# a comment\npower_demand_w, plugged_in\n\n1e3,true\r\n-5,0\n", "t.csv", "battery", COLS).unwrap();
-        assert_eq!(t.rows, vec![(3, vec![None, Some(1e3), Some(1.0)]), (5, vec![None, Some(-5.0), Some(0.0)])]);
+        assert_eq!(t.rows, vec![(4, vec![None, Some(1e3), Some(1.0)]), (5, vec![None, Some(-5.0), Some(0.0)])]);
     }
 
     #[test]

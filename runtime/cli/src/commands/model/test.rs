@@ -42,6 +42,9 @@ pub(super) struct Ran {
 }
 
 fn run<K: Kind>(c: &Ctx<'_>) -> Result<(), CliError> {
+    if let Some(t) = c.a.tolerance.filter(|t| !(t.is_finite() && *t >= 0.0)) {
+        return Err(CliError::input(format!("--tolerance {t}: expected a finite relative difference >= 0, e.g. 1e-9"), None));
+    }
     let mut setup = K::reference_setup();
     super::setup::apply(&c.a.setup, K::SLOT, K::setup_fields(&mut setup))?;
     let trace = trace::read(&c.a.trace, K::SLOT, K::INPUTS)?;

@@ -9,7 +9,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 
 use crate::cargo::CargoBuild;
-use crate::componentize::{self, Adapter, WitWorld};
+use crate::componentize::{self, Adapter};
 use crate::layout::Layout;
 
 const BATTERY: &str = "fixture-hostile-battery";
@@ -229,10 +229,7 @@ fn make(layout: &Layout, recipe: &Recipe) -> Result<Vec<u8>> {
             let component = componentize::componentize(&core, None, adapter)?;
             componentize::verify(
                 &component,
-                &WitWorld {
-                    dir: &wit_dir,
-                    world: "battery-model",
-                },
+                &componentize::world(&wit_dir, "battery-model")?,
                 adapter,
             )?;
             Ok(component)
@@ -249,10 +246,7 @@ fn make(layout: &Layout, recipe: &Recipe) -> Result<Vec<u8>> {
             let component = componentize::componentize(&core, None, Adapter::None)?;
             componentize::verify(
                 &component,
-                &WitWorld {
-                    dir: &layout.wit,
-                    world: "hvac-model",
-                },
+                &componentize::world(&layout.wit, "hvac-model")?,
                 Adapter::None,
             )?;
             Ok(component)
@@ -275,7 +269,7 @@ fn make(layout: &Layout, recipe: &Recipe) -> Result<Vec<u8>> {
             let core = std::fs::read(CargoBuild { package: "fixture-v0-2-guest", target: NO_WASI, env }.run(layout)?)?;
             let component = componentize::componentize(&core, None, Adapter::None)?;
             let dir = layout.repo.join("wit/since_v0.2.0");
-            componentize::verify(&component, &WitWorld { dir: &dir, world }, Adapter::None)?;
+            componentize::verify(&component, &componentize::world(&dir, world)?, Adapter::None)?;
             Ok(component)
         }
     }
@@ -331,10 +325,7 @@ fn c_battery(layout: &Layout, dir: &str) -> Result<Vec<u8>> {
     if !status.success() {
         bail!("{}/build.sh failed ({status})", src.display());
     }
-    let wit = WitWorld {
-        dir: &layout.wit,
-        world: "battery-model",
-    };
+    let wit = componentize::world(&layout.wit, "battery-model")?;
     let component =
         componentize::componentize(&std::fs::read(&core)?, Some(&wit), Adapter::WasiReactor)?;
     componentize::verify(&component, &wit, Adapter::WasiReactor)?;

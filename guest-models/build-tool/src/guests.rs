@@ -10,7 +10,7 @@ use anyhow::{Context, Result, bail};
 use serde::Deserialize;
 
 use crate::cargo::CargoBuild;
-use crate::componentize::{self, Adapter, WitWorld};
+use crate::componentize::{self, Adapter};
 use crate::layout::Layout;
 use crate::toolchain;
 
@@ -231,10 +231,7 @@ pub fn build(layout: &Layout, guest: &Guest, out: &Path) -> Result<PathBuf> {
     let core_path = build_core(layout, guest)
         .with_context(|| format!("could not build guest {} ({rel})", guest.name))?;
     let core = std::fs::read(&core_path)?;
-    let wit = WitWorld {
-        dir: &guest.wit,
-        world: &guest.world,
-    };
+    let wit = componentize::world(&guest.wit, &guest.world)?;
     // Rust guests carry their world from wit-bindgen; the others get it
     // embedded from the manifest's WIT.
     let embed = (!guest.is_rust()).then_some(&wit);

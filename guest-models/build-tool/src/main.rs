@@ -7,12 +7,15 @@
 //! - [`cargo`]: reproducible cargo builds (fixed profile, remapped paths).
 //! - [`componentize`]: core module → component, and checks on components.
 //! - [`ship`]: `resources/models/` and its README; the `check` command.
+//! - [`frozen`]: the shipped files no guest builds any more (0.1.0), kept
+//!   byte for byte and hash-checked.
 //!
 //! Components go to stdout as `sha256  path` lines; progress to stderr.
 
 mod cargo;
 mod componentize;
 mod fixtures;
+mod frozen;
 mod guests;
 mod layout;
 mod ship;
@@ -28,7 +31,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 
-use componentize::{Adapter, WitWorld};
+use componentize::Adapter;
 use layout::Layout;
 
 #[derive(Parser)]
@@ -79,7 +82,7 @@ enum Cmd {
         #[arg(long)]
         world: String,
         /// wasi-reactor for a WASI preview-1 module, none for a WASI-free one.
-        #[arg(long, value_enum)]
+        #[arg(long)]
         adapter: Adapter,
         /// The core module.
         input: PathBuf,
@@ -145,10 +148,7 @@ fn run(cli: Cli) -> Result<bool> {
             output,
         } => {
             componentize_file(
-                &WitWorld {
-                    dir: &wit,
-                    world: &world,
-                },
+                &componentize::world(&wit, &world)?,
                 adapter,
                 &input,
                 &output,
@@ -190,7 +190,7 @@ fn print_written(layout: &Layout, paths: &[PathBuf]) -> Result<()> {
 
 /// The `componentize` command.
 fn componentize_file(
-    wit: &WitWorld<'_>,
+    wit: &componentize::WitWorld,
     adapter: Adapter,
     input: &Path,
     output: &Path,
@@ -203,7 +203,7 @@ fn componentize_file(
         format!(
             "{} does not implement world '{}'",
             input.display(),
-            wit.world
+            wit.name
         )
     })?;
     std::fs::write(output, &component)
@@ -263,7 +263,8 @@ fn check(layout: &Layout, keep: bool) -> Result<bool> {
     if !ok {
         eprintln!(
             "error: resources/models/ does not match its sources\n\
-             hint: rebuild with `{}` (same rustc as the README names), then commit the result",
+             hint: rebuild with `{}` (same rustc as the README names), then commit the result; \
+             a frozen file is never rebuilt: restore it with `git checkout -- resources/models/`",
             ship::REBUILD
         );
     }

@@ -9,6 +9,7 @@ use anyhow::{Context, Result, bail};
 use sha2::{Digest, Sha256};
 
 use crate::componentize;
+use crate::frozen::{self, Frozen};
 use crate::guests::Guest;
 use crate::layout::Layout;
 use crate::toolchain;
@@ -59,7 +60,42 @@ fn entries(layout: &Layout, shipped: &[&Guest], out: &Path) -> Result<Vec<Entry>
         .collect()
 }
 
-fn readme(entries: &[Entry], rustc: &str) -> String {
+/// A frozen file as the README lists it: its interface read from the file.
+fn frozen_entries(layout: &Layout, frozen: &[Frozen]) -> Result<Vec<(Entry, String)>> {
+    frozen
+        .iter()
+        .map(|f| {
+            let bytes = std::fs::read(layout.resources.join(&f.file))?;
+            let interface =
+                componentize::inspect(&bytes).with_context(|| format!("frozen {}", f.file))?;
+            let entry = Entry {
+                file: f.file.clone(),
+                model: f.model.clone(),
+                world: f.world.clone(),
+                wit_version: f.wit.clone(),
+                source: f.source.clone(),
+                imports: interface.imports,
+                sha256: sha256_hex(&bytes),
+                bytes: bytes.len(),
+            };
+            Ok((entry, f.built_from.clone()))
+        })
+        .collect()
+}
+
+fn imports_cell(imports: &[String]) -> String {
+    if imports.is_empty() {
+        "none".to_string()
+    } else {
+        imports
+            .iter()
+            .map(|i| format!("`{i}`"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+fn readme(entries: &[Entry], frozen: &[(Entry, String)], rustc: &str) -> String {
     let mut s = String::from(
         "# Prebuilt models\n\n\
          WebAssembly components built from `guest-models/` by `vehron-guest-build`.\n\
@@ -68,23 +104,47 @@ fn readme(entries: &[Entry], rustc: &str) -> String {
          |---|---|---|---|---|---|---|---|\n",
     );
     for e in entries {
-        let imports = if e.imports.is_empty() {
-            "none".to_string()
-        } else {
-            e.imports
-                .iter()
-                .map(|i| format!("`{i}`"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
         let _ = writeln!(
             s,
             "| `{}` | {} | `{}` | `vehron:models@{}` | `{}/` | {} | `{}` | {} |",
-            e.file, e.model, e.world, e.wit_version, e.source, imports, e.sha256, e.bytes
+            e.file,
+            e.model,
+            e.world,
+            e.wit_version,
+            e.source,
+            imports_cell(&e.imports),
+            e.sha256,
+            e.bytes
+        );
+    }
+    if !frozen.is_empty() {
+        s.push_str(
+            "\n## Frozen components\n\n\
+             No source in this checkout builds these any more; they are kept byte for byte \
+             (listed with their sha256 in `guest-models/frozen.toml`, which `check` verifies). \
+             Each was built by `vehron-guest-build all` from its source folder at the commit given.\n\n\
+             | file | model | world | WIT | source | built from | imports | sha256 | bytes |\n\
+             |---|---|---|---|---|---|---|---|---|\n",
+        );
+    }
+    for (e, commit) in frozen {
+        let _ = writeln!(
+            s,
+            "| `{}` | {} | `{}` | `vehron:models@{}` | `{}/` | `{}` | {} | `{}` | {} |",
+            e.file,
+            e.model,
+            e.world,
+            e.wit_version,
+            e.source,
+            commit,
+            imports_cell(&e.imports),
+            e.sha256,
+            e.bytes
         );
     }
     let with_wasi: Vec<&str> = entries
         .iter()
+        .chain(frozen.iter().map(|(e, _)| e))
         .filter(|e| e.imports.iter().any(|i| i.starts_with("wasi:")))
         .map(|e| e.file.as_str())
         .collect();
@@ -97,7 +157,7 @@ fn readme(entries: &[Entry], rustc: &str) -> String {
         s,
         "\n`vehron:models/types` is a type-only interface (records, no functions); \
          {wasi}. The WIT column is the package a file implements; a `*_v0_2.wasm` \
-         file is the `vehron:models@0.2.0` build of the same model source as the \
+         file is the `vehron:models@0.2.0` build of the same model as the frozen \
          0.1.0 file without the suffix.\n\n\
          Rebuild them (and this file) from the repository root:\n\n    {REBUILD}\n\n\
          Check that the files here are byte-identical to a fresh build (CI does):\n\n    {CHECK}\n\n\
@@ -112,9 +172,11 @@ fn readme(entries: &[Entry], rustc: &str) -> String {
 /// Copies the shipped guests from `out` to `resources/models/` and writes
 /// its README. Refuses to leave a `.wasm` there that no guest ships.
 pub fn ship(layout: &Layout, guests: &[Guest], out: &Path) -> Result<()> {
-    let shipped: Vec<&Guest> = guests.iter().filter(|g| g.ship).collect();
+    let frozen = frozen::load(layout)?;
+    frozen::require_intact(layout, &frozen)?;
+    let shipped = shipped_guests(guests, &frozen, out)?;
     std::fs::create_dir_all(&layout.resources)?;
-    stray_check(layout, &shipped)?;
+    stray_check(layout, &shipped, &frozen)?;
     for g in &shipped {
         std::fs::copy(out.join(&g.output), layout.resources.join(&g.output)).with_context(
             || {
@@ -128,6 +190,7 @@ pub fn ship(layout: &Layout, guests: &[Guest], out: &Path) -> Result<()> {
     }
     let text = readme(
         &entries(layout, &shipped, out)?,
+        &frozen_entries(layout, &frozen)?,
         &toolchain::rustc_version()?,
     );
     std::fs::write(layout.resources.join("README.md"), text)?;
@@ -142,8 +205,41 @@ pub fn ship(layout: &Layout, guests: &[Guest], out: &Path) -> Result<()> {
     Ok(())
 }
 
-fn stray_check(layout: &Layout, shipped: &[&Guest]) -> Result<()> {
-    let expected: BTreeSet<&str> = shipped.iter().map(|g| g.output.as_str()).collect();
+/// The guests whose outputs are shipped, without the frozen files: a guest
+/// that still builds a frozen file must build exactly its bytes (while a
+/// model's 0.1.0 output is being retired), and the frozen copy stays.
+fn shipped_guests<'a>(
+    guests: &'a [Guest],
+    frozen: &[Frozen],
+    out: &Path,
+) -> Result<Vec<&'a Guest>> {
+    let mut shipped = Vec::new();
+    for g in guests.iter().filter(|g| g.ship) {
+        match frozen.iter().find(|f| f.file == g.output) {
+            None => shipped.push(g),
+            Some(f) => {
+                let built = sha256_hex(&std::fs::read(out.join(&g.output))?);
+                if built != f.sha256 {
+                    bail!(
+                        "guest {} builds {}, which is frozen (guest-models/frozen.toml), with other bytes: sha256 {built}, frozen {}\n\
+                         hint: remove that [[output]] from its guest.toml; frozen files are never rebuilt",
+                        g.name,
+                        g.output,
+                        f.sha256
+                    );
+                }
+            }
+        }
+    }
+    Ok(shipped)
+}
+
+pub(crate) fn stray_check(layout: &Layout, shipped: &[&Guest], frozen: &[Frozen]) -> Result<()> {
+    let expected: BTreeSet<&str> = shipped
+        .iter()
+        .map(|g| g.output.as_str())
+        .chain(frozen.iter().map(|f| f.file.as_str()))
+        .collect();
     let Ok(dir) = std::fs::read_dir(&layout.resources) else {
         return Ok(());
     };
@@ -154,7 +250,7 @@ fn stray_check(layout: &Layout, shipped: &[&Guest]) -> Result<()> {
         .collect();
     if !strays.is_empty() {
         bail!(
-            "{} holds {} which no guest.toml ships\nhint: delete it, or set ship = true in its guest.toml",
+            "{} holds {} which no guest.toml ships and guest-models/frozen.toml does not list\nhint: delete it, or set ship = true in its guest.toml",
             layout.display_rel(&layout.resources),
             strays.join(", ")
         );
@@ -165,11 +261,33 @@ fn stray_check(layout: &Layout, shipped: &[&Guest]) -> Result<()> {
 /// Compares the shipped files with a fresh build in `rebuilt_out`.
 /// Prints one line per file; returns whether everything matched.
 pub fn compare(layout: &Layout, guests: &[Guest], rebuilt_out: &Path) -> Result<bool> {
-    let shipped: Vec<&Guest> = guests.iter().filter(|g| g.ship).collect();
+    let frozen = frozen::load(layout)?;
     let mut ok = true;
-    if let Err(e) = stray_check(layout, &shipped) {
+    let shipped = match shipped_guests(guests, &frozen, rebuilt_out) {
+        Ok(shipped) => shipped,
+        Err(e) => {
+            println!("MISMATCH  {e:#}");
+            return Ok(false);
+        }
+    };
+    if let Err(e) = stray_check(layout, &shipped, &frozen) {
         println!("MISMATCH {e:#}");
         ok = false;
+    }
+    let mut frozen_ok = true;
+    for f in &frozen {
+        let rel = layout.display_rel(&layout.resources.join(&f.file));
+        match frozen::problem(layout, f) {
+            None => println!(
+                "ok        {}  {rel} (frozen, built from {})",
+                f.sha256,
+                short(&f.built_from)
+            ),
+            Some(p) => {
+                frozen_ok = false;
+                println!("MISMATCH  {p}");
+            }
+        }
     }
     for g in &shipped {
         let rebuilt = std::fs::read(rebuilt_out.join(&g.output))?;
@@ -193,8 +311,14 @@ pub fn compare(layout: &Layout, guests: &[Guest], rebuilt_out: &Path) -> Result<
             }
         }
     }
+    if !frozen_ok {
+        // The README lists the frozen files' imports, read from the files:
+        // it cannot be checked against files that are not theirs.
+        return Ok(false);
+    }
     let expected = readme(
         &entries(layout, &shipped, rebuilt_out)?,
+        &frozen_entries(layout, &frozen)?,
         &toolchain::rustc_version()?,
     );
     let readme_path = layout.resources.join("README.md");
@@ -207,4 +331,9 @@ pub fn compare(layout: &Layout, guests: &[Guest], rebuilt_out: &Path) -> Result<
         }
     }
     Ok(ok)
+}
+
+/// The first 7 digits of a commit, as git shows it.
+fn short(commit: &str) -> &str {
+    commit.get(..7).unwrap_or(commit)
 }

@@ -33,14 +33,11 @@ fn main() {
     ];
     let mut files: Vec<(String, PathBuf)> = Vec::new();
     for (prefix, dir) in &roots {
-        // A folder that does not exist embeds nothing (`model new` then
-        // says the template is missing). It is not watched either: cargo
-        // reruns a build script on every build while a watched path is
-        // missing.
-        if dir.is_dir() {
-            println!("cargo:rerun-if-changed={}", dir.display());
-            walk(dir, prefix, &mut files);
-        }
+        // Watched even when missing (cargo then reruns this script on every
+        // build, which is cheap), so a folder that appears later is picked
+        // up; a missing one embeds nothing and `model new` says so.
+        println!("cargo:rerun-if-changed={}", dir.display());
+        walk(dir, prefix, &mut files);
     }
     files.sort();
     let mut out = String::from("/// `(logical path, bytes)` of every embedded file, sorted by path.\npub static EMBEDDED: &[(&str, &[u8])] = &[\n");

@@ -1,0 +1,3 @@
+module vehron.local/vehron
+
+go 1.24

@@ -1,8 +1,9 @@
 package vehron
 
 import (
-	"fmt"
+	"errors"
 	"sort"
+	"strconv"
 )
 
 // Resolved holds every declared parameter's value after init: the given
@@ -28,11 +29,11 @@ func Resolve(specs []ParamSpec, given Params) (Resolved, error) {
 		spec, ok := findSpec(specs, p.Name)
 		switch {
 		case !ok:
-			return Resolved{}, fmt.Errorf("unknown parameter '%s'", p.Name)
+			return Resolved{}, errors.New("unknown parameter '" + p.Name + "'")
 		case spec.Table == nil && p.Table != nil:
-			return Resolved{}, fmt.Errorf("parameter '%s' must be a number, not a table", p.Name)
+			return Resolved{}, errors.New("parameter '" + p.Name + "' must be a number, not a table")
 		case spec.Table != nil && p.Table == nil:
-			return Resolved{}, fmt.Errorf("parameter '%s' must be a table, not a number", p.Name)
+			return Resolved{}, errors.New("parameter '" + p.Name + "' must be a table, not a number")
 		case spec.Table != nil:
 			r.tables[p.Name] = p.Table
 		default:
@@ -41,7 +42,7 @@ func Resolve(specs []ParamSpec, given Params) (Resolved, error) {
 	}
 	for _, s := range specs {
 		if s.Table != nil && s.Table.Required && r.tables[s.Name] == nil {
-			return Resolved{}, fmt.Errorf("table parameter '%s' is required", s.Name)
+			return Resolved{}, errors.New("table parameter '" + s.Name + "' is required")
 		}
 	}
 	return r, nil
@@ -56,13 +57,15 @@ func findSpec(specs []ParamSpec, name string) (ParamSpec, bool) {
 	return ParamSpec{}, false
 }
 
+// The SDK avoids fmt: it would add about 600 kB to every component.
+
 // Scalar is the value of a declared number parameter. Asking for a name
 // the model did not declare as a number is a programming error and
 // panics (the world glue turns it into an init error).
 func (r Resolved) Scalar(name string) float64 {
 	v, ok := r.scalars[name]
 	if !ok {
-		panic(fmt.Sprintf("vehron: '%s' is not a declared scalar parameter", name))
+		panic("vehron: '" + name + "' is not a declared scalar parameter")
 	}
 	return v
 }
@@ -72,7 +75,7 @@ func (r Resolved) Scalar(name string) float64 {
 func (r Resolved) Table(name string) *Table {
 	s, ok := findSpec(r.specs, name)
 	if !ok || s.Table == nil {
-		panic(fmt.Sprintf("vehron: '%s' is not a declared table parameter", name))
+		panic("vehron: '" + name + "' is not a declared table parameter")
 	}
 	return r.tables[name]
 }
@@ -82,7 +85,8 @@ func (r Resolved) Table(name string) *Table {
 // coordinate reads as the axis's first point.
 func (t *Table) At(x ...float64) float64 {
 	if len(x) != len(t.Axes) {
-		panic(fmt.Sprintf("vehron: table over %d axes read at %d coordinates", len(t.Axes), len(x)))
+		panic("vehron: a table over " + strconv.Itoa(len(t.Axes)) + " axes read at " +
+			strconv.Itoa(len(x)) + " coordinates")
 	}
 	i, fi := Bracket(t.Axes[0].Points, x[0])
 	if len(t.Axes) == 1 {

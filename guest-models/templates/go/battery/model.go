@@ -8,8 +8,8 @@ package main
 
 import (
 	"errors"
-	"fmt"
 	"math"
+	"strconv"
 
 	"vehron.local/vehron"
 	"vehron.local/vehron/battery"
@@ -51,6 +51,10 @@ func (p *Pack) Describe() vehron.ModelInfo {
 
 func finite(x float64) bool { return !math.IsNaN(x) && !math.IsInf(x, 0) }
 
+// fmtF prints a number for an error message (strconv rather than fmt,
+// which would add about 600 kB to the component).
+func fmtF(x float64) string { return strconv.FormatFloat(x, 'g', -1, 64) }
+
 // ocv is the open-circuit voltage at a state of charge, V.
 func (p *Pack) ocv(soc float64) float64 {
 	return p.setup.NominalVoltageV * (1 + p.ocvSlope*(soc-0.5))
@@ -79,14 +83,14 @@ func (p *Pack) Init(s battery.Setup, given vehron.Params) (battery.State, error)
 	}
 	slope, scale := r.Scalar("ocv_slope"), r.Scalar("resistance_scale")
 	if !finite(slope) || slope < 0 || slope >= 1 {
-		return battery.State{}, fmt.Errorf("parameter 'ocv_slope' must be in [0, 1), got %g", slope)
+		return battery.State{}, errors.New("parameter 'ocv_slope' must be in [0, 1), got " + fmtF(slope))
 	}
 	if !finite(scale) || scale <= 0 {
-		return battery.State{}, fmt.Errorf("parameter 'resistance_scale' must be > 0, got %g", scale)
+		return battery.State{}, errors.New("parameter 'resistance_scale' must be > 0, got " + fmtF(scale))
 	}
 	for _, v := range []float64{s.CapacityAh, s.NominalVoltageV, s.InternalResistanceOhm, s.DtS} {
 		if !finite(v) || v <= 0 {
-			return battery.State{}, fmt.Errorf("setup: capacity, nominal voltage, resistance and dt-s must be > 0, got %+v", s)
+			return battery.State{}, errors.New("setup: capacity-ah, nominal-voltage-v, internal-resistance-ohm and dt-s must be finite and > 0")
 		}
 	}
 	p.setup, p.lim = s, battery.LimitsFromSetup(s)
@@ -101,7 +105,8 @@ func (p *Pack) Step(in battery.Input) (battery.State, error) {
 		return battery.State{}, errors.New("step called before a successful init")
 	}
 	if !finite(in.DtS) || in.DtS <= 0 || !finite(in.PowerDemandW) {
-		return battery.State{}, fmt.Errorf("input needs a finite dt-s > 0 and a finite demand, got %+v", in)
+		return battery.State{}, errors.New("input: dt-s must be finite and > 0 and power-demand-w finite, got " +
+			fmtF(in.DtS) + " s and " + fmtF(in.PowerDemandW) + " W")
 	}
 	e := p.ocv(p.soc)
 	i := battery.CurrentForPower(in.PowerDemandW, e, p.rOhm, p.soc, in.DtS, p.lim)

@@ -1,7 +1,7 @@
 package abi
 
 import (
-	"fmt"
+	"errors"
 
 	"vehron.local/vehron"
 )
@@ -173,8 +173,23 @@ func Guard(call func() error) (err error) {
 	defer EndCall()
 	defer func() {
 		if r := recover(); r != nil {
-			err = fmt.Errorf("model panicked: %v", r)
+			err = errors.New("model panicked: " + panicText(r))
 		}
 	}()
 	return call()
+}
+
+// panicText describes a recovered panic value without fmt (which would
+// add about 600 kB to every component).
+func panicText(r any) string {
+	switch v := r.(type) {
+	case string:
+		return v
+	case error:
+		return v.Error()
+	case interface{ String() string }:
+		return v.String()
+	default:
+		return "a value that is neither a string nor an error"
+	}
 }

@@ -26,6 +26,12 @@ func TestResolveFillsDefaultsAndRefusesWhatDoesNotFit(t *testing.T) {
 	if r.Scalar("r_ohm") != 0.1 || r.Table("ocv_v") != nil || r.Table("r0_ohm") == nil {
 		t.Fatal("defaults")
 	}
+	if _, given := r.Given("r_ohm"); given || !math.IsNaN(r.Scalar("undeclared")) || !math.IsNaN(r.Scalar("r0_ohm")) {
+		t.Fatal("Given, or Scalar of a name that is not a declared number")
+	}
+	if _, err := Resolve(nil, Params{{Name: "x", Scalar: 1}}); err == nil || !strings.HasSuffix(err.Error(), "this model takes no parameters") {
+		t.Fatal(err)
+	}
 	r, _ = Resolve(specs, Params{{Name: "r_ohm", Scalar: 0.2}, {Name: "r0_ohm", Table: table2()}})
 	if r.Scalar("r_ohm") != 0.2 {
 		t.Fatal("given scalar")
@@ -34,10 +40,16 @@ func TestResolveFillsDefaultsAndRefusesWhatDoesNotFit(t *testing.T) {
 		given Params
 		want  string
 	}{
-		{Params{{Name: "nope", Scalar: 1}}, "unknown parameter 'nope'"},
-		{Params{{Name: "r_ohm", Table: table2()}, {Name: "r0_ohm", Table: table2()}}, "'r_ohm' must be a number"},
-		{Params{{Name: "r0_ohm", Scalar: 1}}, "'r0_ohm' must be a table"},
-		{nil, "'r0_ohm' is required"},
+		{Params{{Name: "nope", Scalar: 1}}, "unknown parameter 'nope'; accepted: r_ohm, ocv_v, r0_ohm"},
+		{Params{{Name: "r_ohm", Table: table2()}, {Name: "r0_ohm", Table: table2()}}, "'r_ohm' is a number, not a table"},
+		{Params{{Name: "r0_ohm", Scalar: 1}}, "'r0_ohm' is a table, not a number"},
+		{nil, "parameter 'r0_ohm' (a table over temperature [K] × soc [1]) is required"},
+		{Params{{Name: "r_ohm", Scalar: 1}, {Name: "r_ohm", Scalar: 2}}, "'r_ohm' is given more than once"},
+		{Params{{Name: "r_ohm", Scalar: math.Inf(1)}}, "'r_ohm' must be finite, got +Inf"},
+		{Params{{Name: "ocv_v", Table: table2()}}, "table 'ocv_v' must be over soc [1], got temperature [K] × soc [1]"},
+		{Params{{Name: "r0_ohm", Table: &Table{Axes: table2().Axes, Values: []float64{1, 2}}}}, "expected 6 values, got 2"},
+		{Params{{Name: "r0_ohm", Table: &Table{Axes: []TableAxis{{"temperature", "K", []float64{300, 250}}, {"soc", "1", []float64{0, 0.5, 1}}},
+			Values: make([]float64, 6)}}}, "axis 'temperature' needs at least 2 finite, strictly increasing points"},
 	} {
 		if _, err := Resolve(specs, c.given); err == nil || !strings.Contains(err.Error(), c.want) {
 			t.Errorf("%v: got %v, want %q", c.given, err, c.want)

@@ -128,3 +128,25 @@ fn every_template_exports_exactly_its_world() {
         }
     }
 }
+
+/// Runs `go test ./...` on the host (not wasm) in `dir`, failing the test
+/// with Go's output when a Go test fails.
+fn go_test_on_host(dir: &Path) {
+    let go = find_go().unwrap_or_else(|e| panic!("{e}: {:?}", e.hint));
+    let cache = repo().join("target").join("go-test-cache").join("go");
+    let env = clean_env(&cache).into_iter().filter(|(k, _)| k != "GOOS" && k != "GOARCH");
+    let out = Command::new(go).current_dir(dir).env_clear().envs(env).args(["test", "./..."]).output().unwrap();
+    assert!(out.status.success(), "go test in {}:\n{}{}", dir.display(), String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+}
+
+/// The SDK's own Go tests (ABI layouts, lifting and lowering, parameters,
+/// the battery solvers) and every template's model tests run in the
+/// normal `cargo test`.
+#[test]
+fn the_sdk_and_every_templates_go_tests_pass() {
+    go_test_on_host(&repo().join("guest-models/sdk/go"));
+    for slot in Slot::ALL {
+        let d = tempfile::tempdir().unwrap();
+        go_test_on_host(go_project_for(d.path(), slot).dir.as_path());
+    }
+}

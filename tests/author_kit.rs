@@ -68,16 +68,10 @@ fn test_on_trace(parent: &Path, name: &str) {
     assert_eq!(rows, trace_rows, "one output row per trace row, plus the header");
 }
 
-/// A vehicle run on WLTC class 3b from `dir`; returns summary.json. The
-/// packaged testcase is written beside the project by `vehron init` (`vehron
-/// run` takes testcase files, not packaged names).
+/// A vehicle run on the packaged WLTC class 3b testcase from `dir`, as the
+/// project's README gives it; returns summary.json.
 fn run_vehicle(dir: &Path, vehicle: &str) -> serde_json::Value {
-    let tc = dir.join("wltc");
-    if !tc.join("testcase.yaml").is_file() {
-        ok(&vehron(dir, &["init", "wltc", "--testcase", "wltc_class3b"]), "vehron init");
-    }
-    let testcase = tc.join("testcase.yaml");
-    ok(&vehron(dir, &["run", "--vehicle", vehicle, "--testcase", testcase.to_str().unwrap(), "--quiet"]), "vehron run");
+    ok(&vehron(dir, &["run", vehicle, "wltc_class3b", "--quiet"]), "vehron run");
     let cases = dir.join("output/cases");
     let mut packages: Vec<PathBuf> = std::fs::read_dir(&cases).unwrap().map(|e| e.unwrap().path()).filter(|p| p.is_dir()).collect();
     packages.sort();

@@ -257,6 +257,10 @@ fn run_takes_a_packaged_testcase_by_name() {
     let o = vehron(tmp.path(), &["run", "--vehicle", "vehicle.yaml", "--testcase", "midc", "--json", "--quiet"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let mine: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let o = vehron(tmp.path(), &["run", "vehicle.yaml", "midc", "--json", "--quiet"]);
+    assert!(o.status.success(), "the positional form: {}", stderr(&o));
+    let positional: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(mine["energy_wh"], positional["energy_wh"]);
     let o = vehron(tmp.path(), &["run-example", "case_d_city_hatchback_52kwh", "midc", "--json", "--quiet"]);
     let packaged: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(mine["energy_wh"], packaged["energy_wh"]);

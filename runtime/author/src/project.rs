@@ -107,20 +107,15 @@ impl Project {
     /// Reads `DIR/vehron-model.toml`.
     pub fn load(dir: &Path) -> Result<Project, AuthorError> {
         let file = dir.join(PROJECT_FILE);
-        let text = std::fs::read_to_string(&file).map_err(|e| {
-            AuthorError::new(format!("{}: cannot read: {e}", file.display()))
-                .with_hint("give the folder `vehron model new` wrote (it holds vehron-model.toml)")
-        })?;
+        let text = std::fs::read_to_string(&file)
+            .map_err(|e| AuthorError::new(format!("{}: cannot read: {e}", file.display())).with_hint("give the folder `vehron model new` wrote (it holds vehron-model.toml)"))?;
         let parsed: File = toml::from_str(&text).map_err(|e| {
-            AuthorError::new(format!("{}: {}", file.display(), e.message().trim())).with_hint(
-                "expected [model] with name, slot (battery|hvac|motor), language (rust|c|go) and wit (0.2.0)",
-            )
+            AuthorError::new(format!("{}: {}", file.display(), e.message().trim())).with_hint("expected [model] with name, slot (battery|hvac|motor), language (rust|c|go) and wit (0.2.0)")
         })?;
         let m = parsed.model;
         check_name(&m.name).map_err(|e| AuthorError::new(format!("{}: model.name: {e}", file.display())))?;
         if !WIT_VERSIONS.contains(&m.wit.as_str()) {
-            return Err(AuthorError::new(format!("{}: model.wit: no SDK for WIT {}", file.display(), m.wit))
-                .with_hint(format!("supported: {}", WIT_VERSIONS.join(", "))));
+            return Err(AuthorError::new(format!("{}: model.wit: no SDK for WIT {}", file.display(), m.wit)).with_hint(format!("supported: {}", WIT_VERSIONS.join(", "))));
         }
         let dir = dir.canonicalize().map_err(|e| AuthorError::new(format!("{}: {e}", dir.display())))?;
         Ok(Project { dir, name: m.name, slot: m.slot, language: m.language, wit: m.wit })

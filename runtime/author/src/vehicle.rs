@@ -79,10 +79,10 @@ fn header(name: &str, slot: Slot, ident: &str) -> String {
          # estimate), with the {s} slot served by this project's component\n\
          # out/{ident}.wasm. Build the component, then run the vehicle from the\n\
          # folder holding the project (or from inside it, as `vehicle.yaml`) on a\n\
-         # testcase (`vehron init wltc --testcase wltc_class3b` writes one):\n\
+         # testcase file or a packaged testcase (`vehron list-examples`):\n\
          #\n\
          #     vehron model build {name}\n\
-         #     vehron run --vehicle {name}/vehicle.yaml --testcase wltc/testcase.yaml\n\
+         #     vehron run {name}/vehicle.yaml wltc_class3b\n\
          \n"
     )
 }
@@ -101,7 +101,7 @@ mod tests {
         assert!(y.contains("  model: cabin_load\n  rated_power_kw: 5.0\n"), "{y}");
         assert!(y.contains("  capacity_kwh: 84.0\n") && y.contains("aux_loads:\n  adas_w: 60.0\n"), "{y}");
         assert!(!y.contains("# sources"), "Case A's header is replaced: {y}");
-        assert!(y.contains("vehron run --vehicle my-battery/vehicle.yaml --testcase wltc/testcase.yaml"), "{y}");
+        assert!(y.contains("vehron run my-battery/vehicle.yaml wltc_class3b"), "{y}");
         assert!(y.contains("name: \"Case A (compact fastback, 84 kWh) with the my-battery battery model\""), "{y}");
         assert_eq!(y.matches("model: wasm").count(), 1);
     }

@@ -80,6 +80,12 @@ pub struct OutputFlags {
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
+    /// Vehicle YAML file (the same as --vehicle).
+    #[arg(value_name = "VEHICLE", conflicts_with_all = ["case", "vehicle"])]
+    pub vehicle_file: Option<PathBuf>,
+    /// Testcase YAML file or packaged testcase name (the same as --testcase).
+    #[arg(value_name = "TESTCASE", requires = "vehicle_file", conflicts_with = "testcase")]
+    pub testcase_file: Option<PathBuf>,
     /// A case folder made by `vehron init`.
     #[arg(long, conflicts_with_all = ["vehicle", "testcase"])]
     pub case: Option<PathBuf>,

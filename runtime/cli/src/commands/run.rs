@@ -9,7 +9,10 @@ use vehron_config::{FileSource, RootedFilesystem, TestcaseConfig, VehicleConfig}
 pub const CASE_MARKER: &str = ".vehron-case";
 
 pub fn run(a: RunArgs) -> Result<(), CliError> {
-    let (vehicle, testcase, parent) = match (&a.case, &a.vehicle, &a.testcase) {
+    // `vehron run VEHICLE TESTCASE` is `--vehicle VEHICLE --testcase TESTCASE`.
+    let vehicle_arg = a.vehicle.clone().or_else(|| a.vehicle_file.clone());
+    let testcase_arg = a.testcase.clone().or_else(|| a.testcase_file.clone());
+    let (vehicle, testcase, parent) = match (&a.case, &vehicle_arg, &testcase_arg) {
         (Some(dir), _, _) => {
             if !dir.is_dir() {
                 return Err(CliError::input(format!("case folder {} does not exist", dir.display()), Some("create one with `vehron init DIR`".into())));
@@ -23,7 +26,7 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
             (dir.join("vehicle.yaml"), dir.join("testcase.yaml"), a.output.clone().unwrap_or_else(|| dir.join("output")))
         }
         (None, Some(v), Some(t)) => (v.clone(), t.clone(), a.output.clone().unwrap_or_else(|| PathBuf::from("output/cases"))),
-        _ => return Err(CliError::input("give either --case DIR, or both --vehicle FILE and --testcase FILE", Some("`vehron run --help` shows the options".into()))),
+        _ => return Err(CliError::input("give either --case DIR, or a vehicle and a testcase (`vehron run VEHICLE.yaml TESTCASE`)", Some("`vehron run --help` shows the options".into()))),
     };
     // `--testcase wltc_class3b`: a packaged testcase by name, when no file
     // of that name exists (a model author's vehicle against a standard cycle).

@@ -42,8 +42,7 @@ pub(super) fn new(a: ModelNewArgs) -> Result<(), CliError> {
     println!("next:");
     println!("  vehron model build {shown}");
     println!("  vehron model test {shown}/out/{ident}.wasm --trace {shown}/traces/input.csv");
-    println!("  vehron init wltc --testcase wltc_class3b    # a packaged testcase as wltc/testcase.yaml");
-    println!("  vehron run --vehicle {shown}/vehicle.yaml --testcase wltc/testcase.yaml");
+    println!("  vehron run {shown}/vehicle.yaml wltc_class3b    # a whole vehicle using it, on a packaged testcase");
     println!("{shown}/README.md says where to edit the model and how to run its own tests.");
     Ok(())
 }

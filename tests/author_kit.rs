@@ -116,8 +116,6 @@ fn rust_battery_round_trip_is_reproducible_from_any_folder() {
     let summary = run_vehicle(a.path(), "my-battery/vehicle.yaml");
     assert_run_used(&summary, "battery", &sha);
     // From inside the project, as `vehicle.yaml`.
-    std::fs::create_dir(a.path().join("my-battery/wltc")).unwrap();
-    std::fs::copy(a.path().join("wltc/testcase.yaml"), a.path().join("my-battery/wltc/testcase.yaml")).unwrap();
     let summary = run_vehicle(&a.path().join("my-battery"), "vehicle.yaml");
     assert_run_used(&summary, "battery", &sha);
 }

@@ -269,3 +269,28 @@ fn run_takes_a_packaged_testcase_by_name() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("no_such_cycle"), "{}", stderr(&o));
 }
+
+/// A reader that stops early (`vehron list-examples | head -1`) ends the
+/// command quietly, as it ends `cat`: no "Broken pipe" panic on stderr.
+#[test]
+fn a_closed_stdout_pipe_is_not_a_panic() {
+    use std::io::Read;
+    let tmp = tempfile::tempdir().unwrap();
+    for args in [&["list-examples"][..], &["schema", "vehicle"], &["model", "inspect", "ecm_2rc_battery_v0_2", "--json"]] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_vehron"))
+            .args(args)
+            .current_dir(tmp.path())
+            .env("XDG_CACHE_HOME", tmp.path().join(".cache"))
+            .stdin(std::process::Stdio::null())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = [0u8; 1];
+        child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+        let mut err = String::new();
+        child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+        child.wait().unwrap();
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}

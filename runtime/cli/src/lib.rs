@@ -16,6 +16,7 @@ use clap::Parser;
 use std::process::ExitCode;
 
 pub fn main() -> ExitCode {
+    quiet_on_closed_pipe();
     let cli = match args::Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
@@ -30,5 +31,18 @@ pub fn main() -> ExitCode {
             report::say(&e);
             ExitCode::from(e.code)
         }
+    }
+}
+
+/// Rust ignores SIGPIPE, so a reader that stops early (`vehron
+/// list-examples | head`) made every `println!` panic with "Broken pipe".
+/// A command-line tool should end quietly instead, as `cat` does: restore
+/// the default action, so the write ends the process.
+fn quiet_on_closed_pipe() {
+    #[cfg(unix)]
+    // SAFETY: called first thing in main, before any thread exists;
+    // setting a signal to its default action has no other effect.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 }

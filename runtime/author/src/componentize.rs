@@ -112,17 +112,18 @@ pub fn allowed_features() -> WasmFeatures {
 }
 
 /// Whether a core module imports anything from WASI preview 1 (C built
-/// against wasi-libc may or may not, depending on what it calls).
-pub fn imports_wasi_preview1(core: &[u8]) -> bool {
+/// against wasi-libc may or may not, depending on what it calls); an
+/// unreadable module is an error.
+pub fn imports_wasi_preview1(core: &[u8]) -> Result<bool, String> {
     for payload in Parser::new(0).parse_all(core) {
-        let Ok(Payload::ImportSection(reader)) = payload else { continue };
-        for import in reader.into_imports().flatten() {
-            if import.module == WASI_PREVIEW1_MODULE {
-                return true;
+        let Payload::ImportSection(reader) = payload.map_err(|e| e.message().to_string())? else { continue };
+        for import in reader.into_imports() {
+            if import.map_err(|e| e.message().to_string())?.module == WASI_PREVIEW1_MODULE {
+                return Ok(true);
             }
         }
     }
-    false
+    Ok(false)
 }
 
 /// Makes a component from the core module `core`. With `embed`, the world's

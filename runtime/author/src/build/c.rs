@@ -65,7 +65,7 @@ pub(super) fn core_module(project: &Project, opts: &BuildOptions) -> Result<Core
         eprint!("{}", String::from_utf8_lossy(&output.stderr));
     }
     let bytes = std::fs::read(&out).map_err(|e| AuthorError::new(format!("{}: the compiler wrote no module: {e}", out.display())))?;
-    let wasi_reactor = imports_module(&bytes, "wasi_snapshot_preview1").map_err(|e| AuthorError::new(format!("{}: not a core wasm module: {e}", out.display())))?;
+    let wasi_reactor = crate::componentize::imports_wasi_preview1(&bytes).map_err(|e| AuthorError::new(format!("{}: not a core wasm module: {e}", out.display())))?;
     // The linked component-type object carries the world already; the
     // driver embeds it again from wit/ and wit-component merges the two,
     // which also catches bindings that disagree with the project's WIT.
@@ -205,95 +205,6 @@ fn clang_args(dir: &Path, world: &str, sources: &[PathBuf], out: &Path) -> Vec<O
     args.push("-o".into());
     args.push(out.as_os_str().to_owned());
     args
-}
-
-/// Whether the core module `wasm` imports anything from `module` (Go's
-/// runtime and C's stdio import `wasi_snapshot_preview1`), read from its
-/// import section. A few lines because vehron-author has no wasm parser.
-pub(crate) fn imports_module(wasm: &[u8], module: &str) -> Result<bool, String> {
-    let mut r = Reader { bytes: wasm, pos: 0 };
-    if r.take(8)? != b"\0asm\x01\0\0\0" {
-        return Err("no wasm module header".into());
-    }
-    while r.pos < wasm.len() {
-        let id = r.byte()?;
-        let size = r.leb()? as usize;
-        let body = r.take(size)?;
-        if id != 2 {
-            continue;
-        }
-        let mut s = Reader { bytes: body, pos: 0 };
-        for _ in 0..s.leb()? {
-            let from = s.name()?;
-            s.name()?;
-            if from == module.as_bytes() {
-                return Ok(true);
-            }
-            s.import_desc()?;
-        }
-        return Ok(false);
-    }
-    Ok(false)
-}
-
-struct Reader<'a> {
-    bytes: &'a [u8],
-    pos: usize,
-}
-
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let end = self.pos.checked_add(n).filter(|&e| e <= self.bytes.len()).ok_or("truncated")?;
-        let s = &self.bytes[self.pos..end];
-        self.pos = end;
-        Ok(s)
-    }
-    fn byte(&mut self) -> Result<u8, String> {
-        Ok(self.take(1)?[0])
-    }
-    fn leb(&mut self) -> Result<u64, String> {
-        let (mut v, mut shift) = (0u64, 0);
-        loop {
-            let b = self.byte()?;
-            v |= u64::from(b & 0x7f) << shift;
-            if b & 0x80 == 0 {
-                return Ok(v);
-            }
-            shift += 7;
-            if shift > 63 {
-                return Err("bad LEB128".into());
-            }
-        }
-    }
-    fn name(&mut self) -> Result<&'a [u8], String> {
-        let n = self.leb()? as usize;
-        self.take(n)
-    }
-    fn limits(&mut self) -> Result<(), String> {
-        let flags = self.byte()?;
-        self.leb()?;
-        if flags & 1 != 0 {
-            self.leb()?;
-        }
-        Ok(())
-    }
-    /// Skips one import's description (function, table, memory, global, tag).
-    fn import_desc(&mut self) -> Result<(), String> {
-        match self.byte()? {
-            0 => self.leb().map(drop),
-            1 => {
-                self.byte()?;
-                self.limits()
-            }
-            2 => self.limits(),
-            3 => self.take(2).map(drop),
-            4 => {
-                self.byte()?;
-                self.leb().map(drop)
-            }
-            k => Err(format!("unknown import kind {k}")),
-        }
-    }
 }
 
 #[cfg(test)]

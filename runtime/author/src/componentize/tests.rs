@@ -91,9 +91,9 @@ fn a_missing_world_or_folder_says_what_there_is() {
 #[test]
 fn wasi_preview1_imports_are_detected_and_need_the_adapter() {
     let wasi = wat::parse_str(r#"(module (import "wasi_snapshot_preview1" "fd_write" (func (param i32 i32 i32 i32) (result i32))))"#).unwrap();
-    assert!(imports_wasi_preview1(&wasi));
-    assert!(!imports_wasi_preview1(&stand_in("0.2.0", "battery-model")));
-    assert!(!imports_wasi_preview1(b"not wasm"));
+    assert!(imports_wasi_preview1(&wasi).unwrap());
+    assert!(!imports_wasi_preview1(&stand_in("0.2.0", "battery-model")).unwrap());
+    assert!(imports_wasi_preview1(b"not wasm").is_err(), "not wasm is an error, not \"no WASI\"");
 }
 
 #[test]

@@ -88,12 +88,13 @@ fn module_importing(module: &str, func: &str) -> Vec<u8> {
 
 #[test]
 fn wasi_imports_are_found_in_the_import_section() {
-    assert!(imports_module(&module_importing("wasi_snapshot_preview1", "fd_write"), "wasi_snapshot_preview1").unwrap());
-    assert!(!imports_module(&module_importing("env", "wasi_snapshot_preview1"), "wasi_snapshot_preview1").unwrap());
-    assert!(!imports_module(b"\0asm\x01\0\0\0", "wasi_snapshot_preview1").unwrap());
+    use crate::componentize::imports_wasi_preview1;
+    assert!(imports_wasi_preview1(&module_importing("wasi_snapshot_preview1", "fd_write")).unwrap());
+    assert!(!imports_wasi_preview1(&module_importing("env", "wasi_snapshot_preview1")).unwrap());
+    assert!(!imports_wasi_preview1(b"\0asm\x01\0\0\0").unwrap());
     let m = module_importing("wasi_snapshot_preview1", "fd_write");
-    assert!(imports_module(&m[..m.len() - 5], "x").is_err(), "a truncated module is an error");
-    assert!(imports_module(b"not wasm", "x").is_err());
+    assert!(imports_wasi_preview1(&m[..m.len() - 5]).is_err(), "a truncated module is an error");
+    assert!(imports_wasi_preview1(b"not wasm").is_err());
 }
 
 // ------------------------------------------------ real builds (clang-16)

@@ -18,6 +18,7 @@
 pub mod columns;
 pub mod energy_terms;
 pub mod envelope;
+pub mod html;
 pub mod limits;
 pub mod naming;
 pub mod package;

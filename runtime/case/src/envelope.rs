@@ -61,15 +61,19 @@ pub fn channels(row: &Row, dt_s: f64) -> [f64; 14] {
     CHANNELS.map(|c| (c.to_axis)((c.value)(row, dt_s)))
 }
 
-/// Extremes of one channel within one bucket: (time, value) pairs.
+/// Extremes of one channel within one bucket: (time, value) pairs, and
+/// the sum and count of its values for the bucket's mean.
 #[derive(Clone, Copy, Debug)]
 struct Extremes {
     min: (f64, f64),
     max: (f64, f64),
-    seen: bool,
+    /// Times of the first and last value folded in.
+    span_s: (f64, f64),
+    sum: f64,
+    count: u64,
 }
 
-const EMPTY: Extremes = Extremes { min: (0.0, f64::INFINITY), max: (0.0, f64::NEG_INFINITY), seen: false };
+const EMPTY: Extremes = Extremes { min: (0.0, f64::INFINITY), max: (0.0, f64::NEG_INFINITY), span_s: (f64::INFINITY, f64::NEG_INFINITY), sum: 0.0, count: 0 };
 
 impl Extremes {
     fn add(&mut self, t: f64, y: f64) {
@@ -79,16 +83,48 @@ impl Extremes {
         if y > self.max.1 {
             self.max = (t, y);
         }
-        self.seen = true;
+        self.span_s = (self.span_s.0.min(t), self.span_s.1.max(t));
+        self.sum += y;
+        self.count += 1;
+    }
+
+    fn seen(&self) -> bool {
+        self.count > 0
     }
 
     fn merge(a: Extremes, b: Extremes) -> Extremes {
-        let mut m = a;
-        if b.seen {
-            m.add(b.min.0, b.min.1);
-            m.add(b.max.0, b.max.1);
+        if !b.seen() {
+            return a;
         }
-        m
+        if !a.seen() {
+            return b;
+        }
+        let pick = |x: (f64, f64), y: (f64, f64), first: bool| if first { x } else { y };
+        Extremes {
+            min: pick(a.min, b.min, a.min.1 <= b.min.1),
+            max: pick(a.max, b.max, a.max.1 >= b.max.1),
+            span_s: (a.span_s.0.min(b.span_s.0), a.span_s.1.max(b.span_s.1)),
+            sum: a.sum + b.sum,
+            count: a.count + b.count,
+        }
+    }
+}
+
+/// One bucket of one channel as the plots draw it: the time span its
+/// values cover and their minimum, maximum and mean (all finite).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    pub t0_s: f64,
+    pub t1_s: f64,
+    pub min: f64,
+    pub max: f64,
+    pub mean: f64,
+}
+
+impl Sample {
+    /// A single value at one instant.
+    pub fn at(t_s: f64, value: f64) -> Self {
+        Sample { t0_s: t_s, t1_s: t_s, min: value, max: value, mean: value }
     }
 }
 
@@ -214,7 +250,7 @@ impl Envelope {
         }
         for b in &self.buckets {
             let e = b[c];
-            if !e.seen {
+            if !e.seen() {
                 continue;
             }
             let (a, z) = if e.min.0 <= e.max.0 { (e.min, e.max) } else { (e.max, e.min) };
@@ -225,6 +261,26 @@ impl Envelope {
             push((t, v[c]));
         }
         pts
+    }
+
+    /// The buckets of channel `c` in time order, those that saw no finite
+    /// value left out. Their number never exceeds [`BUCKETS`].
+    pub fn samples(&self, c: usize) -> Vec<Sample> {
+        let finite_mean = |e: &Extremes| {
+            let mean = e.sum / e.count as f64;
+            // The sum of clamped values can overflow; the midpoint cannot.
+            if mean.is_finite() {
+                mean.clamp(e.min.1, e.max.1)
+            } else {
+                e.min.1 / 2.0 + e.max.1 / 2.0
+            }
+        };
+        self.buckets
+            .iter()
+            .map(|b| b[c])
+            .filter(Extremes::seen)
+            .map(|e| Sample { t0_s: e.span_s.0, t1_s: e.span_s.1, min: e.min.1, max: e.max.1, mean: finite_mean(&e) })
+            .collect()
     }
 
     /// Time of the last row, s (0 before any row).

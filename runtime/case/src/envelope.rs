@@ -331,6 +331,20 @@ mod tests {
     }
 
     #[test]
+    fn samples_keep_each_buckets_span_extremes_and_mean() {
+        let mut e = Envelope::new();
+        let n = 10 * BUCKETS as u64;
+        for i in 0..n {
+            e.push(i as f64, &values(if i % 2 == 0 { 1.0 } else { 3.0 }));
+        }
+        let s = e.samples(0);
+        assert!(s.len() <= BUCKETS && s.len() >= BUCKETS / 2, "{}", s.len());
+        assert!(s.iter().all(|b| b.min == 1.0 && b.max == 3.0 && b.mean == 2.0), "{:?}", &s[..2]);
+        assert_eq!((s[0].t0_s, s.last().unwrap().t1_s), (0.0, (n - 1) as f64));
+        assert!(s.windows(2).all(|w| w[0].t1_s < w[1].t0_s), "buckets do not overlap");
+    }
+
+    #[test]
     fn non_finite_values_are_counted_not_kept() {
         let mut e = Envelope::new();
         for (i, y) in [1.0, f64::NAN, f64::INFINITY, -f64::INFINITY, 1e300, -1e300, 2.0].into_iter().enumerate() {

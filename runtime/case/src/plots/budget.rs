@@ -63,7 +63,7 @@ where
         let i = n - 1 - k as i32;
         let anchor = if v >= 0.0 { HPos::Left } else { HPos::Right };
         let gap = span * 0.01 * if v >= 0.0 { 1.0 } else { -1.0 };
-        Text::new(format!("{:.1}", v + 0.0), (v + gap, SegmentValue::CenterOf(i)), text(12, false, anchor, VPos::Center))
+        Text::new(format!("{:.1}", v + 0.0), (v + gap, SegmentValue::CenterOf(i)), text(12, anchor, VPos::Center))
     });
     chart.draw_series(labels).map_err(err)?;
     let used: Vec<Tint> = TINTS.into_iter().filter(|t| terms.iter().any(|b| b.2 == *t)).collect();

@@ -39,7 +39,7 @@ pub const LEGEND_BORDER: RGBColor = RGBColor(200, 200, 200);
 /// Returns the box as (left, top, right, bottom).
 pub fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, at: (i32, i32), entries: &[Entry]) -> Result<(i32, i32, i32, i32), String> {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    let style = text(LABEL_PX, false, HPos::Left, VPos::Center);
+    let style = text(LABEL_PX, HPos::Left, VPos::Center);
     let label_room = LEGEND_PX as i32 - SWATCH_PX - 24;
     let fits = |t: &str, _size: u32| area.estimate_text_size(t, &style).is_ok_and(|(w, _)| w as i32 <= label_room);
     let (x0, y0) = at;

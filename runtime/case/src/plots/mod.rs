@@ -139,7 +139,7 @@ where
         }
         "temperatures" => {
             let chans = [("t_ambient_c", "ambient", false), ("t_batt_c", "battery", false), ("t_motor_c", "motor", false), ("t_coolant_c", "coolant", false), ("t_cabin_c", "cabin", false)];
-            Ok(vec![panel(&body, "Temperatures", "Temperature [°C]", false, true, &chans)?])
+            Ok(vec![panel(&body, "Ambient, battery, motor, coolant and cabin", "Temperature [°C]", false, true, &chans)?])
         }
         _ => budget::draw_budget(&body, &d.energy).map(|()| Vec::new()),
     }

@@ -66,7 +66,9 @@ where
         .y_desc(panel.y_label)
         .label_style((FAMILY, 13))
         .axis_desc_style((FAMILY, 14))
-        .light_line_style(RGBColor(238, 238, 238))
+        // Few light lines: dense ones turn the frame grey once antialiased.
+        .max_light_lines(4)
+        .light_line_style(RGBColor(240, 240, 240))
         .bold_line_style(RGBColor(212, 212, 212))
         .x_label_formatter(&|x| tick_label(*x))
         .y_label_formatter(&|y| tick_label(*y))

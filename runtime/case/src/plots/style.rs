@@ -61,10 +61,8 @@ pub fn tint_label(tint: Tint) -> &'static str {
 pub const TINTS: [Tint; 4] = [Tint::RoadLoad, Tint::Loss, Tint::DcBus, Tint::Battery];
 
 /// A text style in [`FAMILY`] at `size_px`, anchored at `h`/`v`.
-pub fn text(size_px: u32, bold: bool, h: HPos, v: VPos) -> TextStyle<'static> {
-    let font = (FAMILY, size_px).into_font();
-    let font = if bold { font.style(FontStyle::Bold) } else { font };
-    TextStyle::from(font).color(&BLACK).pos(Pos::new(h, v))
+pub fn text(size_px: u32, h: HPos, v: VPos) -> TextStyle<'static> {
+    TextStyle::from((FAMILY, size_px).into_font()).color(&BLACK).pos(Pos::new(h, v))
 }
 
 /// Axis tick text without float noise (0.30000000000000004 → 0.3).

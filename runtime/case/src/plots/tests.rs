@@ -94,30 +94,55 @@ fn a_long_run_is_drawn_inside_its_frames_with_points_bounded_by_the_width() {
     }
 }
 
+/// Pixels that are not background in the strips where only background
+/// belongs: between each frame and its legend, and just above each frame
+/// (a miter spike or an out-of-range segment would cross them).
+fn stray_pixels(buf: &[u8], width: u32, frames: &[Frame]) -> Vec<(i32, i32)> {
+    let px = |x: i32, y: i32| {
+        let i = ((y as u32 * width + x as u32) * 3) as usize;
+        [buf[i], buf[i + 1], buf[i + 2]]
+    };
+    let mut stray = Vec::new();
+    for f in frames {
+        let right_gap = (f.top..=f.bottom).flat_map(|y| (f.right + 3..f.right + LEGEND_GAP_PX).map(move |x| (x, y)));
+        let above = (f.top - 4..f.top - 2).flat_map(|y| (f.left..=f.right).map(move |x| (x, y)));
+        stray.extend(right_gap.chain(above).filter(|&(x, y)| px(x, y) != [255, 255, 255]));
+    }
+    stray
+}
+
 #[test]
 fn a_long_run_puts_no_data_pixels_outside_the_frames_in_the_png() {
     let d = long_run(12.0);
     let size = (1100, 900);
     let (buf, frames) = rgb_and_frames(&d, "power", size);
-    let px = |x: i32, y: i32| {
-        let i = ((y as u32 * size.0 + x as u32) * 3) as usize;
-        (buf[i], buf[i + 1], buf[i + 2])
-    };
-    for f in &frames {
-        // The gap between the frame and its legend, and the rows just above
-        // the frame: only background may show there (a stray miter spike
-        // or an out-of-range segment would cross them).
-        for y in f.top..=f.bottom {
-            for x in f.right + 3..f.right + LEGEND_GAP_PX {
-                assert_eq!(px(x, y), (255, 255, 255), "pixel ({x}, {y}) right of frame {f:?}");
-            }
-        }
-        for y in f.top - 4..f.top - 2 {
-            for x in f.left..=f.right {
-                assert_eq!(px(x, y), (255, 255, 255), "pixel ({x}, {y}) above frame {f:?}");
-            }
-        }
+    assert_eq!(frames.len(), 3);
+    let stray = stray_pixels(&buf, size.0, &frames);
+    assert!(stray.is_empty(), "{} stray pixels, first {:?}", stray.len(), stray.first());
+}
+
+/// The check above would have caught the old drawing: plotters' own
+/// 2 px polyline through the same min/max points, on the same frames.
+#[test]
+fn the_png_check_catches_a_thick_polyline_through_the_envelope() {
+    let mut e = Envelope::new();
+    for i in 0..432_000u64 {
+        let y = if i % 9_973 == 0 { 150.0 } else { (i % 37) as f64 - 18.0 };
+        e.push(i as f64 * 0.1, &[y; 14]);
     }
+    let points = e.points(0);
+    let size = (1100u32, 400u32);
+    let mut buf = vec![0u8; (size.0 * size.1 * 3) as usize];
+    let frame = {
+        let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
+        root.fill(&WHITE).unwrap();
+        let mut chart = ChartBuilder::on(&root).margin(40).margin_right(220).build_cartesian_2d(0.0..43_200.0, -25.0..160.0).unwrap();
+        chart.draw_series(LineSeries::new(points.iter().copied(), series_color(0).stroke_width(2))).unwrap();
+        let (xs, ys) = chart.plotting_area().get_pixel_range();
+        root.present().unwrap();
+        Frame { left: xs.start, top: ys.start, right: xs.end - 1, bottom: ys.end - 1 }
+    };
+    assert!(!stray_pixels(&buf, size.0, &[frame]).is_empty(), "the old drawing leaves the frame");
 }
 
 #[test]
@@ -154,7 +179,7 @@ fn a_title_wider_than_the_picture_is_wrapped_or_shortened_to_fit() {
     register_font();
     let mut s = String::new();
     let root = SVGBackend::with_string(&mut s, (1100, 100)).into_drawing_area();
-    let measure = |t: &str, size: u32| title::measure_bold(&root, t, size);
+    let measure = |t: &str, size: u32| title::measure_title(&root, t, size);
     let room = 1100 - 2 * title::TITLE_SIDE_PX;
     let two = "Power — Compact fastback sedan, 84 kWh RWD (IONIQ 6 LR-like) with a rather long name · WLTC class 3b range test (repeat to soc_min) at −7 °C, cabin heated";
     let fitted = title::fit_title(two, 1100, &measure);

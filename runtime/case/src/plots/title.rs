@@ -78,18 +78,20 @@ pub fn ellipsize(text: &str, size_px: u32, fits: &dyn Fn(&str, u32) -> bool) -> 
     chars[..lo].iter().collect::<String>().trim_end().to_string() + "…"
 }
 
-/// Drawn width of `text` in bold [`FAMILY`] at `size_px` on `area`'s backend.
-pub fn measure_bold<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, text_str: &str, size_px: u32) -> u32 {
-    area.estimate_text_size(text_str, &text(size_px, true, HPos::Left, VPos::Top)).map_or(u32::MAX, |(w, _)| w)
+/// Drawn width of title text at `size_px` on `area`'s backend. Titles are
+/// not bold: the embedded font has no bold face, so the PNG would draw
+/// them regular while an SVG viewer would pick a wider bold system font.
+pub fn measure_title<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, text_str: &str, size_px: u32) -> u32 {
+    area.estimate_text_size(text_str, &text(size_px, HPos::Left, VPos::Top)).map_or(u32::MAX, |(w, _)| w)
 }
 
 /// Splits a title band off the top of `root`, draws the fitted `title`
 /// centred in it and returns the rest of the picture.
 pub fn draw_title<DB: DrawingBackend>(root: &DrawingArea<DB, plotters::coord::Shift>, title: &str) -> Result<DrawingArea<DB, plotters::coord::Shift>, String> {
     let (w, _) = root.dim_in_pixel();
-    let fitted = fit_title(title, w, &|t, size| measure_bold(root, t, size));
+    let fitted = fit_title(title, w, &|t, size| measure_title(root, t, size));
     let (top, body) = root.split_vertically(fitted.height_px());
-    let style = text(fitted.size_px, true, HPos::Center, VPos::Top);
+    let style = text(fitted.size_px, HPos::Center, VPos::Top);
     for (k, line) in fitted.lines.iter().enumerate() {
         let y = 8 + (k as u32 * line_height(fitted.size_px)) as i32;
         top.draw_text(line, &style, (w as i32 / 2, y)).map_err(|e| e.to_string())?;

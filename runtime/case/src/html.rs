@@ -19,7 +19,8 @@ h1{font-size:1.6rem;margin-bottom:.2rem}h2{font-size:1.25rem;margin-top:2rem;bor
 table{border-collapse:collapse;margin:.6rem 0;font-size:.92rem}th,td{border:1px solid #d5dbe2;padding:.25rem .6rem;text-align:left;vertical-align:top}\
 th{background:#f1f4f7}td.num{text-align:right;font-variant-numeric:tabular-nums}code{font-size:.88em;word-break:break-all}\
 figure{margin:1rem 0}figure svg{max-width:100%;height:auto}figcaption{font-size:.88rem;color:#55606c}\
-.note{color:#55606c;font-size:.9rem}.warn{background:#fff6e0;border-left:4px solid #e0a800;padding:.4rem .8rem}";
+.note{color:#55606c;font-size:.9rem}.warn{background:#fff6e0;border-left:4px solid #e0a800;padding:.4rem .8rem;white-space:pre-wrap}\
+pre{background:#f6f8fa;border:1px solid #d5dbe2;padding:.5rem .8rem;overflow-x:auto;font-size:.85rem}summary{cursor:pointer;margin:.4rem 0}";
 
 /// Escapes text for HTML element content and attribute values.
 pub fn escape(text: &str) -> String {
@@ -120,6 +121,19 @@ impl Page {
     pub fn svg_figure(&mut self, svg: &str, caption: &str) -> &mut Self {
         let start = svg.find("<svg").unwrap_or(0);
         let _ = write!(self.body, "<figure>\n{}\n<figcaption>{}</figcaption>\n</figure>\n", svg[start..].trim_end(), escape(caption));
+        self
+    }
+
+    /// Preformatted text (a command, a YAML file), escaped.
+    pub fn pre(&mut self, text: &str) -> &mut Self {
+        let _ = write!(self.body, "<pre>{}</pre>\n", escape(text));
+        self
+    }
+
+    /// Preformatted text folded under a one-line summary; it opens with a
+    /// click and needs no script.
+    pub fn details(&mut self, summary: &str, text: &str) -> &mut Self {
+        let _ = write!(self.body, "<details>\n<summary>{}</summary>\n<pre>{}</pre>\n</details>\n", escape(summary), escape(text));
         self
     }
 

@@ -24,6 +24,7 @@ pub mod naming;
 pub mod package;
 pub mod plots;
 pub mod readme;
+pub mod report;
 pub mod summary;
 pub mod timeseries;
 
@@ -174,6 +175,7 @@ impl PendingCase {
         if let Some(e) = plotted {
             write_plots(&mut self, inputs, run, e)?;
         }
+        report::write(&mut self)?;
         let manifest = manifest_bytes(&self.files, inputs, self.name(), opts);
         self.write("manifest.json", &manifest)?;
         self.publish()

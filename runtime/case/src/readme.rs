@@ -12,6 +12,42 @@ fn wh(j: f64) -> f64 {
     j / vehron_core::J_PER_WH
 }
 
+/// How each kind of figure is written, shared by this README and
+/// `report.html` so a number reads the same in both.
+pub(crate) mod figure {
+    pub fn km(x: f64) -> String {
+        format!("{x:.3}")
+    }
+    pub fn soc(x: f64) -> String {
+        format!("{x:.4}")
+    }
+    pub fn wh(x: f64) -> String {
+        format!("{x:.2}")
+    }
+    pub fn kwh_per_100km(x: f64) -> String {
+        format!("{x:.2}")
+    }
+    pub fn celsius(x: f64) -> String {
+        format!("{x:.2}")
+    }
+    pub fn seconds(x: f64) -> String {
+        format!("{x:.1}")
+    }
+    pub fn passes(x: f64) -> String {
+        format!("{x:.3}")
+    }
+    /// How often a model runs: `N step(s) = T s` (T rounded to 1e-9 s so
+    /// 3 × 0.1 s reads 0.3 s).
+    pub fn every(rate_divisor: f64, dt_s: f64) -> String {
+        let every_s = (rate_divisor * dt_s * 1e9).round() / 1e9;
+        format!("{rate_divisor} step(s) = {every_s} s")
+    }
+    /// A balance residual (relative, tiny when the books close).
+    pub fn residual(x: f64) -> String {
+        format!("{x:.2e}")
+    }
+}
+
 /// Text from the inputs or from a model's self-description, made inert
 /// for Markdown (no HTML, no emphasis, no broken table rows).
 fn md(s: &str) -> String {
@@ -58,16 +94,16 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
             let _ = writeln!(s, "- Target distance: none");
         }
     }
-    let _ = writeln!(s, "- Time step: {} s ({} steps, {:.1} s simulated)", run.dt_s, run.steps, run.sim_time_s());
+    let _ = writeln!(s, "- Time step: {} s ({} steps, {} s simulated)", run.dt_s, run.steps, figure::seconds(run.sim_time_s()));
     let _ = writeln!(s, "- Stopped because: {}\n", run.stop.as_str().replace('_', " "));
 
     let _ = writeln!(s, "### Models\n");
     let _ = writeln!(s, "| slot | model | version | kind | runs every | source |");
     let _ = writeln!(s, "|---|---|---|---|---|---|");
     for m in &run.modules {
-        let every = (m.rate_divisor as f64 * run.dt_s * 1e9).round() / 1e9;
         let src = m.info.source.as_ref().map_or(String::new(), |src| format!("{} (sha256 {}…)", md(&src.path), md(&src.sha256[..src.sha256.len().min(12)])));
-        let _ = writeln!(s, "| {} | {} | {} | {} | {} step(s) = {} s | {} |", m.slot, md(&m.info.name), md(&m.info.version), md(&m.info.kind), m.rate_divisor, every, src);
+        let every = figure::every(m.rate_divisor as f64, run.dt_s);
+        let _ = writeln!(s, "| {} | {} | {} | {} | {every} | {} |", m.slot, md(&m.info.name), md(&m.info.version), md(&m.info.kind), src);
     }
     // Who made each component that says so (WIT 0.2.0 models), so a
     // reader of the package knows under which terms it was shared.
@@ -81,25 +117,30 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     }
 
     let _ = writeln!(s, "\n## Results\n");
-    let _ = writeln!(s, "- Final distance: {:.3} km", run.distance_km());
-    let _ = writeln!(s, "- Initial SoC: {:.4}", run.soc_initial);
-    let _ = writeln!(s, "- Final SoC: {:.4}", last.soc);
-    let _ = writeln!(s, "- Net energy: {:.2} Wh", wh(l.net_j()));
+    let _ = writeln!(s, "- Final distance: {} km", figure::km(run.distance_km()));
+    let _ = writeln!(s, "- Initial SoC: {}", figure::soc(run.soc_initial));
+    let _ = writeln!(s, "- Final SoC: {}", figure::soc(last.soc));
+    let _ = writeln!(s, "- Net energy: {} Wh", figure::wh(wh(l.net_j())));
     let km = run.distance_km();
     let wall = if km > 0.0 { vehron_engine::plan::wall_energy_j(v, l) / 3.6e6 / km * 100.0 } else { 0.0 };
-    let _ = writeln!(s, "- Consumption: {:.2} kWh/100 km at the battery terminals, {wall:.2} kWh/100 km at the wall (`kwh_per_100km_wall`)", run.kwh_per_100km());
-    let _ = writeln!(s, "- Regen stored: {:.2} Wh", wh(l.regen_j));
+    let _ = writeln!(
+        s,
+        "- Consumption: {} kWh/100 km at the battery terminals, {} kWh/100 km at the wall (`kwh_per_100km_wall`)",
+        figure::kwh_per_100km(run.kwh_per_100km()),
+        figure::kwh_per_100km(wall)
+    );
+    let _ = writeln!(s, "- Regen stored: {} Wh", figure::wh(wh(l.regen_j)));
     if let Some(p) = run.cycle_passes {
-        let _ = writeln!(s, "- Drive-cycle passes: {p:.3}");
+        let _ = writeln!(s, "- Drive-cycle passes: {}", figure::passes(p));
     }
     let _ = writeln!(
         s,
-        "- Final temperatures: battery {:.2} °C, motor {:.2} °C, coolant {:.2} °C, cabin {:.2} °C (ambient {:.2} °C)\n",
-        last.t_batt_k - vehron_core::ZERO_C_K,
-        last.t_motor_k - vehron_core::ZERO_C_K,
-        last.t_coolant_k - vehron_core::ZERO_C_K,
-        last.t_cabin_k - vehron_core::ZERO_C_K,
-        last.t_ambient_k - vehron_core::ZERO_C_K
+        "- Final temperatures: battery {} °C, motor {} °C, coolant {} °C, cabin {} °C (ambient {} °C)\n",
+        figure::celsius(last.t_batt_k - vehron_core::ZERO_C_K),
+        figure::celsius(last.t_motor_k - vehron_core::ZERO_C_K),
+        figure::celsius(last.t_coolant_k - vehron_core::ZERO_C_K),
+        figure::celsius(last.t_cabin_k - vehron_core::ZERO_C_K),
+        figure::celsius(last.t_ambient_k - vehron_core::ZERO_C_K)
     );
 
     let _ = writeln!(s, "## Energy budget\n");
@@ -107,13 +148,13 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     let _ = writeln!(s, "|---|---:|");
     for term in crate::energy_terms::by_section() {
         if term.section == Section::Total {
-            let _ = writeln!(s, "| **{}** ({}) | **{:.2}** |", term.label, term.about, term.wh(l));
+            let _ = writeln!(s, "| **{}** ({}) | **{}** |", term.label, term.about, figure::wh(term.wh(l)));
         } else {
-            let _ = writeln!(s, "| {} | {:.2} |", term.label, term.wh(l));
+            let _ = writeln!(s, "| {} | {} |", term.label, figure::wh(term.wh(l)));
         }
     }
     let [road, dc] = l.balance_residuals();
-    let _ = writeln!(s, "\nBalance residuals (relative): road load {road:.2e}, DC bus {dc:.2e}.\n");
+    let _ = writeln!(s, "\nBalance residuals (relative): road load {}, DC bus {}.\n", figure::residual(road), figure::residual(dc));
 
     let warnings = crate::summary::warnings(inputs, run);
     let _ = writeln!(s, "## Warnings\n");
@@ -135,6 +176,7 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     }
     let _ = writeln!(s, "- `vehicle.yaml` / `testcase.yaml`: the inputs as given; referenced files are under `inputs/`");
     let _ = writeln!(s, "- `vehicle_resolved.yaml` / `testcase_resolved.yaml`: every setting with its default filled in");
+    let _ = writeln!(s, "- `report.html`: the same figures, models, inputs and plots on one page that opens offline in any browser");
     let _ = writeln!(s, "- `manifest.json`: size and SHA-256 of every file\n");
     columns_section(&mut s, run);
 

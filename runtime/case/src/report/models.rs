@@ -6,10 +6,6 @@ use crate::html::{escape, Cell, Page};
 use crate::readme::figure as f;
 use serde_json::Value;
 
-fn code(text: &str) -> Cell {
-    Cell::Html(format!("<code>{}</code>", escape(text)))
-}
-
 /// A slot's signer as summary.json records it: absent (a built-in model,
 /// or a program that records no signers), `null` (unsigned) or the key's
 /// fingerprint and whether the signature held.
@@ -23,7 +19,7 @@ fn signer(m: &Value) -> Cell {
                 Some(false) => "signature INVALID",
                 None => "signature not checked",
             };
-            Cell::Html(format!("<code>{}</code> ({valid})", escape(&text(sig, "fingerprint"))))
+            Cell::Html(format!("<code class=\"hash\">{}</code> ({valid})", escape(&text(sig, "fingerprint"))))
         }
     }
 }
@@ -47,10 +43,10 @@ pub(super) fn models(page: &mut Page, s: &Value) {
                 (Some(rd), Some(dt)) => f::every(rd, dt),
                 _ => m.get("rate_divisor").map_or_else(|| MISSING.into(), literal),
             };
-            let sha = m.get("sha256").and_then(Value::as_str).map_or(Cell::Text("built in".into()), code);
+            let sha = m.get("sha256").and_then(Value::as_str).map_or(Cell::Text("built in".into()), Cell::hash);
             let wit = match (m.get("wit_package").and_then(Value::as_str), m.get("world").and_then(Value::as_str)) {
-                (Some(p), Some(w)) => code(&format!("{p} / {w}")),
-                (Some(p), None) => code(p),
+                (Some(p), Some(w)) => Cell::code(&format!("{p} / {w}")),
+                (Some(p), None) => Cell::code(p),
                 _ => Cell::Text(MISSING.into()),
             };
             vec![Cell::Text(text(m, "slot")), Cell::Text(text(m, "name")), Cell::Text(text(m, "version")), Cell::Text(text(m, "kind")), Cell::Text(every), sha, signer(m), wit, Cell::Text(made_by(m))]

@@ -32,7 +32,7 @@ pub(super) fn energy_budget(page: &mut Page, s: &Value) {
         rows.push(vec![
             Cell::Text(section_name(term.section).into()),
             Cell::Html(label),
-            Cell::Html(format!("<code>{}</code>", term.key)),
+            Cell::code(term.key),
             Cell::Num(wh_cell(&breakdown, term.key)),
             Cell::Text(term.about.into()),
         ]);
@@ -42,7 +42,7 @@ pub(super) fn energy_budget(page: &mut Page, s: &Value) {
             rows.push(vec![
                 Cell::Text(MISSING.into()),
                 Cell::Text(key.clone()),
-                Cell::Html(format!("<code>{}</code>", escape(key))),
+                Cell::code(key),
                 Cell::Num(wh_cell(&breakdown, key)),
                 Cell::Text("a term this program version does not declare".into()),
             ]);
@@ -55,7 +55,7 @@ pub(super) fn energy_budget(page: &mut Page, s: &Value) {
     let mut residuals: Vec<Vec<Cell>> = Vec::new();
     for (key, value) in balance.into_iter().flatten() {
         let shown = value.as_f64().map_or_else(|| literal(value), f::residual);
-        residuals.push(vec![Cell::Html(format!("<code>{}</code>", escape(key))), Cell::Num(shown)]);
+        residuals.push(vec![Cell::code(key), Cell::Num(shown)]);
     }
     page.p("Balance residuals (relative; near zero when the books close):", None);
     page.table(&["residual", "value"], &residuals);
@@ -70,9 +70,9 @@ pub(super) fn inputs(page: &mut Page, s: &Value) {
         .map(|i| {
             vec![
                 Cell::Text(text(i, "role")),
-                Cell::Html(format!("<code>{}</code>", escape(&text(i, "path")))),
+                Cell::hash(&text(i, "path")),
                 Cell::Text(text(i, "resolved_by").replace('_', " ")),
-                Cell::Html(format!("<code>{}</code>", escape(&text(i, "sha256")))),
+                Cell::hash(&text(i, "sha256")),
                 Cell::Num(i.get("size_bytes").map_or_else(|| MISSING.into(), literal)),
             ]
         })
@@ -106,6 +106,6 @@ pub(super) fn other_figures(page: &mut Page, s: &Value) {
         flatten(key, value, &mut rows);
     }
     page.h2("Other figures of summary.json");
-    let rows: Vec<Vec<Cell>> = rows.into_iter().map(|(k, v)| vec![Cell::Html(format!("<code>{}</code>", escape(&k))), Cell::Num(v)]).collect();
+    let rows: Vec<Vec<Cell>> = rows.into_iter().map(|(k, v)| vec![Cell::code(&k), Cell::Num(v)]).collect();
     page.table(&["key", "value"], &rows);
 }

@@ -63,7 +63,7 @@ fn hostile_names_are_escaped() {
     assert!(!html.contains("<b>"));
     assert!(html.contains("<h1>&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt; · WLTC &amp; co</h1>"));
     assert!(html.contains("&lt;/pre&gt;&lt;script&gt;x&lt;/script&gt;"));
-    assert!(html.contains("<code>cars/&lt;x&gt;.yaml</code>"));
+    assert!(html.contains("<code class=\"hash\">cars/&lt;x&gt;.yaml</code>"));
 }
 
 #[test]
@@ -102,8 +102,8 @@ fn figures_use_the_readme_decimals_and_missing_ones_a_dash() {
 #[test]
 fn models_show_hashes_signers_and_unknown_keys_still_appear() {
     let html = render(&sources("car", vec![]));
-    assert!(html.contains("<code>6251a04d</code>"));
-    assert!(html.contains("<code>0123456789abcdef</code> (signature valid)"));
+    assert!(html.contains("<code class=\"hash\">6251a04d</code>"));
+    assert!(html.contains("<code class=\"hash\">0123456789abcdef</code> (signature valid)"));
     assert!(html.contains("<td>unsigned</td>"));
     assert!(html.contains("<td>built in</td>"));
     assert!(html.contains("<code>vehron:models@0.2.0 / battery-model</code>"));

@@ -17,7 +17,7 @@ pub const CONTENT_SECURITY_POLICY: &str = "default-src 'none'; style-src 'unsafe
 const STYLE: &str = "body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,sans-serif;margin:2rem auto;max-width:72rem;padding:0 1rem;color:#1d2733;line-height:1.45}\
 h1{font-size:1.6rem;margin-bottom:.2rem}h2{font-size:1.25rem;margin-top:2rem;border-bottom:1px solid #d5dbe2;padding-bottom:.2rem}\
 table{border-collapse:collapse;margin:.6rem 0;font-size:.92rem}th,td{border:1px solid #d5dbe2;padding:.25rem .6rem;text-align:left;vertical-align:top}\
-th{background:#f1f4f7}td.num{text-align:right;font-variant-numeric:tabular-nums}code{font-size:.88em}code.hash{word-break:break-all}\
+th{background:#f1f4f7}td.num{text-align:right;font-variant-numeric:tabular-nums}code{font-size:.88em}code.path{word-break:break-all}.nowrap{white-space:nowrap}\
 figure{margin:1rem 0}figure svg{max-width:100%;height:auto}figcaption{font-size:.88rem;color:#55606c}\
 .note{color:#55606c;font-size:.9rem}.warn{background:#fff6e0;border-left:4px solid #e0a800;padding:.4rem .8rem;white-space:pre-wrap}\
 pre{background:#f6f8fa;border:1px solid #d5dbe2;padding:.5rem .8rem;overflow-x:auto;font-size:.85rem}summary{cursor:pointer;margin:.4rem 0}";
@@ -53,10 +53,24 @@ impl Cell {
         Cell::Html(format!("<code>{}</code>", escape(text)))
     }
 
-    /// A hash or other long unbroken token: code that may wrap anywhere,
-    /// so a 64-digit digest does not widen its table past the page.
+    /// A digest: code that may wrap only between groups of 16 digits, so
+    /// a 64-digit sha256 neither widens its table past the page nor
+    /// breaks at a random digit.
     pub fn hash(text: &str) -> Cell {
-        Cell::Html(format!("<code class=\"hash\">{}</code>", escape(text)))
+        let chars: Vec<char> = text.chars().collect();
+        let groups: Vec<String> = chars.chunks(16).map(|g| escape(&g.iter().collect::<String>())).collect();
+        Cell::Html(format!("<code class=\"hash\">{}</code>", groups.join("<wbr>")))
+    }
+
+    /// A file path: code that may wrap anywhere (paths have no good
+    /// break points and can be long).
+    pub fn path(text: &str) -> Cell {
+        Cell::Html(format!("<code class=\"path\">{}</code>", escape(text)))
+    }
+
+    /// Text that must stay on one line (a short phrase with a number).
+    pub fn nowrap(text: &str) -> Cell {
+        Cell::Html(format!("<span class=\"nowrap\">{}</span>", escape(text)))
     }
 
     fn render(&self, out: &mut String) {
@@ -182,6 +196,14 @@ mod tests {
         assert!(html.contains("<th>k&quot;</th>"));
         assert!(html.contains("<td>&lt;/td&gt;</td>"));
         assert!(!html.contains("<script>"));
+    }
+
+    #[test]
+    fn a_digest_wraps_only_between_groups() {
+        let Cell::Html(h) = Cell::hash(&"ab".repeat(20)) else { panic!("a hash is markup") };
+        assert_eq!(h, format!("<code class=\"hash\">{0}<wbr>{0}<wbr>abababab</code>", "ab".repeat(8)));
+        let Cell::Html(h) = Cell::hash("<x>") else { panic!("a hash is markup") };
+        assert_eq!(h, "<code class=\"hash\">&lt;x&gt;</code>");
     }
 
     #[test]

@@ -70,7 +70,7 @@ pub(super) fn inputs(page: &mut Page, s: &Value) {
         .map(|i| {
             vec![
                 Cell::Text(text(i, "role")),
-                Cell::hash(&text(i, "path")),
+                Cell::path(&text(i, "path")),
                 Cell::Text(text(i, "resolved_by").replace('_', " ")),
                 Cell::hash(&text(i, "sha256")),
                 Cell::Num(i.get("size_bytes").map_or_else(|| MISSING.into(), literal)),

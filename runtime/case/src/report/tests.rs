@@ -63,7 +63,7 @@ fn hostile_names_are_escaped() {
     assert!(!html.contains("<b>"));
     assert!(html.contains("<h1>&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt; · WLTC &amp; co</h1>"));
     assert!(html.contains("&lt;/pre&gt;&lt;script&gt;x&lt;/script&gt;"));
-    assert!(html.contains("<code class=\"hash\">cars/&lt;x&gt;.yaml</code>"));
+    assert!(html.contains("<code class=\"path\">cars/&lt;x&gt;.yaml</code>"));
 }
 
 #[test]

@@ -18,8 +18,10 @@
 pub mod columns;
 pub mod energy_terms;
 pub mod envelope;
+pub mod format;
 pub mod html;
 pub mod limits;
+pub mod manifest;
 pub mod naming;
 pub mod package;
 pub mod plots;
@@ -91,7 +93,7 @@ pub(crate) fn io_err(path: &Path, action: &'static str, e: std::io::Error) -> Ca
 }
 
 /// File name an input is copied under, relative to the package root.
-fn input_dest(role: &str, display: &str) -> String {
+pub fn input_dest(role: &str, display: &str) -> String {
     match role {
         "vehicle" => "vehicle.yaml".into(),
         "testcase" => "testcase.yaml".into(),
@@ -103,13 +105,27 @@ fn input_dest(role: &str, display: &str) -> String {
     }
 }
 
-/// Package-relative destinations of every input, made unique.
+/// Package-relative destinations of every input, made unique: each file
+/// once (a file referenced twice is copied once).
 pub(crate) fn input_files<'a>(inputs: &CaseInputs<'a>) -> Vec<(String, &'a vehron_config::InputFile)> {
+    let mut out: Vec<(String, &vehron_config::InputFile)> = Vec::new();
+    for (dest, f) in input_copies(inputs) {
+        if !out.iter().any(|(d, _)| *d == dest) {
+            out.push((dest, f));
+        }
+    }
+    out
+}
+
+/// Every input in load order with the package file holding its copy; the
+/// same file referenced twice names one copy.
+pub fn input_copies<'a>(inputs: &CaseInputs<'a>) -> Vec<(String, &'a vehron_config::InputFile)> {
     let mut out: Vec<(String, &vehron_config::InputFile)> = Vec::new();
     for f in summary::all_inputs(inputs) {
         let mut dest = input_dest(&f.role, &f.display);
-        if out.iter().any(|(d, g)| *d == dest && g.bytes == f.bytes) {
-            continue; // the same file referenced twice
+        if let Some((same, _)) = out.iter().find(|(d, g)| *d == dest && g.bytes == f.bytes) {
+            out.push((same.clone(), f)); // the same file referenced twice
+            continue;
         }
         let mut n = 2;
         while out.iter().any(|(d, _)| *d == dest) {
@@ -119,6 +135,20 @@ pub(crate) fn input_files<'a>(inputs: &CaseInputs<'a>) -> Vec<(String, &'a vehro
         out.push((dest, f));
     }
     out
+}
+
+/// The resolved vehicle and testcase files, their file references
+/// pointing at the package's copies (`inputs/x.wasm`, relative to the
+/// resolved files at the package root): the package alone reruns the case.
+fn resolved_yaml(inputs: &CaseInputs) -> (String, String) {
+    let copies = input_copies(inputs);
+    let copy_of = |list: &[vehron_config::InputFile], role: &str| copies.iter().find(|(_, f)| f.role == role && list.iter().any(|g| std::ptr::eq(g, *f))).map(|(d, _)| d.clone());
+    let (v, t) = (inputs.vehicle, inputs.testcase);
+    let mut vehicle = v.resolved_json();
+    vehron_config::emit::point_at_copies(&mut vehicle, &v.file_fields(), &|role| copy_of(&v.inputs, role));
+    let mut testcase = t.resolved_json_for(v);
+    vehron_config::emit::point_at_copies(&mut testcase, &t.file_fields(), &|role| copy_of(&t.inputs, role));
+    (vehron_config::emit::to_yaml(&vehicle), vehron_config::emit::to_yaml(&testcase))
 }
 
 /// Writes the case package of a run whose rows were kept in memory
@@ -167,14 +197,15 @@ impl PendingCase {
                 self.write(&format!("models/{}_output.txt", m.slot), out.as_bytes())?;
             }
         }
-        self.write("vehicle_resolved.yaml", vehron_config::emit::to_yaml(&inputs.vehicle.resolved_json()).as_bytes())?;
-        self.write("testcase_resolved.yaml", vehron_config::emit::to_yaml(&inputs.testcase.resolved_json_for(inputs.vehicle)).as_bytes())?;
+        let (vehicle_resolved, testcase_resolved) = resolved_yaml(inputs);
+        self.write("vehicle_resolved.yaml", vehicle_resolved.as_bytes())?;
+        self.write("testcase_resolved.yaml", testcase_resolved.as_bytes())?;
         let plotted = envelope.filter(|e| !opts.no_plots && e.rows() > 0);
         self.write("README.md", readme::readme(inputs, run, plotted.is_some()).as_bytes())?;
         if let Some(e) = plotted {
             write_plots(&mut self, inputs, run, e)?;
         }
-        let manifest = manifest_bytes(&self.files, inputs, self.name(), opts);
+        let manifest = manifest::manifest_bytes(&self.files, inputs, self.name(), opts);
         self.write("manifest.json", &manifest)?;
         self.publish()
     }
@@ -210,18 +241,4 @@ fn write_plots(pkg: &mut PendingCase, inputs: &CaseInputs, run: &RunResult, enve
         pkg.write(&svg_rel, svg.as_bytes())?;
     }
     Ok(())
-}
-
-fn manifest_bytes(files: &[(String, u64, String)], inputs: &CaseInputs, name: &str, opts: &WriteOptions) -> Vec<u8> {
-    use serde_json::{json, Value};
-    let mut files = files.to_vec();
-    files.sort_by(|a, b| a.0.cmp(&b.0));
-    let list: Vec<Value> = files.iter().map(|(p, size, sha)| json!({ "path": p, "size_bytes": size, "sha256": sha })).collect();
-    let v = json!({
-        "case": name,
-        "program_version": inputs.program_version,
-        "created": opts.created,
-        "files": list,
-    });
-    serde_json::to_vec_pretty(&v).expect("a JSON value always serialises")
 }

@@ -114,6 +114,8 @@ pub fn summary_json(inputs: &CaseInputs, run: &RunResult) -> Value {
     m.insert("wall_energy_wh".into(), num(wall_j / vehron_core::J_PER_WH));
     let km = run.distance_km();
     m.insert("kwh_per_100km_wall".into(), num(if km > 0.0 { wall_j / 3.6e6 / km * 100.0 } else { 0.0 }));
+    // Last, after every other key (see `crate::format`).
+    m.insert("format_version".into(), json!(crate::format::SUMMARY_FORMAT));
     Value::Object(m)
 }
 

@@ -9,6 +9,9 @@ Exit status:
   1  a model failed during the run (error, trap or invalid output)
   2  bad input: usage, a config or data file, an unknown example name
   3  the case package could not be written
+  4  verify: the package does not match its manifest (a changed, missing or unlisted file)
+  5  verify: the rerun differs from the package (same program and format version)
+  6  verify: the package was written by another program or format version (field report)
 
 Quick start:
   vehron run-example case_a_compact_fastback_84kwh wltc_class3b
@@ -46,6 +49,8 @@ pub enum Command {
     /// Show or clear the compiled-code cache of WebAssembly models.
     #[command(subcommand)]
     Cache(CacheCommand),
+    /// Check a case package against its manifest and rerun it from its own inputs.
+    Verify(VerifyArgs),
     /// Print shell completions.
     Completions {
         /// Shell to write completions for.
@@ -134,6 +139,15 @@ pub struct ValidateArgs {
     /// (default: the nearest folder holding the files named here).
     #[arg(long, value_name = "DIR")]
     pub root: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct VerifyArgs {
+    /// The case package folder (as `vehron run` prints it).
+    pub package: PathBuf,
+    /// Print the verdict as one JSON object on stdout.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug)]

@@ -10,6 +10,12 @@ pub const EXIT_RUN: u8 = 1;
 pub const EXIT_INPUT: u8 = 2;
 /// The case package could not be written.
 pub const EXIT_OUTPUT: u8 = 3;
+/// `verify`: a file of the package is changed, missing or unlisted.
+pub const EXIT_TAMPERED: u8 = 4;
+/// `verify`: the rerun differs (same program and format version).
+pub const EXIT_DIFFERS: u8 = 5;
+/// `verify`: written by another program or format version.
+pub const EXIT_OTHER_VERSION: u8 = 6;
 
 #[derive(Debug)]
 pub struct CliError {

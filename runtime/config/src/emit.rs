@@ -5,6 +5,30 @@
 use serde_json::Value;
 use std::fmt::Write;
 
+/// A field of a resolved config that names a file read as `role`
+/// (`section.key`), as [`VehicleConfig::file_fields`](crate::VehicleConfig::file_fields) lists them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FileField {
+    pub section: &'static str,
+    pub key: &'static str,
+    /// The role of the input the field's file was recorded under.
+    pub role: &'static str,
+}
+
+/// Points each of `fields` in `resolved` at the copy `copy_of(role)`
+/// names (a path relative to the resolved file, e.g. `inputs/x.wasm`), so
+/// a case package's resolved files run with nothing outside the package.
+/// A field whose role has no copy keeps the path the user wrote.
+pub fn point_at_copies(resolved: &mut Value, fields: &[FileField], copy_of: &dyn Fn(&str) -> Option<String>) {
+    for f in fields {
+        if let Some(copy) = copy_of(f.role) {
+            if let Some(section) = resolved.get_mut(f.section).and_then(Value::as_object_mut) {
+                section.insert(f.key.to_string(), Value::String(copy));
+            }
+        }
+    }
+}
+
 pub fn to_yaml(value: &Value) -> String {
     let mut out = String::new();
     match value {
@@ -98,5 +122,14 @@ mod tests {
         let v = json!({"vehicle": {"name": "Car: \"A\"", "mass_kg": 1600.0, "ratio": 3.45, "n": 2, "tags": ["a", "b"], "none": null, "empty": {}}});
         assert_eq!(to_yaml(&v), "vehicle:\n  name: \"Car: \\\"A\\\"\"\n  mass_kg: 1600.0\n  ratio: 3.45\n  n: 2\n  tags:\n    - \"a\"\n    - \"b\"\n  none: null\n  empty: {}\n");
         assert_eq!(to_yaml(&json!({"values": [[0.2, 1.0], [0.1, 2.0]]})), "values:\n  - [0.2, 1.0]\n  - [0.1, 2.0]\n");
+    }
+
+    #[test]
+    fn file_fields_point_at_their_copies_and_others_stay() {
+        let mut v = json!({"route": {"mode": "drive_cycle", "drive_cycle_file": "../drive_cycles/x.csv"}, "motor": {"map_file": "m.csv"}});
+        let fields = [FileField { section: "route", key: "drive_cycle_file", role: "drive_cycle" }, FileField { section: "motor", key: "map_file", role: "motor_map" }];
+        point_at_copies(&mut v, &fields, &|role| (role == "drive_cycle").then(|| "inputs/x.csv".to_string()));
+        assert_eq!(v["route"]["drive_cycle_file"], "inputs/x.csv");
+        assert_eq!(v["motor"]["map_file"], "m.csv");
     }
 }

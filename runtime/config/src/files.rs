@@ -63,6 +63,11 @@ impl Lookup {
         }
     }
 
+    /// The inverse of [`Lookup::as_str`] (a package's record read back).
+    pub fn parse(s: &str) -> Option<Self> {
+        [Self::CommandLine, Self::AsWritten, Self::Packaged, Self::Root, Self::BesideFile, Self::PackagedName].into_iter().find(|l| l.as_str() == s)
+    }
+
     pub fn is_fallback(self) -> bool {
         matches!(self, Self::Root | Self::BesideFile | Self::PackagedName)
     }

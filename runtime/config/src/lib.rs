@@ -25,6 +25,7 @@ pub mod load_vehicle;
 pub mod motor_map;
 pub mod pair;
 pub mod params;
+pub mod replay;
 pub mod schema;
 pub mod section_macro;
 pub mod testcase;
@@ -45,6 +46,7 @@ pub use load_vehicle::{load_vehicle, parse_vehicle, BatteryChoice, HvacChoice, M
 pub use motor_map::{parse_motor_map, MotorMap};
 pub use pair::PairCheck;
 pub use params::{parse_param_file, parse_table_csv, ParamMap};
+pub use replay::{Recorded, Replay};
 
 use yaml::{Limits, Node, Pos, Value};
 

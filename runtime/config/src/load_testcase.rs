@@ -71,6 +71,13 @@ impl TestcaseConfig {
         json
     }
 
+    /// The fields of [`TestcaseConfig::resolved_json`] that name a file
+    /// this testcase read (see [`VehicleConfig::file_fields`]).
+    pub fn file_fields(&self) -> Vec<crate::emit::FileField> {
+        let cycle = crate::emit::FileField { section: "route", key: "drive_cycle_file", role: "drive_cycle" };
+        self.cycle.iter().map(|_| cycle).collect()
+    }
+
     /// [`TestcaseConfig::resolved_json_for`] without a vehicle:
     /// `charging.target_soc` stays `null` unless the file gives it.
     pub fn resolved_json(&self) -> Json {

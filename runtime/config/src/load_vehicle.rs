@@ -88,6 +88,32 @@ impl VehicleConfig {
         })
     }
 
+    /// The fields of [`VehicleConfig::resolved_json`] that name a file this
+    /// vehicle read, with the role it was recorded under. Parameter tables
+    /// are absent: the resolved file carries them inline.
+    pub fn file_fields(&self) -> Vec<crate::emit::FileField> {
+        use crate::emit::FileField;
+        // A component is named by `wasm_file`, or VEHRON's `external_module_path`.
+        let wasm_key = |model: &str| if model == "wasm" { "wasm_file" } else { "external_module_path" };
+        let mut out = Vec::new();
+        if matches!(self.battery_choice, BatteryChoice::Wasm(_)) {
+            out.push(FileField { section: "battery", key: wasm_key(&self.battery.model), role: "battery_model" });
+        }
+        if matches!(self.hvac_choice, HvacChoice::Wasm(_)) {
+            out.push(FileField { section: "hvac", key: wasm_key(&self.hvac.model), role: "hvac_model" });
+        }
+        if matches!(self.motor_choice, MotorChoice::Wasm(_)) {
+            out.push(FileField { section: "motor", key: "wasm_file", role: "motor_model" });
+        }
+        if self.motor_map.is_some() {
+            out.push(FileField { section: "motor", key: "map_file", role: "motor_map" });
+        }
+        if self.dc_curve.is_some() {
+            out.push(FileField { section: "charging", key: "dc_curve_file", role: "dc_curve" });
+        }
+        out
+    }
+
     /// Total mass of the vehicle without testcase payload, kg.
     pub fn mass_kg(&self) -> f64 {
         self.body.mass_kg + self.body.payload_kg

@@ -8,6 +8,7 @@ mod model;
 mod run;
 mod schema;
 mod validate;
+mod verify;
 
 use crate::args::{Cli, Command};
 use crate::error::CliError;
@@ -26,6 +27,7 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
         Command::Model(m) => model::model(m),
         Command::Calibrate(a) => calibrate::calibrate(a),
         Command::Cache(c) => cache::cache(c),
+        Command::Verify(a) => verify::verify(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             clap_complete::generate(shell, &mut cmd, "vehron", &mut std::io::stdout());

@@ -28,7 +28,7 @@ impl CsvDiff {
     }
 }
 
-/// One differing cell: data row (1-based), the row's time, both values.
+/// One differing cell: data row (1-based), the row's time (s), both values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CellDiff {
     pub row: u64,
@@ -40,7 +40,7 @@ pub struct CellDiff {
 
 impl CellDiff {
     pub fn describe(&self) -> String {
-        format!("row {} (time_s {}), column {}: {} in the package, {} rerun", self.row, self.time_s, self.column, self.old, self.new)
+        format!("row {} (t = {} s), column {}: {} in the package, {} rerun", self.row, self.time_s, self.column, self.old, self.new)
     }
 }
 
@@ -63,7 +63,7 @@ impl ColumnDiff {
         }
         match (&self.max_abs, self.differing) {
             (_, 0) => format!("{}: matches", self.name),
-            (Some((d, row, t)), n) => format!("{}: {n} rows differ, largest |difference| {d:.6e} at row {row} (time_s {t})", self.name),
+            (Some((d, row, t)), n) => format!("{}: {n} rows differ, largest |difference| {d:.6e} at row {row} (t = {t} s)", self.name),
             (None, n) => format!("{}: {n} rows differ (not numbers)", self.name),
         }
     }
@@ -82,7 +82,8 @@ pub fn compare_csv(package: impl BufRead, rerun: impl BufRead) -> std::io::Resul
     let (a_cols, b_cols): (Vec<String>, Vec<String>) = (cells(&a_head).iter().map(|s| s.to_string()).collect(), cells(&b_head).iter().map(|s| s.to_string()).collect());
     // For each package column, its index in the rerun.
     let map: Vec<Option<usize>> = a_cols.iter().map(|c| b_cols.iter().position(|d| d == c)).collect();
-    let time_at = a_cols.iter().position(|c| c == "time_s");
+    // The time column: `t` in our series, `time_s` in a plain one.
+    let time_at = a_cols.iter().position(|c| c == "t").or_else(|| a_cols.iter().position(|c| c == "time_s"));
     let mut diff = CsvDiff {
         header_differs: a_head != b_head,
         columns: a_cols.iter().zip(&map).map(|(name, m)| ColumnDiff { name: name.clone(), in_rerun: m.is_some(), differing: 0, max_abs: None }).collect(),
@@ -153,10 +154,10 @@ mod tests {
     fn the_first_differing_cell_names_row_time_and_column_and_rows_are_counted() {
         let d = cmp("time_s,speed_kmh,soc\n0,0,0.9\n1,1.5,0.8\n2,2,0.7\n", "time_s,speed_kmh,soc\n0,0,0.9\n1,1.5,0.81\n2,2.5,0.72\n");
         assert!(!d.identical());
-        assert_eq!(d.first.as_ref().unwrap().describe(), "row 2 (time_s 1), column soc: 0.8 in the package, 0.81 rerun");
+        assert_eq!(d.first.as_ref().unwrap().describe(), "row 2 (t = 1 s), column soc: 0.8 in the package, 0.81 rerun");
         assert_eq!(d.differing_rows, 2);
         assert_eq!(d.columns[0].describe(), "time_s: matches");
-        assert_eq!(d.columns[1].describe(), "speed_kmh: 1 rows differ, largest |difference| 5.000000e-1 at row 3 (time_s 2)");
+        assert_eq!(d.columns[1].describe(), "speed_kmh: 1 rows differ, largest |difference| 5.000000e-1 at row 3 (t = 2 s)");
         let (m, row, _) = d.columns[2].max_abs.clone().unwrap();
         assert!((m - 0.02).abs() < 1e-12 && row == 3, "{m} {row}");
     }

@@ -152,7 +152,8 @@ fn packages_of_every_reference_kind_verify_after_moving_and_their_resolved_files
         assert_no_temp_left(root);
         // The resolved pair alone, from another folder, gives the same time series.
         let rr = elsewhere.join("rerun");
-        let o = vehron(&elsewhere, root, &["run", pkg.join("vehicle_resolved.yaml").to_str().unwrap(), pkg.join("testcase_resolved.yaml").to_str().unwrap(), "--output", rr.to_str().unwrap(), "--quiet"]);
+        let o =
+            vehron(&elsewhere, root, &["run", pkg.join("vehicle_resolved.yaml").to_str().unwrap(), pkg.join("testcase_resolved.yaml").to_str().unwrap(), "--output", rr.to_str().unwrap(), "--quiet"]);
         assert!(o.status.success(), "{vehicle}: {}", stderr(&o));
         let again = PathBuf::from(String::from_utf8(o.stdout).unwrap().trim());
         assert!(std::fs::read(again.join("timeseries.csv")).unwrap() == std::fs::read(pkg.join("timeseries.csv")).unwrap(), "{vehicle}: the resolved files ran differently");

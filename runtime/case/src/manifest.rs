@@ -32,10 +32,7 @@ pub(crate) fn manifest_bytes(files: &[(String, u64, String)], inputs: &CaseInput
 /// file, its references), with its copy in the package and how the run
 /// found and showed it.
 fn recorded_inputs(inputs: &CaseInputs) -> Vec<Value> {
-    crate::input_copies(inputs)
-        .iter()
-        .map(|(copy, f)| json!({ "role": f.role, "copy": copy, "display": f.display, "path": f.path, "resolved_by": f.lookup.as_str() }))
-        .collect()
+    crate::input_copies(inputs).iter().map(|(copy, f)| json!({ "role": f.role, "copy": copy, "display": f.display, "path": f.path, "resolved_by": f.lookup.as_str() })).collect()
 }
 
 /// Size and sha256 (lower-case hex) of a file, read in pieces.

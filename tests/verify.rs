@@ -282,3 +282,34 @@ fn a_package_of_another_version_or_from_before_format_versions_gets_a_field_repo
     assert_eq!(v["timeseries"]["identical"], true);
     assert_no_temp_left(root);
 }
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_verify_removes_its_rerun_folder() {
+    let tmp = tempfile::tempdir().unwrap();
+    let root = tmp.path();
+    std::fs::create_dir_all(root.join("tmp")).unwrap();
+    // A longer run (MIDC, 11 800 rows), so the signal lands mid-rerun.
+    let o = vehron(root, root, &["run-example", "case_d_city_hatchback_52kwh", "midc", "--output", "out", "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let pkg = root.join(String::from_utf8(o.stdout).unwrap().trim());
+    let mut child = Command::new(env!("CARGO_BIN_EXE_vehron"))
+        .args(["verify", pkg.to_str().unwrap()])
+        .env("XDG_CACHE_HOME", root.join("cache"))
+        .env("TMPDIR", root.join("tmp"))
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until the rerun folder exists, then interrupt.
+    let started = std::time::Instant::now();
+    while std::fs::read_dir(root.join("tmp")).unwrap().next().is_none() {
+        assert!(started.elapsed().as_secs() < 60, "no rerun folder appeared");
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let kill = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(kill.success());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(130), "{}", stderr(&out));
+    assert!(stderr(&out).contains("interrupted: the rerun folder was removed"), "{}", stderr(&out));
+    assert_no_temp_left(root);
+}

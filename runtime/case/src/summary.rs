@@ -142,6 +142,8 @@ fn module_json(m: &vehron_engine::ModuleRecord) -> Value {
         o.insert("sha256".into(), json!(src.sha256));
         o.insert("wit_package".into(), json!(src.wit_package));
         o.insert("world".into(), json!(src.world));
+        let signer = src.signer.as_ref().map(|s| json!({"fingerprint": s.fingerprint, "public_key": s.public_key, "valid": true}));
+        o.insert("signer".into(), signer.unwrap_or(Value::Null));
     }
     Value::Object(o)
 }

@@ -78,6 +78,16 @@ pub struct OutputFlags {
     pub json: bool,
 }
 
+/// `--require-signed`, on the commands that load a vehicle's models.
+#[derive(Args, Debug, Clone, Default)]
+pub struct TrustFlags {
+    /// Refuse every WebAssembly model not signed by this public key
+    /// (KEY.pub from `vehron model keygen`; repeatable; adds to the
+    /// vehicle's `trusted_signers:`).
+    #[arg(long = "require-signed", value_name = "KEY.pub")]
+    pub require_signed: Vec<PathBuf>,
+}
+
 #[derive(Args, Debug)]
 pub struct RunArgs {
     /// Vehicle YAML file (the same as --vehicle).
@@ -103,6 +113,8 @@ pub struct RunArgs {
     #[arg(long, value_name = "DIR")]
     pub root: Option<PathBuf>,
     #[command(flatten)]
+    pub trust: TrustFlags,
+    #[command(flatten)]
     pub flags: OutputFlags,
 }
 
@@ -122,6 +134,8 @@ pub struct RunExampleArgs {
     #[arg(long)]
     pub output: Option<PathBuf>,
     #[command(flatten)]
+    pub trust: TrustFlags,
+    #[command(flatten)]
     pub flags: OutputFlags,
 }
 
@@ -134,6 +148,8 @@ pub struct ValidateArgs {
     /// (default: the nearest folder holding the files named here).
     #[arg(long, value_name = "DIR")]
     pub root: Option<PathBuf>,
+    #[command(flatten)]
+    pub trust: TrustFlags,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug)]
@@ -165,7 +181,24 @@ pub enum ModelCommand {
     /// Run a component on a trace of its input records; write and check its outputs.
     #[command(after_help = MODEL_TEST_HELP)]
     Test(ModelTestArgs),
-    /// World, version, exports, imports, declared parameters and sha256.
+    /// Write a new ed25519 signing key KEY (private, mode 0600) and its public half KEY.pub.
+    Keygen {
+        /// The secret key file to write; never overwritten.
+        #[arg(long, value_name = "KEY")]
+        output: PathBuf,
+    },
+    /// Sign a component with a secret key (the signature travels inside the .wasm).
+    Sign {
+        /// The component to sign (in place, atomically, unless --output is given).
+        file: PathBuf,
+        /// The secret key file from `vehron model keygen`.
+        #[arg(long, value_name = "KEY")]
+        key: PathBuf,
+        /// Write the signed component here instead (never over an existing file).
+        #[arg(long, value_name = "OUT")]
+        output: Option<PathBuf>,
+    },
+    /// World, version, exports, imports, declared parameters, sha256 (and its pin line) and signer.
     Inspect {
         /// A component file, or a packaged model by name (`ecm_2rc_battery`; `vehron list-examples` lists them).
         file: PathBuf,

@@ -3,11 +3,12 @@
 
 use std::cell::OnceCell;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::OnceLock;
 use vehron_config::{BatteryChoice, HvacChoice, MotorChoice, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
 use vehron_core::{BatteryModel, BatterySetup, HvacModel, HvacSetup, MotorModel, MotorSetup};
 use vehron_engine::plan::{native_battery, native_hvac, native_motor, SlotFactory};
-use vehron_wasm_host::{Host, LoadError};
+use vehron_wasm_host::{Host, LoadError, PublicKey};
 
 /// Set by `--no-cache`: every host of this process runs without the
 /// compiled-code cache.
@@ -15,6 +16,41 @@ static NO_CACHE: AtomicBool = AtomicBool::new(false);
 
 pub fn disable_cache() {
     NO_CACHE.store(true, Ordering::Relaxed);
+}
+
+/// `--require-signed`: public keys every wasm model of this process's runs
+/// must be signed by, besides the vehicle's own `trusted_signers:`.
+static REQUIRED_SIGNERS: OnceLock<Vec<PublicKey>> = OnceLock::new();
+
+/// Reads the `--require-signed` key files (once per process).
+pub fn require_signed(files: &[std::path::PathBuf]) -> Result<(), crate::error::CliError> {
+    let mut keys = Vec::new();
+    for f in files {
+        let k =
+            vehron_signing::read_public_key(f).map_err(|why| crate::error::CliError::input(format!("--require-signed: {why}"), Some("give the KEY.pub that `vehron model keygen` wrote".into())))?;
+        keys.push(k);
+    }
+    let _ = REQUIRED_SIGNERS.set(keys);
+    Ok(())
+}
+
+/// The keys a vehicle's models must be signed by: its `trusted_signers:`
+/// and `--require-signed`; empty when neither asks.
+fn trusted_signers(v: &VehicleConfig) -> Vec<PublicKey> {
+    let mut keys = v.trusted_signers.clone();
+    keys.extend(REQUIRED_SIGNERS.get().into_iter().flatten().filter(|k| !v.trusted_signers.contains(k)));
+    keys
+}
+
+/// The signature of one of the vehicle's components and the trust policy,
+/// checked on its bytes before the host compiles it.
+pub fn check_trust(v: &VehicleConfig, bytes: &[u8], display: &str) -> Result<(), LoadError> {
+    let trusted = trusted_signers(v);
+    if trusted.is_empty() {
+        // The host checks the signature itself on load.
+        return Ok(());
+    }
+    vehron_wasm_host::check_trust(bytes, display, &trusted).map(|_| ())
 }
 
 /// The compiled-code cache this process uses (`None` under `--no-cache`).
@@ -63,6 +99,7 @@ impl Slots {
     pub fn load_battery(&self, v: &VehicleConfig, setup: &BatterySetup) -> Result<Box<dyn BatteryModel>, SlotLoadError> {
         if let BatteryChoice::Wasm(w) = &v.battery_choice {
             let bytes = v.wasm_bytes(vehron_core::slots::BATTERY_SLOT.input_role).expect("the loader read the component");
+            check_trust(v, bytes, &w.display).map_err(|e| located(&w.named_at, &e))?;
             let b = self.host()?.load_battery(bytes, &w.display, setup, &v.battery.params).map_err(|e| located(&w.named_at, &e))?;
             return Ok(Box::new(b));
         }
@@ -73,6 +110,7 @@ impl Slots {
     pub fn load_hvac(&self, v: &VehicleConfig, setup: &HvacSetup) -> Result<Box<dyn HvacModel>, SlotLoadError> {
         if let HvacChoice::Wasm(w) = &v.hvac_choice {
             let bytes = v.wasm_bytes(vehron_core::slots::HVAC_SLOT.input_role).expect("the loader read the component");
+            check_trust(v, bytes, &w.display).map_err(|e| located(&w.named_at, &e))?;
             let h = self.host()?.load_hvac(bytes, &w.display, setup, &v.hvac.params).map_err(|e| located(&w.named_at, &e))?;
             return Ok(Box::new(h));
         }
@@ -83,6 +121,7 @@ impl Slots {
     pub fn load_motor(&self, v: &VehicleConfig, setup: &MotorSetup) -> Result<Box<dyn MotorModel>, SlotLoadError> {
         if let MotorChoice::Wasm(w) = &v.motor_choice {
             let bytes = v.wasm_bytes(vehron_core::slots::MOTOR_SLOT.input_role).expect("the loader read the component");
+            check_trust(v, bytes, &w.display).map_err(|e| located(&w.named_at, &e))?;
             let m = self.host()?.load_motor(bytes, &w.display, setup, &v.motor.params).map_err(|e| located(&w.named_at, &e))?;
             return Ok(Box::new(m));
         }

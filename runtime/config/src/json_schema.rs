@@ -80,6 +80,7 @@ pub fn vehicle_schema() -> Json {
     for (k, why) in SECTION_INERT {
         props.insert((*k).into(), json!({"description": format!("Accepted for VEHRON files; has no effect: {why}")}));
     }
+    props.insert(crate::trust::TRUSTED_SIGNERS.into(), crate::trust::trusted_signers_schema());
     root("VEHRON vehicle", props, &["vehicle", "battery", "motor"])
 }
 
@@ -108,6 +109,9 @@ pub fn markdown_reference() -> String {
     let mut out = String::new();
     for (file, sections) in [("Vehicle file", VEHICLE_FILE), ("Testcase file", TESTCASE_FILE)] {
         out.push_str(&format!("### {file}\n\n"));
+        if file == "Vehicle file" {
+            out.push_str(crate::trust::TRUSTED_SIGNERS_REFERENCE);
+        }
         for s in sections {
             let (name, fields) = (s.name, (s.fields)());
             out.push_str(&format!("`{name}:`\n\n| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n"));

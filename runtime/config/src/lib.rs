@@ -30,6 +30,7 @@ pub mod section_macro;
 pub mod testcase;
 pub mod text_rules;
 pub mod thermo_check;
+pub mod trust;
 pub mod vehicle;
 pub mod yaml;
 

@@ -64,18 +64,21 @@ pub struct VehicleConfig {
     pub motor_map: Option<MotorMap>,
     /// `charging.dc_curve_file`, read.
     pub dc_curve: Option<crate::DcCurve>,
+    /// `trusted_signers:`: when not empty, every wasm model must be signed
+    /// by one of these keys.
+    pub trusted_signers: Vec<vehron_signing::PublicKey>,
     /// The YAML itself first, then every file it referenced.
     pub inputs: Vec<InputFile>,
     pub warnings: Vec<Diagnostic>,
 }
 
-pub const VEHICLE_SECTIONS: &[&str] = &["vehicle", "battery", "motor", "tyre", "hvac", "charging", "aux_loads", "thermal", "road_load"];
+pub const VEHICLE_SECTIONS: &[&str] = &["vehicle", "battery", "motor", "tyre", "hvac", "charging", "aux_loads", "thermal", "road_load", crate::trust::TRUSTED_SIGNERS];
 const TESTCASE_ONLY: &[&str] = &["testcase", "route", "environment", "payload", "simulation", "outputs"];
 
 impl VehicleConfig {
     /// Every field with its default filled, as written to `vehicle_resolved.yaml`.
     pub fn resolved_json(&self) -> Json {
-        json!({
+        let mut resolved = json!({
             "vehicle": self.body.to_json(),
             "battery": self.battery.to_json(),
             "motor": self.motor.to_json(),
@@ -85,7 +88,12 @@ impl VehicleConfig {
             "aux_loads": self.aux_loads.to_json(),
             "thermal": self.thermal.to_json(),
             "road_load": self.road_load.to_json(),
-        })
+        });
+        // Only when given, so a vehicle without it resolves as before.
+        if !self.trusted_signers.is_empty() {
+            resolved[crate::trust::TRUSTED_SIGNERS] = self.trusted_signers.iter().map(|k| k.to_text()).collect();
+        }
+        resolved
     }
 
     /// Total mass of the vehicle without testcase payload, kg.
@@ -121,6 +129,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     let aux_loads = read_section(&mut top, &mut d, "aux_loads", false, AuxLoads::read_fields, AuxLoads::KEYS, &[]);
     let thermal = read_section(&mut top, &mut d, "thermal", false, Thermal::read_fields, Thermal::KEYS, THERMAL_INERT);
     let road_load = read_section(&mut top, &mut d, "road_load", false, RoadLoad::read_fields, RoadLoad::KEYS, &[]);
+    let trusted_signers = crate::trust::read_trusted_signers(&mut top, &mut d);
     top.finish(&mut d, VEHICLE_SECTIONS, SECTION_INERT);
 
     let sect = |name: &str| crate::section_node(&root, name);
@@ -144,18 +153,24 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     let battery_wasm_params = if native_pack { &[][..] } else { &battery.params[..] };
     hvac.params = crate::params::read_params(&mut d, sect("hvac"), "hvac", &tables, &mut inputs);
     motor.params = crate::params::read_params(&mut d, sect("motor"), "motor", &tables, &mut inputs);
-    let battery_choice =
-        slot_choice(&mut d, files, base_dir, sect("battery"), "battery", &battery.model, &battery.wasm_file, &battery.external_module_path, battery_wasm_params, &mut inputs).map(|w| match w {
-            Some(w) => BatteryChoice::Wasm(w),
-            None if battery.model == BatteryKind::Ecm2Rc => BatteryChoice::Ecm2Rc,
-            None => BatteryChoice::Rint,
-        });
-    let hvac_choice = slot_choice(&mut d, files, base_dir, sect("hvac"), "hvac", &hvac.model, &hvac.wasm_file, &hvac.external_module_path, &hvac.params, &mut inputs).map(|w| match w {
+    let battery_choice = slot_choice(&mut d, files, base_dir, sect("battery"), "battery", &battery.model, &battery.wasm_file, &battery.external_module_path, battery_wasm_params, &mut inputs);
+    let hvac_choice = slot_choice(&mut d, files, base_dir, sect("hvac"), "hvac", &hvac.model, &hvac.wasm_file, &hvac.external_module_path, &hvac.params, &mut inputs);
+    let motor_choice = slot_choice(&mut d, files, base_dir, sect("motor"), "motor", &motor.model, &motor.wasm_file, &None, &motor.params, &mut inputs);
+    let is_wasm = |c: &Option<Option<WasmRef>>| matches!(c, Some(Some(_)));
+    crate::trust::check_pin(&mut d, sect("battery"), "battery", &battery.model, is_wasm(&battery_choice), &mut battery.wasm_sha256, &inputs);
+    crate::trust::check_pin(&mut d, sect("hvac"), "hvac", &hvac.model, is_wasm(&hvac_choice), &mut hvac.wasm_sha256, &inputs);
+    crate::trust::check_pin(&mut d, sect("motor"), "motor", &motor.model, is_wasm(&motor_choice), &mut motor.wasm_sha256, &inputs);
+    let battery_choice = battery_choice.map(|w| match w {
+        Some(w) => BatteryChoice::Wasm(w),
+        None if battery.model == BatteryKind::Ecm2Rc => BatteryChoice::Ecm2Rc,
+        None => BatteryChoice::Rint,
+    });
+    let hvac_choice = hvac_choice.map(|w| match w {
         Some(w) => HvacChoice::Wasm(w),
         None if hvac.model == HvacKind::HeatPump => HvacChoice::HeatPump,
         None => HvacChoice::CabinLoad,
     });
-    let motor_choice = slot_choice(&mut d, files, base_dir, sect("motor"), "motor", &motor.model, &motor.wasm_file, &None, &motor.params, &mut inputs).map(|w| match w {
+    let motor_choice = motor_choice.map(|w| match w {
         Some(w) => MotorChoice::Wasm(w),
         None if motor.model == MotorKind::EfficiencyMap => MotorChoice::EfficiencyMap,
         None => MotorChoice::Analytical,
@@ -188,6 +203,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
         motor_choice: motor_choice.expect("errors returned above"),
         motor_map,
         dc_curve,
+        trusted_signers,
         inputs,
         warnings,
     })

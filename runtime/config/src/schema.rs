@@ -42,6 +42,8 @@ pub enum Check {
     /// A file path, relative to the file that names it: at most
     /// [`MAX_PATH_CHARS`] characters, no control characters.
     Path,
+    /// A sha256 as 64 hex digits of either case (a model pin).
+    Sha256,
 }
 
 impl Check {
@@ -63,6 +65,7 @@ impl Check {
             Check::Label => format!("text of at most {MAX_NAME_CHARS} characters, no control characters"),
             Check::Text => format!("text of at most {MAX_TEXT_CHARS} characters (line breaks and tabs are the only control characters allowed)"),
             Check::Path => "a file path (relative to this file)".into(),
+            Check::Sha256 => "a sha256 of 64 hex digits".into(),
         }
     }
 
@@ -81,7 +84,7 @@ impl Check {
             return false;
         }
         match self {
-            Check::Any | Check::NonEmpty | Check::OneOf(_) | Check::Name | Check::Label | Check::Text | Check::Path => true,
+            Check::Any | Check::NonEmpty | Check::OneOf(_) | Check::Name | Check::Label | Check::Text | Check::Path | Check::Sha256 => true,
             Check::Positive => x > 0.0,
             Check::NonNegative => x >= 0.0,
             Check::Fraction => (0.0..=1.0).contains(&x),
@@ -142,6 +145,9 @@ impl Check {
             }
             Check::OneOf(options) => {
                 s.insert("enum".into(), json!(options));
+            }
+            Check::Sha256 => {
+                s.insert("pattern".into(), json!("^[0-9a-fA-F]{64}$"));
             }
             Check::Any => {}
         }
@@ -311,6 +317,7 @@ impl FieldType for String {
         let ok = match check {
             Check::NonEmpty => !self.trim().is_empty(),
             Check::OneOf(options) => options.contains(&self.as_str()),
+            Check::Sha256 => vehron_signing::is_sha256(self),
             _ => true,
         };
         if ok {

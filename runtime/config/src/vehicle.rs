@@ -41,6 +41,7 @@ section! {
     pub struct Battery {
         model: BatteryKind = (BatteryKind::Rint), Check::OneOf(BatteryKind::SPELLINGS), "", "Battery model: rint, ecm_2rc, or wasm (a WebAssembly component)";
         wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
+        wasm_sha256: Option<String> = (None), Check::Sha256, "", "The sha256 the wasm_file must have (64 hex digits; paste the `wasm_sha256:` line `vehron model inspect FILE` prints); a file with another hash is refused at load";
         params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table); rint and ecm_2rc read the tables named under Table parameters";
         external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
         external_class_name: Option<String> = (None), Check::Label, "", "VEHRON's external class name (unused for .wasm)";
@@ -75,6 +76,7 @@ section! {
     pub struct Motor {
         model: MotorKind = (MotorKind::Analytical), Check::OneOf(MotorKind::SPELLINGS), "", "analytical, efficiency_map (bilinear lookup in map_file), or wasm (a WebAssembly component)";
         wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
+        wasm_sha256: Option<String> = (None), Check::Sha256, "", "The sha256 the wasm_file must have (64 hex digits; paste the `wasm_sha256:` line `vehron model inspect FILE` prints); a file with another hash is refused at load";
         params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table)";
         map_file: Option<String> = (None), Check::Path, "", "Efficiency map CSV: speed_rpm,torque_nm,efficiency on a full grid";
         peak_power_kw: f64 = required, Check::PositiveUpTo(5000.0), "kW", "Peak motoring power P_pk";
@@ -124,6 +126,7 @@ section! {
     pub struct Hvac {
         model: HvacKind = (HvacKind::CabinLoad), Check::OneOf(HvacKind::SPELLINGS), "", "cabin_load (native, fixed COPs), heat_pump (native, COPs that follow the ambient temperature), or wasm";
         wasm_file: Option<String> = (None), Check::Path, "", "Path to the .wasm component when model is wasm";
+        wasm_sha256: Option<String> = (None), Check::Sha256, "", "The sha256 the wasm_file must have (64 hex digits; paste the `wasm_sha256:` line `vehron model inspect FILE` prints); a file with another hash is refused at load";
         params: ParamMap = (Vec::new()), Check::Any, "", "Parameters passed to a wasm model (name: number or table)";
         external_module_path: Option<String> = (None), Check::Path, "", "VEHRON's external slot; only a .wasm path is accepted here";
         external_class_name: Option<String> = (None), Check::Label, "", "VEHRON's external class name (unused for .wasm)";

@@ -81,6 +81,18 @@ pub struct ModelSource {
     pub sha256: String,
     pub wit_package: String,
     pub world: String,
+    /// Who signed the file, when it carries a signature that holds (an
+    /// invalid one is refused at load, so there is no "invalid" here).
+    pub signer: Option<ModelSigner>,
+}
+
+/// The signer of a component, as summary.json records it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelSigner {
+    /// First 16 hex digits of the sha256 of the public key bytes.
+    pub fingerprint: String,
+    /// `ed25519:<64 hex>`.
+    pub public_key: String,
 }
 
 /// A model failed. `Guest` is the model's own error value; `Trap` is a

@@ -42,6 +42,13 @@ pub enum LoadErrorKind {
     Trap,
     /// The host itself could not start (engine, linker, epoch thread).
     HostStart,
+    /// A signature is present but does not hold (the file changed after
+    /// signing) or cannot be read: refused before compiling.
+    Tampered,
+    /// Unsigned, or signed by a key the vehicle does not trust, where the
+    /// vehicle (`trusted_signers:`) or the run (`--require-signed`) asks
+    /// for a trusted signer.
+    Untrusted,
 }
 
 impl LoadErrorKind {
@@ -49,7 +56,7 @@ impl LoadErrorKind {
     pub fn slot_load_kind(self) -> SlotLoadKind {
         use LoadErrorKind::*;
         match self {
-            NotWasm | CoreModule | Invalid | TooLarge | UnsupportedVersion | WrongWorld | BadImports | BadParams => SlotLoadKind::Input,
+            NotWasm | CoreModule | Invalid | TooLarge | UnsupportedVersion | WrongWorld | BadImports | BadParams | Tampered | Untrusted => SlotLoadKind::Input,
             InvalidDescription | Instantiate | GuestInit | Trap => SlotLoadKind::Model,
             HostStart => SlotLoadKind::Host,
         }

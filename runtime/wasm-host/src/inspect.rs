@@ -31,6 +31,9 @@ pub struct Inspection {
     /// `describe()`, with `source` filled and `param_values` the scalar
     /// defaults (table parameters have none).
     pub info: ModelInfo,
+    /// Who signed it (`None`: unsigned); a signature that does not hold
+    /// is refused before compiling, so one here holds.
+    pub signer: Option<vehron_signing::Signer>,
 }
 
 impl Host {
@@ -45,7 +48,7 @@ impl Host {
         let mut info = (kind.describe)(pre.adapter, pre.pre.clone(), &mut inst, &ctx)?;
         check_description(&info, &ctx)?;
         let defaults = info.params.iter().filter_map(|p| Some((p.name.clone(), vehron_core::ParamValue::Scalar(p.default_value?)))).collect();
-        finish_info(&mut info, bytes, display_path, &sha, &pre.export, kind.def.wit_world, defaults);
+        finish_info(&mut info, bytes, display_path, &sha, &pre.export, kind.def.wit_world, defaults, pre.signer.as_ref());
         self.remember(&pre.component, &sha, pre.code);
         Ok(Inspection {
             path: display_path.to_string(),
@@ -60,6 +63,7 @@ impl Host {
             imports: pre.imports,
             uses_wasi: pre.needs_wasi,
             info,
+            signer: pre.signer,
         })
     }
 }

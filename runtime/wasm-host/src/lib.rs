@@ -16,6 +16,8 @@
 //! * `wasi`: the deterministic WASI for guests that import it (sleeping
 //!   advances a virtual clock instead of blocking);
 //! * `cache`: the compiled-code cache, verified before use;
+//! * `trust`: a component's signature (a broken one is refused before
+//!   compiling) and the trusted signers a vehicle may insist on;
 //! * `load`: the checks from bytes to a prepared component;
 //! * `slot` + `since_v0_1_0` / `since_v0_2_0`: slot kinds and the adapter
 //!   per WIT version;
@@ -36,6 +38,7 @@ mod params;
 pub mod since_v0_1_0;
 pub mod since_v0_2_0;
 mod slot;
+mod trust;
 mod wasi;
 
 use std::fmt;
@@ -58,6 +61,8 @@ pub use inspect::Inspection;
 pub use limits::*;
 pub use models::{WasmBattery, WasmHvac, WasmMotor};
 pub use params::{check_params, ParamProblem, ParamProblemKind};
+pub use trust::check_trust;
+pub use vehron_signing::{PublicKey, Signer};
 pub use wasi::{CapturedOutput, FIXED_WALL_CLOCK_S, MONOTONIC_START_NS, MONOTONIC_STEP_NS};
 
 use cache::CodeCache;

@@ -54,6 +54,9 @@ pub(crate) struct Prepared {
     pub imports: Vec<String>,
     pub code: CodeSource,
     pub code_time: Duration,
+    /// Who signed it (`None`: unsigned); a signature that does not hold
+    /// was refused before compiling.
+    pub signer: Option<vehron_signing::Signer>,
 }
 
 impl Host {
@@ -61,6 +64,9 @@ impl Host {
     /// interface the caller needs, `None` to take whichever kind it is.
     pub(crate) fn prepare(&self, bytes: &[u8], ctx: &Ctx<'_>, slot: Option<&SlotDef>) -> Result<Prepared, LoadError> {
         check_magic(bytes, ctx)?;
+        // Before the size checks and the compiler: a changed file is named
+        // as tampered, not as whatever the change broke.
+        let signer = crate::trust::check_signature(bytes, ctx)?;
         limits::check_size(bytes).map_err(|m| ctx.err(LoadErrorKind::TooLarge, m))?;
         let t = Instant::now();
         let (component, code) = self.compile(bytes, ctx.sha).map_err(|e| ctx.err(LoadErrorKind::Invalid, format!("is not a valid WebAssembly component: {e}")))?;
@@ -77,7 +83,7 @@ impl Host {
         }
         let needs_wasi = check_imports(&imports, ctx)?;
         let pre = self.instantiate_pre(&component, needs_wasi).map_err(|e| ctx.err(LoadErrorKind::BadImports, format!("its imports cannot be satisfied ({}): {e}", imports.join(", "))))?;
-        Ok(Prepared { pre, component, needs_wasi, export, adapter, exports, imports, code, code_time })
+        Ok(Prepared { pre, component, needs_wasi, export, adapter, exports, imports, code, code_time, signer })
     }
 
     /// Loads a component of kind `S` and runs its `describe` and `init`.
@@ -99,7 +105,7 @@ impl Host {
             Ok(Err(m)) => return Err(named(ctx.err(LoadErrorKind::GuestInit, format!("init failed: {m}")))),
             Err(e) => return Err(named(ctx.err(LoadErrorKind::Trap, format!("init trapped: {e}")))),
         };
-        finish_info(&mut info, bytes, display_path, &sha, &pre.export, S::DEF.wit_world, resolved);
+        finish_info(&mut info, bytes, display_path, &sha, &pre.export, S::DEF.wit_world, resolved, pre.signer.as_ref());
         let code = self.remember(&pre.component, &sha, pre.code);
         let stats = LoadStats { code, code_time: pre.code_time, total_time: t0.elapsed() };
         Ok(Loaded { inst, guest, info, stats, initial, calls: 0 })
@@ -226,9 +232,25 @@ fn check_magic(bytes: &[u8], ctx: &Ctx<'_>) -> Result<(), LoadError> {
 
 /// Fills what the host knows of a loaded model: where it came from and
 /// the parameter values its `init` worked with.
-pub(crate) fn finish_info(info: &mut ModelInfo, bytes: &[u8], path: &str, sha: &str, export: &ExportName, world: &str, param_values: Vec<(String, ParamValue)>) {
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn finish_info(
+    info: &mut ModelInfo,
+    bytes: &[u8],
+    path: &str,
+    sha: &str,
+    export: &ExportName,
+    world: &str,
+    param_values: Vec<(String, ParamValue)>,
+    signer: Option<&vehron_signing::Signer>,
+) {
     info.kind = "wasm".into();
-    info.source =
-        Some(ModelSource { path: path.to_string(), size_bytes: bytes.len() as u64, sha256: sha.to_string(), wit_package: format!("{}@{}", export.package, export.version), world: world.to_string() });
+    info.source = Some(ModelSource {
+        path: path.to_string(),
+        size_bytes: bytes.len() as u64,
+        sha256: sha.to_string(),
+        wit_package: format!("{}@{}", export.package, export.version),
+        world: world.to_string(),
+        signer: signer.map(crate::trust::model_signer),
+    });
     info.param_values = param_values;
 }

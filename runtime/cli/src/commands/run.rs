@@ -34,6 +34,7 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
     let files: Vec<&Path> = if packaged_testcase.is_some() { vec![&vehicle] } else { vec![&vehicle, &testcase] };
     let root = crate::root::for_files(a.root.as_deref(), &files)?;
     let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
+    slots::require_signed(&a.trust.require_signed)?;
     let v = vehron_config::load_vehicle(&vehicle, &fs)?;
     let t = match packaged_testcase {
         Some((name, bytes)) => vehron_config::parse_testcase(bytes, &format!("packaged:{name}"), Path::new(""), &packaged::PackagedOnly)?,
@@ -55,6 +56,7 @@ fn packaged_testcase(arg: &Path) -> Option<(&'static str, &'static [u8])> {
 pub fn run_example(a: RunExampleArgs) -> Result<(), CliError> {
     let vname = a.vehicle_name.or(a.vehicle_flag).ok_or_else(|| CliError::input("name a packaged vehicle", Some("`vehron list-examples` lists them".into())))?;
     let tname = a.testcase_name.or(a.testcase_flag).ok_or_else(|| CliError::input("name a packaged testcase", Some("`vehron list-examples` lists them".into())))?;
+    slots::require_signed(&a.trust.require_signed)?;
     let (v, t) = load_example(&vname, &tname)?;
     let parent = a.output.unwrap_or_else(|| PathBuf::from("output/cases"));
     execute(&v, &t, &parent, &a.flags)

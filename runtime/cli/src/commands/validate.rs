@@ -10,6 +10,7 @@ pub fn validate(a: ValidateArgs) -> Result<(), CliError> {
     let named: Vec<&Path> = a.files.iter().map(PathBuf::as_path).collect();
     let root = crate::root::for_files(a.root.as_deref(), &named)?;
     let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
+    crate::slots::require_signed(&a.trust.require_signed)?;
     let mut failed = 0;
     for path in &a.files {
         let display = path.display().to_string();
@@ -70,6 +71,7 @@ fn check_wasm_params(v: &vehron_config::VehicleConfig, display: &str) -> Result<
             host = Some(crate::slots::new_host().map_err(|m| ConfigError::single(display, None, "", format!("cannot start the WebAssembly host: {m}"), None))?);
         }
         let Some(h) = host.as_ref() else { continue };
+        crate::slots::check_trust(v, bytes, &w.display).map_err(|e| ConfigError::single(display, None, "", format!("{}: {e}", w.named_at), None))?;
         let i = h.inspect(bytes, &w.display).map_err(|e| ConfigError::single(display, None, "", format!("{}: {e}", w.named_at), None))?;
         let Err(p) = vehron_wasm_host::check_params(&i.info.params, params, &i.version) else { continue };
         let hint = crate::commands::model::params::problem_hint(&p, &i.info.params, &format!("`{}.params:`", def.yaml_section));

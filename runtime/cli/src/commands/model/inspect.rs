@@ -20,6 +20,11 @@ pub(super) fn inspect(file: &Path, json: bool) -> Result<(), CliError> {
     }
     println!("file       {}", i.path);
     println!("sha256     {}", i.sha256);
+    println!("pin        wasm_sha256: \"{}\"   (paste beside wasm_file: to insist on this exact file)", i.sha256);
+    match &i.signer {
+        Some(s) => println!("signer     {} ({}); the signature holds", s.public_key.fingerprint(), s.public_key.to_text()),
+        None => println!("signer     (unsigned)"),
+    }
     println!("size       {} bytes", i.size_bytes);
     println!("world      {}:{}@{} ({})", i.package, i.world, i.version, i.interface);
     println!("slot       {} (WIT {}@{})", i.slot, i.package, i.version);
@@ -61,7 +66,9 @@ fn print_params(info: &ModelInfo) {
 /// order: file, sha256, size_bytes, package, world, version, slot, model
 /// {name, version, description, provenance}, uses_wasi, exports, imports,
 /// params [{name, unit, kind, default, axes, required, description}],
-/// channels [{name, unit, column}]. Text the model gave is passed as it
+/// channels [{name, unit, column}], signer (null when unsigned, else
+/// {fingerprint, public_key, valid}: a signature that does not hold is
+/// refused, so `valid` is true). Text the model gave is passed as it
 /// is (JSON escapes it); `provenance` is null where its WIT has none.
 fn as_json(i: &vehron_wasm_host::Inspection) -> Value {
     let info = &i.info;
@@ -92,5 +99,6 @@ fn as_json(i: &vehron_wasm_host::Inspection) -> Value {
         "imports": i.imports,
         "params": params,
         "channels": channels,
+        "signer": i.signer.as_ref().map(|s| json!({"fingerprint": s.public_key.fingerprint(), "public_key": s.public_key.to_text(), "valid": true})),
     })
 }

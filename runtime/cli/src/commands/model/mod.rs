@@ -1,14 +1,16 @@
-//! `vehron model new|build|test|check|inspect`: one file per sub-command.
+//! `vehron model new|build|test|check|inspect|keygen|sign`: one file per sub-command.
 
 mod build;
 mod check;
 mod compare;
 mod inspect;
+mod keygen;
 mod kinds;
 mod new;
 mod outputs;
 pub(crate) mod params;
 mod setup;
+mod sign;
 mod test;
 mod trace;
 
@@ -23,6 +25,8 @@ pub fn model(m: ModelCommand) -> Result<(), CliError> {
         ModelCommand::Build(a) => build::build(a),
         ModelCommand::Test(a) => test::test(a),
         ModelCommand::Inspect { file, json } => inspect::inspect(&file, json),
+        ModelCommand::Keygen { output } => keygen::keygen(&output),
+        ModelCommand::Sign { file, key, output } => sign::sign(&file, &key, output.as_deref()),
         ModelCommand::Check { file, slot, params, params_file } => check::check(&file, slot.as_deref(), &params, params_file.as_deref()),
     }
 }

@@ -66,7 +66,11 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     let _ = writeln!(s, "|---|---|---|---|---|---|");
     for m in &run.modules {
         let every = (m.rate_divisor as f64 * run.dt_s * 1e9).round() / 1e9;
-        let src = m.info.source.as_ref().map_or(String::new(), |src| format!("{} (sha256 {}…)", md(&src.path), md(&src.sha256[..src.sha256.len().min(12)])));
+        // An unsigned component reads as before; a signed one names its signer's key.
+        let src = m.info.source.as_ref().map_or(String::new(), |src| {
+            let signed = src.signer.as_ref().map_or(String::new(), |k| format!(", signed by {}", md(&k.fingerprint)));
+            format!("{} (sha256 {}…{signed})", md(&src.path), md(&src.sha256[..src.sha256.len().min(12)]))
+        });
         let _ = writeln!(s, "| {} | {} | {} | {} | {} step(s) = {} s | {} |", m.slot, md(&m.info.name), md(&m.info.version), md(&m.info.kind), m.rate_divisor, every, src);
     }
     // Who made each component that says so (WIT 0.2.0 models), so a

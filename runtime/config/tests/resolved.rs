@@ -47,6 +47,10 @@ const NULL_MEANS_NONE: &[&str] = &[
     "road_load.f1_n_per_kmh",
     "road_load.f2_n_per_kmh2",
     "environment.pressure_kpa",
+    // No pin unless the vehicle insists on one file.
+    "battery.wasm_sha256",
+    "hvac.wasm_sha256",
+    "motor.wasm_sha256",
 ];
 
 fn nulls(json: &Json) -> Vec<String> {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Builds and runs the three fuzz targets of fuzz/ (config_loader,
-# drive_cycle, motor_map) for SECONDS each, on stable Rust, without a
+# Builds and runs the four fuzz targets of fuzz/ (config_loader,
+# drive_cycle, motor_map, component_signature) for SECONDS each, on stable Rust, without a
 # sanitizer. Exits non-zero if any target crashes (panics), times out or
 # runs out of memory; the input is left in fuzz/artifacts/<target>/.
 #
@@ -17,7 +17,7 @@ case "$SECONDS_EACH" in ''|*[!0-9]*) echo "usage: $0 SECONDS" >&2; exit 2;; esac
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 FUZZ="$ROOT/fuzz"
-TARGETS=(config_loader drive_cycle motor_map)
+TARGETS=(config_loader drive_cycle motor_map component_signature)
 HOST="$(rustc -vV | sed -n 's/^host: //p')"
 LOGS="$FUZZ/logs"
 mkdir -p "$LOGS"
@@ -57,6 +57,7 @@ seed config_loader "$ROOT"/tests/fixtures/*.yaml "$ROOT"/resources/vehicles/*.ya
     "$ROOT"/tests/bad_input/*/*.yaml "$FUZZ"/seeds/config_loader/* "$FUZZ"/regressions/config_loader/*
 seed drive_cycle "$ROOT"/resources/drive_cycles/*.csv "$ROOT"/tests/bad_input/*/cycle.csv "$FUZZ"/seeds/drive_cycle/* "$FUZZ"/regressions/drive_cycle/*
 seed motor_map "$ROOT"/tests/bad_input/*/map.csv "$FUZZ"/seeds/motor_map/* "$FUZZ"/regressions/motor_map/*
+seed component_signature "$ROOT"/resources/models/rint_c_battery.wasm "$FUZZ"/seeds/component_signature/* "$FUZZ"/regressions/component_signature/*
 
 failed=()
 for t in "${TARGETS[@]}"; do

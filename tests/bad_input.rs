@@ -258,7 +258,7 @@ fn corpus() {
 #[test]
 fn fuzz_regressions() {
     let fuzz = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz");
-    for target in ["config_loader", "drive_cycle", "motor_map"] {
+    for target in ["config_loader", "drive_cycle", "motor_map", "component_signature"] {
         // Seeds are committed for every target, so an empty or missing
         // folder means something was lost, not that there is nothing to do.
         let seeds = replay_folder(target, &fuzz.join("seeds").join(target));
@@ -303,6 +303,13 @@ fn fuzz_body(target: &str, data: &[u8]) {
         "motor_map" => {
             let text = String::from_utf8_lossy(data);
             let _ = vehron_config::parse_motor_map(&text, "fuzz.csv");
+        }
+        "component_signature" => {
+            let _ = (vehron_signing::verify(data), vehron_signing::strip(data));
+            let key = vehron_signing::SigningKey::from_bytes(&[7; 32]);
+            if let Ok(signed) = vehron_signing::sign(data, &key) {
+                assert_eq!(vehron_signing::verify(&signed).unwrap().map(|s| s.public_key), Some(vehron_signing::public_key(&key)));
+            }
         }
         _ => unreachable!(),
     }

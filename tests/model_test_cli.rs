@@ -215,7 +215,7 @@ fn inspect_json_holds_everything_in_a_stable_order() {
     assert!(o.status.success(), "{}", text(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("one JSON object");
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
-    assert_eq!(keys, ["file", "sha256", "size_bytes", "package", "world", "version", "slot", "model", "uses_wasi", "exports", "imports", "params", "channels"]);
+    assert_eq!(keys, ["file", "sha256", "size_bytes", "package", "world", "version", "slot", "model", "uses_wasi", "exports", "imports", "params", "channels", "signer"]);
     assert_eq!((v["slot"].as_str(), v["version"].as_str(), v["world"].as_str()), (Some("battery"), Some("0.2.0"), Some("battery-model")));
     assert_eq!(v["size_bytes"].as_u64(), Some(std::fs::metadata(model("ecm_2rc_battery_v0_2.wasm")).unwrap().len()));
     assert_eq!(v["model"]["name"], "ecm-2rc-rust");

@@ -64,10 +64,10 @@ impl Host {
     /// interface the caller needs, `None` to take whichever kind it is.
     pub(crate) fn prepare(&self, bytes: &[u8], ctx: &Ctx<'_>, slot: Option<&SlotDef>) -> Result<Prepared, LoadError> {
         check_magic(bytes, ctx)?;
-        // Before the size checks and the compiler: a changed file is named
-        // as tampered, not as whatever the change broke.
-        let signer = crate::trust::check_signature(bytes, ctx)?;
         limits::check_size(bytes).map_err(|m| ctx.err(LoadErrorKind::TooLarge, m))?;
+        // Before the compiler: a changed file is named as tampered, not as
+        // whatever the change broke.
+        let signer = crate::trust::check_signature(bytes, ctx)?;
         let t = Instant::now();
         let (component, code) = self.compile(bytes, ctx.sha).map_err(|e| ctx.err(LoadErrorKind::Invalid, format!("is not a valid WebAssembly component: {e}")))?;
         let code_time = t.elapsed();

@@ -9,16 +9,17 @@ use crate::error::{Ctx, LoadError, LoadErrorKind};
 use crate::sha256_hex;
 
 /// The component's signer (`None`: unsigned); a signature that is present
-/// but does not hold, or cannot be read, is refused.
+/// but does not hold, or cannot be read, is refused. A file whose sections
+/// cannot even be walked is refused as invalid (it could not compile
+/// either), still without compiling it.
 pub(crate) fn check_signature(bytes: &[u8], ctx: &Ctx<'_>) -> Result<Option<Signer>, LoadError> {
-    vehron_signing::verify(bytes).map_err(|e| {
-        let why = match &e {
-            SignatureError::DoesNotHold { fingerprint } => format!(
-                "signature does not hold: the file changed after it was signed by {fingerprint} (refused before compiling; get the file again from its signer, or sign it again if the change is yours)"
-            ),
-            other => format!("{other} (refused before compiling)"),
-        };
-        ctx.err(LoadErrorKind::Tampered, why)
+    vehron_signing::verify(bytes).map_err(|e| match &e {
+        SignatureError::Malformed(why) => ctx.err(LoadErrorKind::Invalid, format!("is not a valid WebAssembly component: {why}")),
+        SignatureError::DoesNotHold { fingerprint } => ctx.err(
+            LoadErrorKind::Tampered,
+            format!("signature does not hold: the file changed after it was signed by {fingerprint} (refused before compiling; get the file again from its signer, or sign it again if the change is yours)"),
+        ),
+        other => ctx.err(LoadErrorKind::Tampered, format!("{other} (refused before compiling)")),
     })
 }
 

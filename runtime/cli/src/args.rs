@@ -46,6 +46,9 @@ pub enum Command {
     /// Show or clear the compiled-code cache of WebAssembly models.
     #[command(subcommand)]
     Cache(CacheCommand),
+    /// Compare two or more case packages: figures, energy budget, models, inputs, configuration.
+    #[command(after_help = COMPARE_HELP)]
+    Compare(CompareArgs),
     /// Print shell completions.
     Completions {
         /// Shell to write completions for.
@@ -123,6 +126,38 @@ pub struct RunExampleArgs {
     pub output: Option<PathBuf>,
     #[command(flatten)]
     pub flags: OutputFlags,
+}
+
+/// `vehron compare --help`: what is compared and what is written.
+const COMPARE_HELP: &str = "\
+The first package is the baseline (A); every other (B, C, ...) gets its absolute delta and
+its delta relative to |A| (— when A is 0). Sections: headline figures, every summary.json
+object (energy_breakdown_wh, balance, ...), models by slot and inputs by role (only what
+differs), and every key path of vehicle_resolved.yaml and testcase_resolved.yaml that differs.
+--output DIR writes comparison.json, comparison.md, index.html (self-contained) and plots/
+(speed, soc, battery_power, temperatures; PNG and SVG). DIR must not exist or be empty; it
+appears whole or not at all. Exit 2: fewer than two packages, a folder that is not a case
+package, a file that does not parse, an --output folder that is not empty; exit 3: the
+folder could not be written.
+
+Example:
+  vehron compare output/cases/case_a_001 output/cases/case_b_001 --output cmp";
+
+/// `vehron compare`.
+#[derive(Args, Debug)]
+pub struct CompareArgs {
+    /// Case package folders; the first is the baseline.
+    #[arg(value_name = "PACKAGE", required = true)]
+    pub packages: Vec<PathBuf>,
+    /// Also write a comparison folder (JSON, Markdown, HTML page, overlay plots) here.
+    #[arg(long, value_name = "DIR")]
+    pub output: Option<PathBuf>,
+    /// Print the comparison as one JSON document on stdout instead of tables.
+    #[arg(long, conflicts_with = "markdown")]
+    pub json: bool,
+    /// Print the comparison as Markdown tables on stdout.
+    #[arg(long)]
+    pub markdown: bool,
 }
 
 #[derive(Args, Debug)]

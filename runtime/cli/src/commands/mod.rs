@@ -2,6 +2,7 @@
 
 mod cache;
 mod calibrate;
+mod compare;
 mod init;
 mod list;
 mod model;
@@ -26,6 +27,7 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
         Command::Model(m) => model::model(m),
         Command::Calibrate(a) => calibrate::calibrate(a),
         Command::Cache(c) => cache::cache(c),
+        Command::Compare(a) => compare::compare(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             clap_complete::generate(shell, &mut cmd, "vehron", &mut std::io::stdout());

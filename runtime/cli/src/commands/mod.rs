@@ -2,6 +2,7 @@
 
 mod cache;
 mod calibrate;
+mod compare;
 mod init;
 mod list;
 mod model;
@@ -28,6 +29,7 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
         Command::Calibrate(a) => calibrate::calibrate(a),
         Command::Cache(c) => cache::cache(c),
         Command::Verify(a) => verify::verify(a),
+        Command::Compare(a) => compare::compare(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             clap_complete::generate(shell, &mut cmd, "vehron", &mut std::io::stdout());

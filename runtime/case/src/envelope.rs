@@ -135,30 +135,31 @@ pub struct Dropped {
     pub clamped: u64,
 }
 
-/// Min/max envelope of every plotted channel.
-pub struct Envelope {
+/// Min/max envelope of `N` channels (a case's 14 plotted channels by
+/// default; a comparison reads fewer).
+pub struct Envelope<const N: usize = 14> {
     /// `buckets[b][c]`: bucket `b`, channel `c`.
-    buckets: Vec<[Extremes; 14]>,
+    buckets: Vec<[Extremes; N]>,
     /// Rows per bucket (a power of two).
     width: u64,
     /// Rows in the last, open bucket.
     open_rows: u64,
-    dropped: [Dropped; 14],
+    dropped: [Dropped; N],
     /// First and last row (time, values): always drawn, whatever the extremes.
-    first: Option<(f64, [f64; 14])>,
-    last: Option<(f64, [f64; 14])>,
+    first: Option<(f64, [f64; N])>,
+    last: Option<(f64, [f64; N])>,
     rows: u64,
 }
 
-impl Default for Envelope {
+impl<const N: usize> Default for Envelope<N> {
     fn default() -> Self {
         Self::new()
     }
 }
 
-impl Envelope {
+impl<const N: usize> Envelope<N> {
     pub fn new() -> Self {
-        Self { buckets: Vec::with_capacity(BUCKETS), width: 1, open_rows: 0, dropped: [Dropped::default(); 14], first: None, last: None, rows: 0 }
+        Self { buckets: Vec::with_capacity(BUCKETS), width: 1, open_rows: 0, dropped: [Dropped::default(); N], first: None, last: None, rows: 0 }
     }
 
     /// Rows folded in so far.
@@ -167,13 +168,13 @@ impl Envelope {
     }
 
     /// Folds in one row at time `t_s`.
-    pub fn push(&mut self, t_s: f64, values: &[f64; 14]) {
+    pub fn push(&mut self, t_s: f64, values: &[f64; N]) {
         if self.open_rows == 0 || self.open_rows >= self.width {
             if self.buckets.len() == BUCKETS {
                 self.halve();
             }
             if self.buckets.is_empty() || self.open_rows >= self.width {
-                self.buckets.push([EMPTY; 14]);
+                self.buckets.push([EMPTY; N]);
                 self.open_rows = 0;
             }
         }
@@ -194,8 +195,8 @@ impl Envelope {
     }
 
     /// Values to draw: `None` for a non-finite one, clamped when huge.
-    fn clean(&mut self, values: &[f64; 14]) -> [Option<f64>; 14] {
-        let mut out = [None; 14];
+    fn clean(&mut self, values: &[f64; N]) -> [Option<f64>; N] {
+        let mut out = [None; N];
         for (c, &y) in values.iter().enumerate() {
             if !y.is_finite() {
                 self.dropped[c].non_finite += 1;
@@ -211,13 +212,13 @@ impl Envelope {
 
     /// Merges neighbouring buckets pairwise; each now covers twice the rows.
     fn halve(&mut self) {
-        let merged: Vec<[Extremes; 14]> = self
+        let merged: Vec<[Extremes; N]> = self
             .buckets
             .chunks(2)
             .map(|pair| {
                 let mut m = pair[0];
                 if let Some(b) = pair.get(1) {
-                    for c in 0..14 {
+                    for c in 0..N {
                         m[c] = Extremes::merge(m[c], b[c]);
                     }
                 }

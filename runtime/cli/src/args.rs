@@ -150,7 +150,7 @@ pub struct RunExampleArgs {
 /// `vehron compare --help`: what is compared and what is written.
 const COMPARE_HELP: &str = "\
 The first package is the baseline (A); every other (B, C, ...) gets its absolute delta and
-its delta relative to |A| (— when A is 0). Sections: headline figures, every summary.json
+its delta relative to |A| (— when A is 0 or below 1e-9). Sections: headline figures, every summary.json
 object (energy_breakdown_wh, balance, ...), models by slot and inputs by role (only what
 differs), and every key path of vehicle_resolved.yaml and testcase_resolved.yaml that differs.
 --output DIR writes comparison.json, comparison.md, index.html (self-contained) and plots/

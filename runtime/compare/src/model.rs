@@ -62,14 +62,21 @@ impl Row {
 pub struct Delta {
     /// value − baseline, in the row's unit.
     pub abs: f64,
-    /// `abs` relative to |baseline|, in percent; `None` when the baseline is 0.
+    /// `abs` relative to |baseline|, in percent; `None` when the baseline
+    /// is 0 or rounding noise (below [`NOISE_FLOOR`]).
     pub rel_pct: Option<f64>,
 }
+
+/// Magnitudes below this are what summing floats leaves of a zero (an
+/// inertia term of a cycle that ends where it started is ±1e-12 Wh): a
+/// percentage of them means nothing. No summary figure is meaningful at
+/// a nano-unit in its own unit.
+pub const NOISE_FLOOR: f64 = 1e-9;
 
 impl Delta {
     pub fn new(base: f64, value: f64) -> Self {
         let abs = value - base;
-        let rel_pct = if base == 0.0 { None } else { Some(abs / base.abs() * 100.0) };
+        let rel_pct = if base.abs() < NOISE_FLOOR { None } else { Some(abs / base.abs() * 100.0) };
         Delta { abs, rel_pct }
     }
 
@@ -193,6 +200,7 @@ mod tests {
         assert_eq!(d.rel_shown(), "—");
         assert_eq!(Delta::new(0.0, 0.0).abs_shown(), "0");
         assert_eq!(Delta::new(3.0, 3.0).rel_shown(), "0%");
+        assert_eq!(Delta::new(-9.1e-13, 5.5e-13).rel_shown(), "—", "noise around zero");
     }
 
     #[test]

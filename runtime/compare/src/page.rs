@@ -14,7 +14,7 @@ const SVG_NAMESPACE: &str = " xmlns=\"http://www.w3.org/2000/svg\"";
 pub fn index_html(c: &Comparison, plots: &[(String, String)]) -> String {
     let mut page = Page::new("VEHRON comparison");
     page.h1(&format!("Comparison of {} case packages", c.packages.len()));
-    page.p("The baseline is A. Δ is a package's value minus A's; Δ% is relative to |A| (— when A is 0).", Some("note"));
+    page.p("The baseline is A. Δ is a package's value minus A's; Δ% is relative to |A| (— when A is 0 or below 1e-9).", Some("note"));
     let legend: Vec<Vec<Cell>> = c
         .packages
         .iter()

@@ -89,7 +89,7 @@ pub fn markdown(c: &Comparison) -> String {
     for p in &c.packages {
         out.push_str(&format!("| {} | {} | {} | {} |\n", p.label, md(&p.name), md(&p.vehicle), md(&p.testcase)));
     }
-    out.push_str("\nThe baseline is A; Δ is a package's value minus A's, Δ% relative to |A| (— when A is 0).\n");
+    out.push_str("\nThe baseline is A; Δ is a package's value minus A's, Δ% relative to |A| (— when A is 0 or below 1e-9).\n");
     for w in &c.warnings {
         out.push_str(&format!("\n> **Warning:** {}\n", md(w)));
     }

@@ -9,9 +9,7 @@
 use crate::CompareError;
 use std::io::{BufRead, BufReader};
 use std::path::Path;
-
-/// Buckets per series: about one per pixel of a plot's width.
-pub const BUCKETS: usize = 1024;
+use vehron_case::envelope::{Envelope, Sample};
 
 /// The columns the overlay plots draw, in this order, and how each is
 /// scaled to its axis (W → kW, SoC → %).
@@ -20,82 +18,40 @@ pub const PLOTTED: [(&str, f64); 6] = [("v_kmh", 1.0), ("soc", 100.0), ("p_batt_
 /// The time column.
 const TIME: &str = "t";
 
-/// Smallest and largest value of one series in one time bucket, each
-/// with its time.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Extremes {
-    min: (f64, f64),
-    max: (f64, f64),
-}
-
-impl Extremes {
-    fn merge(a: Option<Extremes>, b: Option<Extremes>) -> Option<Extremes> {
-        match (a, b) {
-            (Some(a), Some(b)) => Some(Extremes { min: if b.min.1 < a.min.1 { b.min } else { a.min }, max: if b.max.1 > a.max.1 { b.max } else { a.max } }),
-            (a, None) => a,
-            (None, b) => b,
-        }
-    }
-}
-
-/// The envelope of every plotted column of one package.
-#[derive(Debug, Clone)]
+/// The envelope of every plotted column of one package: the case
+/// writer's own, so a comparison draws a run exactly as its package does.
 pub struct Series {
-    /// Time of the last row, s.
-    pub t_end_s: f64,
-    pub rows: u64,
-    /// Width of one bucket, s (doubles as the run outgrows [`BUCKETS`]).
-    width_s: f64,
-    /// Per column of [`PLOTTED`], per bucket.
-    buckets: Vec<Vec<Option<Extremes>>>,
+    envelope: Envelope<{ PLOTTED.len() }>,
+}
+
+impl std::fmt::Debug for Series {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Series").field("rows", &self.rows()).field("t_end_s", &self.t_end_s()).finish_non_exhaustive()
+    }
 }
 
 impl Series {
     fn new() -> Self {
-        Series { t_end_s: 0.0, rows: 0, width_s: 0.0, buckets: vec![Vec::new(); PLOTTED.len()] }
+        Series { envelope: Envelope::new() }
     }
 
     /// Adds one row: its time and the value of each plotted column.
-    /// Non-finite values are left out (there is nothing to draw).
     pub fn push(&mut self, t: f64, values: &[f64; PLOTTED.len()]) {
-        self.rows += 1;
-        self.t_end_s = self.t_end_s.max(t);
-        if self.width_s <= 0.0 {
-            // The first row's time is one recorded step: a fine start.
-            self.width_s = if t > 0.0 { t } else { 1.0 };
-        }
-        let mut index = (t.max(0.0) / self.width_s) as usize;
-        while index >= BUCKETS {
-            for col in &mut self.buckets {
-                let merged: Vec<Option<Extremes>> = col.chunks(2).map(|p| Extremes::merge(p[0], p.get(1).copied().flatten())).collect();
-                *col = merged;
-            }
-            self.width_s *= 2.0;
-            index = (t.max(0.0) / self.width_s) as usize;
-        }
-        for (col, &v) in self.buckets.iter_mut().zip(values) {
-            if col.len() <= index {
-                col.resize(index + 1, None);
-            }
-            if v.is_finite() {
-                col[index] = Extremes::merge(col[index], Some(Extremes { min: (t, v), max: (t, v) }));
-            }
-        }
+        self.envelope.push(t, values);
     }
 
-    /// The points to draw of column `column` (a name in [`PLOTTED`]):
-    /// each bucket's minimum and maximum, in time order.
-    pub fn points(&self, column: &str) -> Vec<(f64, f64)> {
-        let Some(c) = PLOTTED.iter().position(|(n, _)| *n == column) else { return Vec::new() };
-        let mut out = Vec::with_capacity(2 * BUCKETS);
-        for e in self.buckets[c].iter().flatten() {
-            let (first, second) = if e.max.0 < e.min.0 { (e.max, e.min) } else { (e.min, e.max) };
-            out.push(first);
-            if second != first {
-                out.push(second);
-            }
-        }
-        out
+    /// Time of the last row, s.
+    pub fn t_end_s(&self) -> f64 {
+        self.envelope.t_end_s()
+    }
+
+    pub fn rows(&self) -> u64 {
+        self.envelope.rows()
+    }
+
+    /// The buckets of column `column` (a name in [`PLOTTED`]) in time order.
+    pub fn samples(&self, column: &str) -> Vec<Sample> {
+        PLOTTED.iter().position(|(n, _)| *n == column).map_or_else(Vec::new, |c| self.envelope.samples(c))
     }
 }
 
@@ -148,6 +104,7 @@ pub fn read(path: &Path) -> Result<Series, CompareError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use vehron_case::envelope::BUCKETS;
 
     #[test]
     fn a_long_run_stays_within_the_buckets_and_keeps_its_peaks() {
@@ -157,12 +114,12 @@ mod tests {
             let v = if i == 123_457 { 500.0 } else { (t / 50.0).sin() };
             s.push(t, &[v; PLOTTED.len()]);
         }
-        let pts = s.points("v_kmh");
-        assert!(pts.len() <= 2 * BUCKETS, "{} points", pts.len());
-        assert!(pts.len() > BUCKETS, "about two per bucket: {}", pts.len());
-        assert!(pts.iter().any(|p| p.1 == 500.0), "the one-row peak survives");
-        assert!(pts.windows(2).all(|w| w[0].0 <= w[1].0), "points in time order");
-        assert_eq!(s.t_end_s, 20_000.0);
+        let samples = s.samples("v_kmh");
+        assert!(samples.len() <= BUCKETS && samples.len() > BUCKETS / 2, "{} buckets", samples.len());
+        assert!(samples.iter().any(|b| b.max == 500.0), "the one-row peak survives");
+        assert!(samples.windows(2).all(|w| w[0].t1_s < w[1].t0_s), "buckets in time order");
+        assert_eq!((s.t_end_s(), s.rows()), (20_000.0, 200_000));
+        assert!(s.samples("no_such_column").is_empty());
     }
 
     #[test]

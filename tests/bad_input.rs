@@ -213,7 +213,8 @@ fn run_case(case: &Path, update: bool) -> Outcome {
             if code != Some(e) {
                 problems.push(format!("exit code {code:?}, expected {e}"));
             }
-            if e == 0 && !stderr.starts_with("ok:") {
+            // Warnings may come first; the verdict line must be there.
+            if e == 0 && !stderr.lines().any(|l| l.starts_with("ok:")) {
                 problems.push("an accepted input must print `ok:`".into());
             }
         }

@@ -99,8 +99,8 @@ fn deltas_are_the_differences_of_the_two_summaries() {
         assert!(close(r["values"][0].as_f64(), va), "{key}");
         assert!(close(r["values"][1].as_f64(), vb), "{key}");
         assert!(close(r["deltas"][0]["abs"].as_f64(), vb - va), "{key}: {} against {}", r["deltas"][0]["abs"], vb - va);
-        if va == 0.0 {
-            assert!(r["deltas"][0]["rel_pct"].is_null(), "{key}: no relative delta from a zero baseline");
+        if va.abs() < vehron_compare::model::NOISE_FLOOR {
+            assert!(r["deltas"][0]["rel_pct"].is_null(), "{key}: no relative delta from a zero (or rounding-noise) baseline");
         } else {
             assert!(close(r["deltas"][0]["rel_pct"].as_f64(), (vb - va) / va.abs() * 100.0), "{key}");
         }

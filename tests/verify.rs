@@ -293,7 +293,7 @@ fn an_interrupted_verify_removes_its_rerun_folder() {
     let o = vehron(root, root, &["run-example", "case_d_city_hatchback_52kwh", "midc", "--output", "out", "--quiet"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let pkg = root.join(String::from_utf8(o.stdout).unwrap().trim());
-    let mut child = Command::new(env!("CARGO_BIN_EXE_vehron"))
+    let child = Command::new(env!("CARGO_BIN_EXE_vehron"))
         .args(["verify", pkg.to_str().unwrap()])
         .env("XDG_CACHE_HOME", root.join("cache"))
         .env("TMPDIR", root.join("tmp"))

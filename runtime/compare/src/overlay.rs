@@ -25,8 +25,22 @@ pub struct Overlay {
 pub const OVERLAYS: [Overlay; 4] = [
     Overlay { name: "speed", title: "Vehicle speed", y_label: "Speed [km/h]", include_zero: true, panels: &[("v_kmh", "Speed")], size: (1100, 480) },
     Overlay { name: "soc", title: "Battery state of charge", y_label: "SoC [%]", include_zero: true, panels: &[("soc", "State of charge")], size: (1100, 480) },
-    Overlay { name: "battery_power", title: "Power at the battery terminals", y_label: "Power [kW]", include_zero: true, panels: &[("p_batt_w", "Battery terminals (discharge positive)")], size: (1100, 480) },
-    Overlay { name: "temperatures", title: "Temperatures", y_label: "Temperature [°C]", include_zero: false, panels: &[("t_batt_c", "Battery"), ("t_motor_c", "Motor"), ("t_cabin_c", "Cabin")], size: (1100, 860) },
+    Overlay {
+        name: "battery_power",
+        title: "Power at the battery terminals",
+        y_label: "Power [kW]",
+        include_zero: true,
+        panels: &[("p_batt_w", "Battery terminals (discharge positive)")],
+        size: (1100, 480),
+    },
+    Overlay {
+        name: "temperatures",
+        title: "Temperatures",
+        y_label: "Temperature [°C]",
+        include_zero: false,
+        panels: &[("t_batt_c", "Battery"), ("t_motor_c", "Motor"), ("t_cabin_c", "Cabin")],
+        size: (1100, 860),
+    },
 ];
 
 /// A package's line: its label (A, B, ...), vehicle and testcase names,

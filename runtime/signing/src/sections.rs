@@ -46,8 +46,11 @@ pub(crate) fn sections(bytes: &[u8]) -> Result<Vec<Section>, SignatureError> {
     Ok(out)
 }
 
+/// A custom section's name and data, borrowed from the file.
+pub(crate) type Custom<'a> = (&'a [u8], &'a [u8]);
+
 /// The name and the data of a custom section; `None` for any other id.
-pub(crate) fn custom<'a>(bytes: &'a [u8], s: &Section) -> Result<Option<(&'a [u8], &'a [u8])>, SignatureError> {
+pub(crate) fn custom<'a>(bytes: &'a [u8], s: &Section) -> Result<Option<Custom<'a>>, SignatureError> {
     if s.id != CUSTOM {
         return Ok(None);
     }

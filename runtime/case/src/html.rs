@@ -101,12 +101,12 @@ impl Page {
     }
 
     pub fn h1(&mut self, text: &str) -> &mut Self {
-        let _ = write!(self.body, "<h1>{}</h1>\n", escape(text));
+        let _ = writeln!(self.body, "<h1>{}</h1>", escape(text));
         self
     }
 
     pub fn h2(&mut self, text: &str) -> &mut Self {
-        let _ = write!(self.body, "<h2>{}</h2>\n", escape(text));
+        let _ = writeln!(self.body, "<h2>{}</h2>", escape(text));
         self
     }
 
@@ -114,10 +114,10 @@ impl Page {
     pub fn p(&mut self, text: &str, class: Option<&str>) -> &mut Self {
         match class {
             Some(c) => {
-                let _ = write!(self.body, "<p class=\"{}\">{}</p>\n", escape(c), escape(text));
+                let _ = writeln!(self.body, "<p class=\"{}\">{}</p>", escape(c), escape(text));
             }
             None => {
-                let _ = write!(self.body, "<p>{}</p>\n", escape(text));
+                let _ = writeln!(self.body, "<p>{}</p>", escape(text));
             }
         }
         self
@@ -145,20 +145,20 @@ impl Page {
     /// not allowed inside HTML).
     pub fn svg_figure(&mut self, svg: &str, caption: &str) -> &mut Self {
         let start = svg.find("<svg").unwrap_or(0);
-        let _ = write!(self.body, "<figure>\n{}\n<figcaption>{}</figcaption>\n</figure>\n", svg[start..].trim_end(), escape(caption));
+        let _ = writeln!(self.body, "<figure>\n{}\n<figcaption>{}</figcaption>\n</figure>", svg[start..].trim_end(), escape(caption));
         self
     }
 
     /// Preformatted text (a command, a YAML file), escaped.
     pub fn pre(&mut self, text: &str) -> &mut Self {
-        let _ = write!(self.body, "<pre>{}</pre>\n", escape(text));
+        let _ = writeln!(self.body, "<pre>{}</pre>", escape(text));
         self
     }
 
     /// Preformatted text folded under a one-line summary; it opens with a
     /// click and needs no script.
     pub fn details(&mut self, summary: &str, text: &str) -> &mut Self {
-        let _ = write!(self.body, "<details>\n<summary>{}</summary>\n<pre>{}</pre>\n</details>\n", escape(summary), escape(text));
+        let _ = writeln!(self.body, "<details>\n<summary>{}</summary>\n<pre>{}</pre>\n</details>", escape(summary), escape(text));
         self
     }
 

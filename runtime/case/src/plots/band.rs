@@ -85,9 +85,9 @@ pub fn columns(samples: &[PixelSample], frame: Frame) -> Vec<Option<Column>> {
     for w in filled.windows(2) {
         let (a, b) = (w[0], w[1]);
         let (ya, yb) = (cols[a].map_or(0.0, |c| c.mean), cols[b].map_or(0.0, |c| c.mean));
-        for i in a + 1..b {
+        for (i, col) in cols.iter_mut().enumerate().take(b).skip(a + 1) {
             let y = ya + (yb - ya) * (i - a) as f64 / (b - a) as f64;
-            cols[i] = Some(Column { top: y, bottom: y, mean: y });
+            *col = Some(Column { top: y, bottom: y, mean: y });
         }
     }
     cols
@@ -175,9 +175,12 @@ fn simplify(pts: Vec<(i32, i32)>) -> Vec<(i32, i32)> {
     out
 }
 
+/// Closed outlines in pixels, each a list of vertices.
+pub type Polygons = Vec<Vec<(i32, i32)>>;
+
 /// The polygons of one series: the min/max band (empty when no column
 /// spans more than [`BAND_MIN_SPAN_PX`] beyond the line) and the mean line.
-pub fn shapes(samples: &[PixelSample], frame: Frame) -> (Vec<Vec<(i32, i32)>>, Vec<Vec<(i32, i32)>>) {
+pub fn shapes(samples: &[PixelSample], frame: Frame) -> (Polygons, Polygons) {
     let cols = columns(samples, frame);
     let half = LINE_PX / 2.0;
     let line = widen(&connected(&cols, |c| (c.mean - half, c.mean + half)));

@@ -3,9 +3,15 @@
 //! Steps per second on the real WLTC class 3b (1800 s at dt 0.1 s =
 //! 18 000 steps, time series recorded) for the native stack with Rint, ECM
 //! and the efficiency-map motor; the same with the battery and HVAC slots
-//! served by the example WebAssembly components; the cost of one slot
-//! call; a cached component load; and a whole `vehron run` writing its
-//! case package. Medians over repeated runs. Writes docs/performance.md.
+//! served by the example WebAssembly components; the summary-only path a
+//! sweep runs (`Recorder::none`) and the cost of building a run; the cost
+//! of one slot call; a cached component load; and a whole `vehron run`
+//! writing its case package. Medians over repeated runs. Writes
+//! docs/performance.md.
+//!
+//! `cargo bench --bench suite -- engine` runs the native engine rows only
+//! and prints them without touching docs/performance.md (for quick
+//! comparisons while working on the loop).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -15,7 +21,7 @@ use vehron_config::{parse_vehicle, Filesystem, TestcaseConfig, VehicleConfig};
 use vehron_core::slots::{MotorInput, MotorModel, MotorSetup};
 use vehron_core::{BatteryInput, BatteryModel, BatterySetup, HvacSetup};
 use vehron_engine::plan::native_battery;
-use vehron_engine::Simulation;
+use vehron_engine::{NativeSlots, Simulation};
 use vehron_wasm_host::Host;
 
 fn root() -> PathBuf {
@@ -75,7 +81,64 @@ fn time(n: usize, mut f: impl FnMut()) -> f64 {
     )
 }
 
+/// A packaged vehicle or testcase, loaded as `vehron run` loads its file.
+fn packaged_vehicle(name: &str) -> VehicleConfig {
+    vehron_config::load_vehicle(&root().join("resources/vehicles").join(format!("{name}.yaml")), &fs()).expect("packaged vehicle")
+}
+
+fn packaged_testcase(name: &str) -> TestcaseConfig {
+    vehron_config::load_testcase(&root().join("resources/testcases").join(format!("{name}.yaml")), &fs()).expect("packaged testcase")
+}
+
+/// Median seconds of a summary-only run (the plan built outside the
+/// timing) and its step count, over `n` runs.
+fn summary_only(v: &VehicleConfig, t: &TestcaseConfig, n: usize) -> (f64, u64) {
+    let mut steps = 0;
+    let secs = median(
+        (0..n)
+            .map(|_| {
+                let sim = Simulation::new(v, t, &NativeSlots).unwrap();
+                let start = Instant::now();
+                let r = sim.run(vehron_engine::Recorder::none(), &mut |_, _| {}).unwrap();
+                let s = start.elapsed().as_secs_f64();
+                steps = r.steps;
+                std::hint::black_box(&r);
+                s
+            })
+            .collect(),
+    );
+    (secs, steps)
+}
+
+/// The summary-only table: the loop a sweep runs once per case, and the
+/// plan building it runs as often.
+fn summary_table(out: &mut dyn FnMut(String), recorded: &[(String, f64)], cases: &[(&str, VehicleConfig)], t: &TestcaseConfig) {
+    out("| summary only (Recorder::none), WLTC class 3b, 18 000 steps | median ms | M steps/s | vs recorded |".into());
+    out("|---|---|---|---|".into());
+    for (name, v) in cases.iter().take(3) {
+        let (secs, steps) = summary_only(v, t, 101);
+        let rec = recorded.iter().find(|(n, _)| n == name).map_or(f64::NAN, |r| r.1);
+        out(format!("| {name} | {:.3} | {:.2} | {:.2}× |", secs * 1e3, steps as f64 / secs / 1e6, secs / rec));
+    }
+    let (a, wltc) = (packaged_vehicle("case_a_compact_fastback_84kwh"), packaged_testcase("wltc_class3b"));
+    let (run_s, steps) = summary_only(&a, &wltc, 101);
+    out(format!("| packaged case_a_compact_fastback_84kwh × wltc_class3b (Rint, analytical motor, cabin HVAC) | {:.3} | {:.2} | — |", run_s * 1e3, steps as f64 / run_s / 1e6));
+    out(String::new());
+    out("| building a run (`Simulation::new`: plan and native slots) | median µs |".into());
+    out("|---|---|".into());
+    let build = |v: &VehicleConfig, t: &TestcaseConfig| {
+        time(101, || {
+            std::hint::black_box(Simulation::new(v, t, &NativeSlots).unwrap());
+        })
+    };
+    let new_s = build(&a, &wltc);
+    out(format!("| packaged case A × wltc_class3b | {:.1} |", new_s * 1e6));
+    out(format!("| bench sedan × bench WLTC | {:.1} |", build(&cases[0].1, t) * 1e6));
+    out(format!("| per case, case A: build + summary-only run | {:.1} |", (new_s + run_s) * 1e6));
+}
+
 fn main() {
+    let engine_only = std::env::args().skip(1).any(|a| a == "engine");
     let t = testcase();
     let cache = std::env::temp_dir().join(format!("vehron-bench-cache-{}", std::process::id()));
     let host = Host::new().unwrap().with_cache_dir(Some(cache.clone()));
@@ -99,6 +162,8 @@ fn main() {
         ("native: Rint, analytical motor, cabin HVAC", vehicle("  model: rint\n", "")),
         ("native: ECM 2RC", vehicle("  model: ecm_2rc\n", "")),
         ("native: Rint, efficiency-map motor", vehicle("  model: rint\n", &map)),
+    ];
+    let wasm_cases: Vec<(&str, VehicleConfig)> = vec![
         ("wasm: C Rint battery", vehicle(&format!("  model: wasm\n  wasm_file: {rint_c}\n"), "")),
         ("wasm: Rust ECM battery", vehicle(&format!("  model: wasm\n  wasm_file: {ecm}\n"), "")),
         ("wasm: Rust ECM battery + Rust heat-pump HVAC", vehicle(&format!("  model: wasm\n  wasm_file: {ecm}\n"), &format!("hvac:\n  model: wasm\n  wasm_file: {hp}\n"))),
@@ -109,7 +174,8 @@ fn main() {
     ];
     let mut base = 0.0;
     let mut by_name = Vec::new();
-    for (name, v) in &cases {
+    let recorded: Vec<&(&str, VehicleConfig)> = if engine_only { cases.iter().collect() } else { cases.iter().chain(&wasm_cases).collect() };
+    for (name, v) in recorded {
         let mut steps = 0;
         // Model loading is timed separately below; here only the run.
         let secs = median(
@@ -130,6 +196,11 @@ fn main() {
         }
         by_name.push((name.to_string(), secs));
         out(format!("| {name} | {:.3} | {:.2} | {:.2}× |", secs * 1e3, steps as f64 / secs / 1e6, secs / base));
+    }
+    out(String::new());
+    summary_table(&mut out, &by_name, &cases, &t);
+    if engine_only {
+        return;
     }
 
     out(String::new());
@@ -274,7 +345,7 @@ fn main() {
         std::fs::read_to_string("/proc/loadavg").map(|l| format!("load average at start {}", l.split_whitespace().take(3).collect::<Vec<_>>().join(" "))).unwrap_or_default(),
     );
     let doc = format!(
-        "# Performance\n\nGenerated by `cargo bench --bench suite` (do not edit by hand).\n\nMachine: {machine}.\nMedians over repeated runs (31 per engine row, 11 per whole run).\n\nGoals: engine ≥ 10 M steps/s on one core; one WIT 0.2 battery call ≤ 250 ns with the guest's work; battery + HVAC from wasm ≤ 2× native (stretch 1.5×); the wasm motor at divisor 1 ≤ 4×; a cached load ≤ 5 ms; a whole `vehron run` with its package ≤ 150 ms.\nReference points: VEHRON 0.2.2 ≈ 30 k steps/s and 2–7 s per CLI run on this class of machine.\n\n{md}"
+        "# Performance\n\nGenerated by `cargo bench --bench suite` (do not edit by hand).\n\nMachine: {machine}.\nMedians over repeated runs (31 per engine row, 11 per whole run).\n\nGoals: engine ≥ 10 M steps/s on one core, ≥ 25 M steps/s summary-only (as a sweep runs it); one WIT 0.2 battery call ≤ 250 ns with the guest's work; battery + HVAC from wasm ≤ 2× native (stretch 1.5×); the wasm motor at divisor 1 ≤ 4×; a cached load ≤ 5 ms; a whole `vehron run` with its package ≤ 150 ms.\nReference points: VEHRON 0.2.2 ≈ 30 k steps/s and 2–7 s per CLI run on this class of machine.\n\n{md}"
     );
     std::fs::write(root().join("docs/performance.md"), doc).unwrap();
     eprintln!("wrote docs/performance.md");

@@ -21,7 +21,7 @@ pub mod time;
 pub use bus::{Bus, ChargeState, ChargerMode, HvacMode};
 pub use ledger::EnergyLedger;
 pub use params::{AxisSpec, ParamShape, ParamValue, Table, TableAxis};
-pub use rate::{Mean, RateDivisor, Window};
+pub use rate::{Mean, Phase, RateDivisor, Window};
 pub use slots::{
     BatteryInput, BatteryModel, BatteryOutput, BatterySetup, ChannelSpec, HvacInput, HvacModel, HvacOutput, HvacSetup, ModelInfo, MotorInput, MotorModel, MotorOutput, MotorSetup, ParamSpec,
     Provenance, SlotError,

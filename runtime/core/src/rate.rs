@@ -36,6 +36,44 @@ impl RateDivisor {
     }
 }
 
+/// Where the master loop stands in a module's windows, kept step by step
+/// so the loop needs no integer division per step: at tick `k` (counted
+/// from 0, one [`Phase::advance`] per tick) [`Phase::opens`] and
+/// [`Phase::closes`] say what [`RateDivisor::opens_at`] and
+/// [`RateDivisor::closes_at`] say of `k`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Phase {
+    /// Master steps since the current window opened, `0..divisor`.
+    at: u32,
+    divisor: u32,
+}
+
+impl Phase {
+    /// At tick 0, where the first window opens.
+    pub fn new(d: RateDivisor) -> Self {
+        Self { at: 0, divisor: d.get() }
+    }
+
+    #[inline]
+    pub fn opens(self) -> bool {
+        self.at == 0
+    }
+
+    #[inline]
+    pub fn closes(self) -> bool {
+        self.at + 1 == self.divisor
+    }
+
+    /// On to the next tick.
+    #[inline]
+    pub fn advance(&mut self) {
+        self.at += 1;
+        if self.at == self.divisor {
+            self.at = 0;
+        }
+    }
+}
+
 /// A record whose fields can be summed and scaled, so a window of them
 /// can be averaged.
 pub trait Mean: Copy + Default {
@@ -116,6 +154,18 @@ mod tests {
         // ramp 0..19 has mean 9.5, then 29.5, then 49.5
         assert_eq!(means, vec![(S { x: 9.5 }, 20), (S { x: 29.5 }, 20), (S { x: 49.5 }, 20)]);
         assert!(w.take().is_none());
+    }
+
+    #[test]
+    fn a_phase_says_what_the_divisor_says_of_every_tick() {
+        for d in [1, 2, 3, 5, 7, 20, 100] {
+            let rate = RateDivisor::new(d).unwrap();
+            let mut phase = Phase::new(rate);
+            for tick in 0..1000u64 {
+                assert_eq!((phase.opens(), phase.closes()), (rate.opens_at(tick), rate.closes_at(tick)), "divisor {d}, tick {tick}");
+                phase.advance();
+            }
+        }
     }
 
     #[test]

@@ -325,7 +325,9 @@ pub struct MotorOutput {
     pub max_generating_torque_nm: f64,
 }
 
-pub trait MotorModel {
+/// `Any` lets the engine recognise its own native twin behind the trait
+/// object and call it directly, inlined, once per master step.
+pub trait MotorModel: std::any::Any {
     fn info(&self) -> &ModelInfo;
     /// One window; fills `channels` as [`BatteryModel::step`] does.
     fn step(&mut self, input: &MotorInput, channels: &mut [f64]) -> Result<MotorOutput, SlotError>;
@@ -337,7 +339,23 @@ pub trait MotorModel {
 
 /// Checks a battery output is finite and physically possible; the host
 /// applies it to every model so a bad guest cannot corrupt the books.
+#[inline]
 pub fn check_battery_output(o: &BatteryOutput) -> Result<(), SlotError> {
+    // The engine checks every output it takes: the usual good one passes
+    // on a few compares (a NaN or infinity survives the sum, and fails
+    // each compare); anything else gets the detailed check and its words.
+    let sum = o.current_a + o.terminal_voltage_v + o.soc + o.ocv_v + o.loss_power_w + o.max_discharge_power_w + o.max_charge_power_w + o.heat_w.unwrap_or(0.0);
+    let ok = sum.is_finite() && (0.0..=1.0).contains(&o.soc) && o.terminal_voltage_v >= 0.0 && o.ocv_v > 0.0 && o.max_discharge_power_w >= 0.0 && o.max_charge_power_w >= 0.0;
+    if ok {
+        Ok(())
+    } else {
+        battery_output_error(o)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn battery_output_error(o: &BatteryOutput) -> Result<(), SlotError> {
     let fields = [
         ("current-a", o.current_a),
         ("terminal-voltage-v", o.terminal_voltage_v),
@@ -366,7 +384,19 @@ pub fn check_battery_output(o: &BatteryOutput) -> Result<(), SlotError> {
 }
 
 /// Same for HVAC outputs.
+#[inline]
 pub fn check_hvac_output(o: &HvacOutput) -> Result<(), SlotError> {
+    let sum = o.electrical_power_w + o.thermal_power_w + o.cabin_temp_k;
+    if sum.is_finite() && o.electrical_power_w >= 0.0 && (150.0..=450.0).contains(&o.cabin_temp_k) {
+        Ok(())
+    } else {
+        hvac_output_error(o)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn hvac_output_error(o: &HvacOutput) -> Result<(), SlotError> {
     for (name, v) in [("electrical-power-w", o.electrical_power_w), ("thermal-power-w", o.thermal_power_w), ("cabin-temp-k", o.cabin_temp_k)] {
         if !v.is_finite() {
             return Err(SlotError::BadOutput(format!("{name} is {v}, expected a finite number")));
@@ -383,7 +413,28 @@ pub fn check_hvac_output(o: &HvacOutput) -> Result<(), SlotError> {
 
 /// Same for motor outputs: finite, delivered torque on the request's side
 /// and no larger, efficiency in (0, 1], losses and envelope >= 0.
+#[inline]
 pub fn check_motor_output(o: &MotorOutput, request_nm: f64) -> Result<(), SlotError> {
+    let sum = o.torque_nm + o.efficiency + o.dc_power_w + o.motor_loss_w + o.inverter_loss_w + o.max_motoring_torque_nm + o.max_generating_torque_nm;
+    let ok = sum.is_finite()
+        && o.efficiency > 0.0
+        && o.efficiency <= 1.0
+        && o.motor_loss_w >= 0.0
+        && o.inverter_loss_w >= 0.0
+        && o.max_motoring_torque_nm >= 0.0
+        && o.max_generating_torque_nm >= 0.0
+        && (o.torque_nm == 0.0 || (o.torque_nm > 0.0) == (request_nm > 0.0))
+        && o.torque_nm.abs() <= request_nm.abs() * (1.0 + 1e-12);
+    if ok {
+        Ok(())
+    } else {
+        motor_output_error(o, request_nm)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn motor_output_error(o: &MotorOutput, request_nm: f64) -> Result<(), SlotError> {
     let fields = [
         ("torque-nm", o.torque_nm),
         ("efficiency", o.efficiency),

@@ -1,36 +1,79 @@
 //! Quick engine-only throughput check without building the CLI:
 //! `cargo run --release -p vehron-engine --example steps_per_second`.
 //! The full suite (wasm slots, case package) is `cargo bench --bench suite`.
+//!
+//! Runs the bench sedan with its time series kept in memory, then the
+//! summary-only path (`Recorder::none`, as a sweep runs it) on the
+//! packaged case A, and the cost of building a run (`Simulation::new`),
+//! which a sweep pays once per case.
 
 use std::path::Path;
 use std::time::Instant;
-use vehron_config::{load_testcase, load_vehicle, Filesystem};
+use vehron_config::{load_testcase, load_vehicle, Filesystem, TestcaseConfig, VehicleConfig};
 use vehron_core::{MotorInput, MotorModel};
-use vehron_engine::{NativeSlots, Simulation, SlotFactory};
+use vehron_engine::{NativeSlots, Recorder, Simulation, SlotFactory};
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+/// Median seconds of one run and its step count.
+fn time_run(v: &VehicleConfig, t: &TestcaseConfig, n: usize, record: bool) -> (f64, u64) {
+    let mut steps = 0;
+    let secs = median(
+        (0..n)
+            .map(|_| {
+                let sim = Simulation::new(v, t, &NativeSlots).unwrap();
+                let start = Instant::now();
+                let r = sim.run(if record { Recorder::in_memory() } else { Recorder::none() }, &mut |_, _| {}).unwrap();
+                let s = start.elapsed().as_secs_f64();
+                steps = r.steps;
+                std::hint::black_box(&r);
+                s
+            })
+            .collect(),
+    );
+    (secs, steps)
+}
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let fs = Filesystem { packaged: None };
+    // `-- profile N`: only N summary-only runs of case A, for `perf`.
+    if let Some(n) = std::env::args().skip_while(|a| a != "profile").nth(1).and_then(|n| n.parse::<usize>().ok()) {
+        let a = load_vehicle(&root.join("resources/vehicles/case_a_compact_fastback_84kwh.yaml"), &fs).unwrap();
+        let wltc = load_testcase(&root.join("resources/testcases/wltc_class3b.yaml"), &fs).unwrap();
+        let steps: u64 = (0..n).map(|_| Simulation::new(&a, &wltc, &NativeSlots).unwrap().run(Recorder::none(), &mut |_, _| {}).unwrap().steps).sum();
+        println!("{steps} steps");
+        return;
+    }
     let v = load_vehicle(&root.join("tests/fixtures/bench_sedan.yaml"), &fs).unwrap();
     let t = load_testcase(&root.join("tests/fixtures/bench_wltc.yaml"), &fs).unwrap();
-    let mut times = Vec::new();
-    let mut steps = 0;
-    for _ in 0..51 {
-        let start = Instant::now();
-        let r = Simulation::new(&v, &t, &NativeSlots).unwrap().run(vehron_engine::Recorder::in_memory(), &mut |_, _| {}).unwrap();
-        times.push(start.elapsed().as_secs_f64());
-        steps = r.steps;
-        std::hint::black_box(&r);
-    }
-    times.sort_by(f64::total_cmp);
-    let m = times[times.len() / 2];
-    println!("{steps} steps, median {:.3} ms, {:.2} M steps/s", m * 1e3, steps as f64 / m / 1e6);
+    let (m, steps) = time_run(&v, &t, 51, true);
+    println!("bench sedan, rows in memory: {steps} steps, median {:.3} ms, {:.2} M steps/s", m * 1e3, steps as f64 / m / 1e6);
+    let (m, steps) = time_run(&v, &t, 101, false);
+    println!("bench sedan, summary only:   {steps} steps, median {:.3} ms, {:.2} M steps/s", m * 1e3, steps as f64 / m / 1e6);
+    let a = load_vehicle(&root.join("resources/vehicles/case_a_compact_fastback_84kwh.yaml"), &fs).unwrap();
+    let wltc = load_testcase(&root.join("resources/testcases/wltc_class3b.yaml"), &fs).unwrap();
+    let (m, steps) = time_run(&a, &wltc, 101, false);
+    println!("case A, summary only:        {steps} steps, median {:.3} ms, {:.2} M steps/s", m * 1e3, steps as f64 / m / 1e6);
+    let build = median(
+        (0..101)
+            .map(|_| {
+                let start = Instant::now();
+                std::hint::black_box(Simulation::new(&a, &wltc, &NativeSlots).unwrap());
+                start.elapsed().as_secs_f64()
+            })
+            .collect(),
+    );
+    println!("case A, Simulation::new:     {:.1} µs", build * 1e6);
     motor_slot_cost(&v, &t);
 }
 
 /// The motor slot's own cost: the native twin called through the trait
 /// object the engine holds, over a sweep of operating points.
-fn motor_slot_cost(v: &vehron_config::VehicleConfig, t: &vehron_config::TestcaseConfig) {
+fn motor_slot_cost(v: &VehicleConfig, t: &TestcaseConfig) {
     let plan = vehron_engine::Plan::new(v, t).unwrap();
     let mut motor: Box<dyn MotorModel> = NativeSlots.motor(v, &plan.motor_setup).unwrap();
     let max = plan.motor_setup.max_speed_rads;

@@ -8,7 +8,6 @@
 //! tests the sum once; the culprit is looked for only when that fails.
 
 use crate::plan::Plan;
-use crate::record::Cumulative;
 use crate::sim::{Calls, RunError};
 use vehron_core::{Bus, EnergyLedger, ModelInfo, SlotError};
 
@@ -22,18 +21,22 @@ pub(crate) struct NonFinite {
 }
 
 /// Declares the checked fields once: their names for the message and a
-/// plain array of their values for the fast path.
+/// plain array of their values for the fast path. Fields come in groups
+/// (`;` between them): each group is summed on its own, then the group
+/// sums are added, so the adds run in several chains side by side rather
+/// than one after another (a 40-add chain was the longest latency of a
+/// step). A NaN or infinity anywhere still makes the sum non-finite,
+/// whatever the grouping.
 macro_rules! channels {
-    ($names:ident, $values:ident, $sum:ident, $T:ty, [$($field:ident => $slot:expr),* $(,)?]) => {
-        const $names: &[(&str, &str)] = &[$((stringify!($field), $slot)),*];
+    ($names:ident, $values:ident, $sum:ident, $T:ty, [$($($field:ident => $slot:expr),+);+ $(;)?]) => {
+        const $names: &[(&str, &str)] = &[$($((stringify!($field), $slot)),+),+];
         fn $values(x: &$T) -> [f64; $names.len()] {
-            [$(x.$field),*]
+            [$($(x.$field),+),+]
         }
-        /// Read straight from the fields: no copy into an array (and
-        /// kept out of line, where it compiles to one add per field).
-        #[inline(never)]
+        /// Read straight from the fields: no copy into an array.
+        #[inline]
         fn $sum(x: &$T) -> f64 {
-            0.0 $(+ x.$field)*
+            0.0 $(+ (0.0 $(+ x.$field)+))+
         }
     };
 }
@@ -49,7 +52,7 @@ channels!(BUS, bus_values, bus_sum, Bus, [
     brake => "dynamics",
     f_aero_n => "dynamics",
     f_roll_n => "dynamics",
-    f_grade_n => "dynamics",
+    f_grade_n => "dynamics";
     f_inertia_n => "dynamics",
     wheel_torque_nm => "dynamics",
     wheel_power_w => "dynamics",
@@ -59,7 +62,7 @@ channels!(BUS, bus_values, bus_sum, Bus, [
     motor_torque_limit_nm => "motor",
     motor_loss_w => "motor",
     inverter_efficiency => "inverter",
-    traction_short_w => "motor",
+    traction_short_w => "motor";
     p_drive_w => "inverter",
     p_regen_w => "regen",
     p_friction_brake_w => "regen",
@@ -69,7 +72,7 @@ channels!(BUS, bus_values, bus_sum, Bus, [
     p_external_charge_w => "charger",
     charger_input_power_w => "charger",
     soc => "battery",
-    v_batt_v => "battery",
+    v_batt_v => "battery";
     i_batt_a => "battery",
     p_batt_w => "battery",
     v_ocv_v => "battery",
@@ -79,13 +82,13 @@ channels!(BUS, bus_values, bus_sum, Bus, [
     t_coolant_k => "coolant_loop",
     t_cabin_k => "hvac",
     t_ambient_k => "environment",
-    p_batt_conditioning_w => "battery_thermal",
+    p_batt_conditioning_w => "battery_thermal"
 ]);
 
 // Every account of the books.
 channels!(LEDGER, ledger_values, ledger_sum, EnergyLedger, [
     aero_j => "ledger", rolling_j => "ledger", grade_j => "ledger", inertia_j => "ledger", inertia_accel_j => "ledger", wheel_traction_j => "ledger", wheel_braking_j => "ledger", traction_short_j => "ledger", traction_short_s => "ledger", traction_limited_j => "ledger", traction_limited_s => "ledger", transmission_loss_j => "ledger", motor_loss_j => "ledger", inverter_loss_j => "ledger", friction_brake_j => "ledger", regen_path_loss_j => "ledger", drive_j => "ledger", regen_j => "ledger", regen_refused_j => "ledger", regen_limited_j => "ledger", aux_j => "ledger", hvac_j => "ledger", charge_j => "ledger", charge_refused_j => "ledger", charge_limited_j => "ledger", charger_input_j => "ledger", unserved_j => "ledger", battery_terminal_j => "ledger", battery_loss_j => "ledger", battery_conditioning_j => "ledger",
-    overspeed_short_j => "ledger", overspeed_short_s => "ledger",
+    overspeed_short_j => "ledger", overspeed_short_s => "ledger"
 ]);
 
 /// The first non-finite value: bus channels first (a bad book follows a
@@ -106,16 +109,26 @@ fn find(bus: &Bus, ledger: &EnergyLedger, extra: &[f64], extra_names: &dyn Fn(us
 /// infinity near 1e308, far past any bound; [`culprit`] then finds none.)
 ///
 /// Each step checks what a row records: the bus, the model channels and
-/// the running totals (`cum`, which the net total ties to six accounts).
-/// The books are a sink of the bus (every account integrates a bus
-/// power), so a bad account follows a bad channel in the same step; only
-/// an account overflowing from finite inputs would not, and `ledger`, given
-/// when the run ends, catches that before the summary is written.
+/// the running totals ([`crate::record::Cumulative`]: five figures in Wh
+/// of the seven accounts read here, each finite exactly when its accounts
+/// are, so the check holds whether or not the run builds rows). The books
+/// are a sink of the bus (every account integrates a bus power), so a bad
+/// account follows a bad channel in the same step; only an account
+/// overflowing from finite inputs would not, and `books`, set when the
+/// run ends, catches that before the summary is written.
 #[inline]
-pub(crate) fn sum_is_finite(bus: &Bus, cum: &Cumulative, extra: &[f64], ledger: Option<&EnergyLedger>) -> bool {
-    let books = ledger.map_or(0.0, ledger_sum);
-    let totals = cum.drive_wh + cum.regen_wh + cum.hvac_wh + cum.aux_wh + cum.net_wh;
-    (bus_sum(bus) + totals + extra.iter().sum::<f64>() + books).is_finite()
+pub(crate) fn sum_is_finite(bus: &Bus, ledger: &EnergyLedger, extra: &[f64], books: bool) -> bool {
+    let l = ledger;
+    // Added as they are read, so nothing waits in a register (or spills).
+    let mut sum = bus_sum(bus);
+    sum += l.drive_j + l.regen_j + l.hvac_j + l.aux_j + l.battery_conditioning_j + l.charge_j + l.unserved_j;
+    for x in extra {
+        sum += x;
+    }
+    if books {
+        sum += ledger_sum(ledger);
+    }
+    sum.is_finite()
 }
 
 /// The non-finite value, if any; `extra` holds the battery model's
@@ -166,7 +179,7 @@ mod tests {
     }
 
     fn sum_is_finite(bus: &Bus, ledger: &EnergyLedger, extra: &[f64]) -> bool {
-        super::sum_is_finite(bus, &Cumulative::default(), extra, Some(ledger))
+        super::sum_is_finite(bus, ledger, extra, true)
     }
 
     #[test]

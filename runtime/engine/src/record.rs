@@ -82,6 +82,11 @@ impl<'a> Recorder<'a> {
         Self::with(Mode::InMemory { cap_rows })
     }
 
+    /// Whether rows go anywhere: a summary-only run skips building them.
+    pub(crate) fn keeps_rows(&self) -> bool {
+        !matches!(self.mode, Mode::None)
+    }
+
     /// Reserves room for the rows a run expects (in-memory mode only).
     pub(crate) fn expect_rows(&mut self, rows: u64, n_extra: usize) {
         if let Mode::InMemory { cap_rows } = self.mode {

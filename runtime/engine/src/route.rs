@@ -31,6 +31,7 @@ impl Route {
     }
 
     /// Grade over a step centred on `t_mid_s`, rad.
+    #[inline]
     pub fn grade_rad(&mut self, t_mid_s: f64) -> f64 {
         match self {
             Route::Constant { grade_rad, .. } => *grade_rad,
@@ -50,6 +51,7 @@ impl Route {
 impl CycleRoute {
     /// Time within the current pass; the end of a pass maps to the pass's
     /// last point, not the next pass's first.
+    #[inline]
     fn local(&self, t_s: f64) -> f64 {
         let d = self.cycle.duration_s();
         if t_s <= d {
@@ -65,6 +67,7 @@ impl CycleRoute {
 
     /// Index i with time[i] <= t < time[i+1], moving the cursor from where
     /// it was (queries move by less than a step, so this is O(1)).
+    #[inline]
     fn seek(&mut self, t: f64) -> usize {
         let ts = &self.cycle.time_s;
         let last = ts.len() - 2;
@@ -80,6 +83,7 @@ impl CycleRoute {
         self.cursor
     }
 
+    #[inline]
     fn speed(&mut self, t_s: f64) -> f64 {
         let t = self.local(t_s);
         let i = self.seek(t);
@@ -88,6 +92,7 @@ impl CycleRoute {
         vs[i] + (vs[i + 1] - vs[i]) * f
     }
 
+    #[inline]
     fn grade(&mut self, t_mid_s: f64) -> f64 {
         if self.cycle.grade == GradeProfile::None {
             return self.base_grade_rad;

@@ -62,11 +62,24 @@ impl SlotFactory for FaultySlots {
     }
 }
 
-fn run(fault: Fault) -> Result<RunResult, RunError> {
+fn run_with(fault: Fault, recorder: Recorder<'_>) -> Result<RunResult, RunError> {
     let fs = Filesystem { packaged: None };
     let v = parse_vehicle(CAR.as_bytes(), "car.yaml", Path::new(""), &fs).unwrap();
     let t = parse_testcase(TRIP.as_bytes(), "t.yaml", Path::new(""), &fs).unwrap();
-    Simulation::new(&v, &t, &FaultySlots(fault)).unwrap().run(vehron_engine::Recorder::in_memory(), &mut |_, _| {})
+    Simulation::new(&v, &t, &FaultySlots(fault)).unwrap().run(recorder, &mut |_, _| {})
+}
+
+fn run(fault: Fault) -> Result<RunResult, RunError> {
+    run_with(fault, Recorder::in_memory())
+}
+
+#[test]
+fn a_summary_only_run_stops_at_the_same_step_with_the_same_error() {
+    // The summary-only loop builds no rows and no running totals, so its
+    // check reads the books' accounts instead: the stop must not move.
+    for fault in [Fault::NanChannel, Fault::HugeCurrent] {
+        assert_eq!(run_with(fault, Recorder::none()).unwrap_err(), run(fault).unwrap_err());
+    }
 }
 
 #[test]

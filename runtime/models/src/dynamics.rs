@@ -76,8 +76,8 @@ impl RoadLoadParams {
         let f_grade = self.mass_kg * G_MS2 * sin_grade;
         let f_inertia = self.rotating_mass_factor * self.mass_kg * a;
         let f = f_inertia + f_aero + f_roll + f_grade;
-        let throttle = (f.max(0.0) / (self.f_drive_max_n * self.drivetrain_efficiency).max(1e-9)).clamp(0.0, 1.0);
-        let brake = ((-f).max(0.0) / self.f_brake_max_n.max(1e-9)).clamp(0.0, 1.0);
+        let throttle = pedal(f.max(0.0), (self.f_drive_max_n * self.drivetrain_efficiency).max(1e-9));
+        let brake = pedal((-f).max(0.0), self.f_brake_max_n.max(1e-9));
         RoadLoad { a_ms2: a, v_avg_ms: v, f_aero_n: f_aero, f_roll_n: f_roll, f_grade_n: f_grade, f_inertia_n: f_inertia, f_wheel_n: f, throttle, brake }
     }
 
@@ -101,6 +101,19 @@ impl RoadLoadParams {
                 (f_aero, f_roll)
             }
         }
+    }
+}
+
+/// `(force / full).clamp(0, 1)` for a force >= 0 (or a signed zero) and
+/// a full-pedal force > 0. One of the two pedals is at zero every step,
+/// and zero over a positive number is that zero, sign and all, so its
+/// division is skipped: same bits, one division fewer per step.
+#[inline]
+fn pedal(force_n: f64, full_n: f64) -> f64 {
+    if force_n == 0.0 {
+        force_n
+    } else {
+        (force_n / full_n).clamp(0.0, 1.0)
     }
 }
 
@@ -129,6 +142,15 @@ mod tests {
     /// Work of the wheel force over `n` steps at constant speed `v`.
     fn cruise_work_j(p: &RoadLoadParams, v: f64, dt: f64, n: usize) -> f64 {
         (0..n).map(|_| p.step(v, v, 0.0, dt).f_wheel_n * v * dt).sum()
+    }
+
+    #[test]
+    fn a_pedal_at_zero_is_the_division_it_skips_to_the_bit() {
+        for force in [0.0f64, -0.0, 1e-300, 5.0, 4999.0, 5000.0, 7000.0] {
+            let full = 5000.0f64;
+            let divided: f64 = (force / full).clamp(0.0, 1.0);
+            assert_eq!(pedal(force, full).to_bits(), divided.to_bits(), "{force}");
+        }
     }
 
     #[test]

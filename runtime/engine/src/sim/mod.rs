@@ -31,7 +31,6 @@ mod stages;
 pub(crate) use modules::{builtin_modules, model_label, native_info};
 
 use crate::plan::{Plan, SlotFactory};
-use crate::record::Cumulative;
 use battery::{BatterySample, HeatSample};
 use stages::Limits;
 use vehron_config::{TestcaseConfig, VehicleConfig};
@@ -74,16 +73,40 @@ pub(crate) struct Calls {
     pub motor: u64,
 }
 
+/// Where the loop stands in each slow module's windows (see [`Phase`]).
+#[derive(Clone, Copy)]
+struct Phases {
+    battery: Phase,
+    hvac: Phase,
+    aux: Phase,
+    thermal: Phase,
+    coolant: Phase,
+}
+
+impl Phases {
+    fn new(r: &crate::plan::Rates) -> Self {
+        Self { battery: Phase::new(r.battery), hvac: Phase::new(r.hvac), aux: Phase::new(r.aux), thermal: Phase::new(r.thermal), coolant: Phase::new(r.coolant) }
+    }
+
+    fn advance(&mut self) {
+        for p in [&mut self.battery, &mut self.hvac, &mut self.aux, &mut self.thermal, &mut self.coolant] {
+            p.advance();
+        }
+    }
+}
+
 /// One run's mutable state.
 pub struct Simulation {
     plan: Plan,
     battery: Box<dyn BatteryModel>,
     hvac: Box<dyn HvacModel>,
-    motor: Box<dyn MotorModel>,
+    motor: modules::MotorSlot,
     calls: Calls,
+    /// The windows at the step about to run: [`Simulation::step`] is
+    /// called for ticks 0, 1, 2, ... in order.
+    phases: Phases,
     bus: Bus,
     ledger: EnergyLedger,
-    cum: Cumulative,
     hvac_win: Window<HvacSample>,
     bat_win: Window<BatterySample>,
     heat_win: Window<HeatSample>,
@@ -110,11 +133,12 @@ impl Simulation {
         let mut plan = Plan::new(v, t).map_err(SlotLoadError::input)?;
         let battery = slots.battery(v, &plan.battery_setup)?;
         let hvac = slots.hvac(v, &plan.hvac_setup, plan.occupants)?;
-        let motor = slots.motor(v, &plan.motor_setup)?;
+        let motor = modules::MotorSlot::new(slots.motor(v, &plan.motor_setup)?);
         let n_bat_extra = battery.info().channels.len();
         let n_hvac_extra = hvac.info().channels.len();
         let n_extra = n_bat_extra + n_hvac_extra + motor.info().channels.len();
         let b0 = battery.initial();
+        let phases = Phases::new(&plan.rates);
         let v0 = plan.route.speed_ms(0.0);
         let (conditioning_heat_w, p_batt_conditioning_w) = plan.pack_conditioning.map_or((0.0, 0.0), |c| c.at(plan.ambient_k));
         let bus = Bus {
@@ -140,9 +164,9 @@ impl Simulation {
             hvac,
             motor,
             calls: Calls::default(),
+            phases,
             bus,
             ledger: EnergyLedger::default(),
-            cum: Cumulative::default(),
             hvac_win: Window::default(),
             bat_win: Window::default(),
             heat_win: Window::default(),
@@ -178,34 +202,40 @@ impl Simulation {
         cols
     }
 
+    /// Master step `k`; the running totals of a row
+    /// ([`crate::record::Cumulative`]) are left to the caller, which needs
+    /// them only for a recorded row.
     fn step(&mut self, k: u64) -> Result<(), RunError> {
         let dt = self.plan.dt_s;
+        let phase = self.phases;
+        self.phases.advance();
         let v_prev = self.bus.v_ms;
         let leg = stages::route(&mut self.plan, &mut self.trig, v_prev, k);
         let r = stages::demand(&self.plan, &leg, &mut self.bus);
         let input = stages::motor_input(&self.plan, &r, &self.bus);
         let m = self.motor_step(k, &input)?;
         let (mut traction, mut regen) = stages::powertrain(&self.plan, &r, &input, &m, &mut self.bus);
-        self.hvac_stage(k, v_prev)?;
+        if phase.hvac.opens() {
+            self.hvac_stage(k, v_prev)?;
+        }
         self.hvac_win.push(&HvacSample { speed_ms: r.v_avg_ms });
-        self.aux_and_charger(k);
+        self.aux_and_charger(k, phase.aux.opens());
         let cuts = stages::limit(self.limits, &mut traction, &mut regen, &mut self.bus);
         stages::books(&mut self.ledger, &r, &traction, &regen, &cuts, &self.bus, dt);
         let b = &self.bus;
         self.bat_win.push(&BatterySample { demand_w: b.net_battery_demand_w(), regen_w: b.p_regen_w, charge_w: b.p_external_charge_w });
-        if self.plan.rates.battery.closes_at(k) {
+        if phase.battery.closes() {
             self.battery_step(k)?;
         }
         let heat = HeatSample::of(&self.bus, self.battery_heat_w);
         self.heat_win.push(&heat);
         self.cool_win.push(&heat);
-        if self.plan.rates.thermal.closes_at(k) {
+        if phase.thermal.closes() {
             self.thermal_step();
         }
-        if self.plan.rates.coolant.closes_at(k) {
+        if phase.coolant.closes() {
             self.coolant_step();
         }
-        self.cum = modules::cumulative(&self.ledger);
         self.check_finite(k, false)
     }
 
@@ -224,9 +254,6 @@ impl Simulation {
     /// HVAC, leading: steps when its window opens.
     fn hvac_stage(&mut self, k: u64, v_prev_ms: f64) -> Result<(), RunError> {
         let p = &self.plan;
-        if !p.rates.hvac.opens_at(k) {
-            return Ok(());
-        }
         let speed = self.hvac_win.take().map_or(v_prev_ms, |(s, _)| s.speed_ms);
         let b = &self.bus;
         let input = HvacInput {
@@ -253,10 +280,10 @@ impl Simulation {
     }
 
     /// Aux (leading; constant loads) and the charger (every step).
-    fn aux_and_charger(&mut self, k: u64) {
+    fn aux_and_charger(&mut self, k: u64, aux_opens: bool) {
         let p = &mut self.plan;
         let b = &mut self.bus;
-        if p.rates.aux.opens_at(k) {
+        if aux_opens {
             b.p_aux_w = p.aux_w;
         }
         let t0 = k as f64 * p.dt_s;

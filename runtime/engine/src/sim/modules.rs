@@ -4,7 +4,51 @@
 use crate::plan::Plan;
 use crate::record::{Cumulative, ModuleRecord};
 use vehron_core::*;
+use vehron_models::motor_slot::NativeMotor;
 use vehron_models::regen::Routing;
+
+/// The motor slot, which steps every master step: the native twin held by
+/// value, so its call inlines into the loop, or any other model through
+/// its trait object. Both answer exactly as the model itself does.
+pub(crate) enum MotorSlot {
+    Native(NativeMotor),
+    Model(Box<dyn MotorModel>),
+}
+
+impl MotorSlot {
+    pub fn new(model: Box<dyn MotorModel>) -> Self {
+        let any: &dyn std::any::Any = &*model;
+        if !any.is::<NativeMotor>() {
+            return MotorSlot::Model(model);
+        }
+        let any: Box<dyn std::any::Any> = model;
+        MotorSlot::Native(*any.downcast::<NativeMotor>().expect("checked to be the native motor just above"))
+    }
+}
+
+impl MotorModel for MotorSlot {
+    fn info(&self) -> &ModelInfo {
+        match self {
+            MotorSlot::Native(m) => m.info(),
+            MotorSlot::Model(m) => m.info(),
+        }
+    }
+
+    #[inline]
+    fn step(&mut self, input: &MotorInput, channels: &mut [f64]) -> Result<MotorOutput, SlotError> {
+        match self {
+            MotorSlot::Native(m) => m.step(input, channels),
+            MotorSlot::Model(m) => m.step(input, channels),
+        }
+    }
+
+    fn captured_output(&self) -> Option<String> {
+        match self {
+            MotorSlot::Native(m) => m.captured_output(),
+            MotorSlot::Model(m) => m.captured_output(),
+        }
+    }
+}
 
 pub(crate) fn cumulative(l: &EnergyLedger) -> Cumulative {
     Cumulative { drive_wh: l.drive_j / J_PER_WH, regen_wh: l.regen_j / J_PER_WH, hvac_wh: l.hvac_j / J_PER_WH, aux_wh: l.aux_j / J_PER_WH, net_wh: l.net_j() / J_PER_WH }

@@ -28,7 +28,11 @@ impl Simulation {
         let expected = self.max_steps();
         let stride = self.plan.record_stride;
         recorder.expect_rows(self.max_rows(), self.extra.len());
-        let report_every = (expected / 200).max(1);
+        let records = recorder.keeps_rows();
+        // Countdowns to the next recorded row and progress report, so the
+        // loop divides nothing per step.
+        let mut row = Every::new(stride);
+        let mut report = Every::new((expected / 200).max(1));
         let (mut charge_steps, mut idle_steps) = (0u64, 0u64);
         let mut tick = 0u64;
         let stop = loop {
@@ -37,13 +41,14 @@ impl Simulation {
             charge_steps += u64::from(self.bus.p_external_charge_w > 0.0);
             idle_steps += u64::from(self.bus.v_ms.abs() < IDLE_SPEED_MS);
             let stop = self.stop_reason(tick);
-            if tick.is_multiple_of(stride) || stop.is_some() {
-                if stop.is_some() {
-                    self.flush(tick)?;
-                }
-                recorder.record(Row { tick, bus: self.bus, energy: self.cum }, &self.extra);
+            let row_due = row.due();
+            if stop.is_some() {
+                self.flush(tick)?;
             }
-            if tick.is_multiple_of(report_every) {
+            if records && (row_due || stop.is_some()) {
+                recorder.record(Row { tick, bus: self.bus, energy: modules::cumulative(&self.ledger) }, &self.extra);
+            }
+            if report.due() {
                 progress(tick as f64 / expected as f64, &self.bus);
             }
             if let Some(s) = stop {
@@ -101,7 +106,7 @@ impl Simulation {
     #[inline]
     pub(super) fn check_finite(&self, k: u64, books: bool) -> Result<(), RunError> {
         use crate::finite::*;
-        match sum_is_finite(&self.bus, &self.cum, &self.extra, books.then_some(&self.ledger)) {
+        match sum_is_finite(&self.bus, &self.ledger, &self.extra, books) {
             true => Ok(()),
             false => {
                 let infos = [self.battery.info(), self.hvac.info(), self.motor.info()];
@@ -115,7 +120,31 @@ impl Simulation {
         self.battery_step(tick.saturating_sub(1))?;
         self.thermal_step();
         self.coolant_step();
-        self.cum = modules::cumulative(&self.ledger);
         self.check_finite(tick.saturating_sub(1), true)
+    }
+}
+
+/// True once every `n` calls (on the n-th, 2n-th, ...): what
+/// `tick.is_multiple_of(n)` says after the tick was counted, without a
+/// division per step.
+struct Every {
+    left: u64,
+    n: u64,
+}
+
+impl Every {
+    fn new(n: u64) -> Self {
+        Self { left: n, n }
+    }
+
+    #[inline]
+    fn due(&mut self) -> bool {
+        self.left -= 1;
+        if self.left == 0 {
+            self.left = self.n;
+            true
+        } else {
+            false
+        }
     }
 }

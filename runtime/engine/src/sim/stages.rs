@@ -19,6 +19,7 @@ pub(super) struct Leg {
 
 /// Route: speed at the step's end, grade at its middle. `trig` caches
 /// the last grade with its cosine and sine (a cycle's grade rarely moves).
+#[inline]
 pub(super) fn route(plan: &mut Plan, trig: &mut (f64, f64, f64), v_prev_ms: f64, k: u64) -> Leg {
     let dt = plan.dt_s;
     let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
@@ -32,6 +33,7 @@ pub(super) fn route(plan: &mut Plan, trig: &mut (f64, f64, f64), v_prev_ms: f64,
 }
 
 /// Demand: the road load at the wheel for the prescribed speed change.
+#[inline]
 pub(super) fn demand(plan: &Plan, leg: &Leg, b: &mut Bus) -> RoadLoad {
     let r = plan.road.step_trig(leg.v_prev_ms, leg.v_next_ms, leg.cos, leg.sin, plan.dt_s);
     b.v_ms = leg.v_next_ms;
@@ -54,6 +56,7 @@ pub(super) fn demand(plan: &Plan, leg: &Leg, b: &mut Bus) -> RoadLoad {
 /// step. A fixed reducer cannot follow such a trace: the motor's
 /// controller cuts torque at overspeed, so the motor neither drives nor
 /// brakes, and the wheel traction asked is booked as not delivered.
+#[inline]
 pub(super) fn overspeed(plan: &Plan, r: &RoadLoad) -> bool {
     plan.reducer.motor_speed_rads(r.v_avg_ms) > plan.motor_setup.max_speed_rads
 }
@@ -62,6 +65,7 @@ pub(super) fn overspeed(plan: &Plan, r: &RoadLoad) -> bool {
 /// motor's range (as the native motor always did), the torque the wheel
 /// asks through the reducer (none above top speed, see [`overspeed`]),
 /// and the bus state.
+#[inline]
 pub(super) fn motor_input(plan: &Plan, r: &RoadLoad, b: &Bus) -> MotorInput {
     let s = &plan.motor_setup;
     MotorInput {
@@ -80,6 +84,7 @@ pub(super) fn motor_input(plan: &Plan, r: &RoadLoad, b: &Bus) -> MotorInput {
 /// is asked only its blended share (β) of braking, and nothing where
 /// regen is suppressed (low speed, full pack), since its generating
 /// output is then what the battery gets.
+#[inline]
 fn torque_request_nm(plan: &Plan, r: &RoadLoad, b: &Bus) -> f64 {
     if overspeed(plan, r) {
         return 0.0;
@@ -97,6 +102,7 @@ fn torque_request_nm(plan: &Plan, r: &RoadLoad, b: &Bus) -> f64 {
 }
 
 /// What the motor slot stated while generating, for the components path.
+#[inline]
 fn generating(m: &MotorOutput, speed_rads: f64) -> Generating {
     if m.torque_nm >= 0.0 {
         return Generating::default();
@@ -130,6 +136,7 @@ pub(super) struct Traction {
 /// recorded in its channels only and braking energy flows through the
 /// regen blend; on the components path the motor's generating output is
 /// the regen (see [`vehron_models::regen::RegenParams::step_components`]).
+#[inline]
 pub(super) fn powertrain(plan: &Plan, r: &RoadLoad, input: &MotorInput, m: &MotorOutput, b: &mut Bus) -> (Traction, RegenOut) {
     let w = input.speed_rads;
     let req = input.torque_request_nm;
@@ -197,6 +204,7 @@ pub(super) struct Cuts {
 /// friction brakes) and then the charger. Where the limits do not bind,
 /// nothing is touched, so such runs are bit-identical to an engine
 /// without the stage.
+#[inline]
 pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus) -> Cuts {
     let demand_w = b.net_battery_demand_w();
     let mut cuts = Cuts::default();
@@ -241,6 +249,7 @@ pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus
 }
 
 /// Books of one master step (the battery closes its own per window).
+#[inline]
 pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenOut, cuts: &Cuts, b: &Bus, dt: f64) {
     l.aero_j += r.f_aero_n * r.v_avg_ms * dt;
     l.rolling_j += r.f_roll_n * r.v_avg_ms * dt;

@@ -10,6 +10,9 @@ use vehron_models::regen::Routing;
 /// The motor slot, which steps every master step: the native twin held by
 /// value, so its call inlines into the loop, or any other model through
 /// its trait object. Both answer exactly as the model itself does.
+// One per run, and the native twin is held inline on purpose: boxing it
+// again would put the pointer chase back into every step.
+#[allow(clippy::large_enum_variant)]
 pub(crate) enum MotorSlot {
     Native(NativeMotor),
     Model(Box<dyn MotorModel>),

@@ -42,8 +42,8 @@ pub use cycle::{parse_cycle, DriveCycle, GradeProfile};
 pub use dc_curve::{parse_dc_curve, DcCurve};
 pub use diag::{ConfigError, Diagnostic, Diags, Severity};
 pub use files::{FileError, FileSource, Filesystem, InputFile, Lookup, Resolved, Root, RootedFilesystem};
-pub use load_testcase::{load_testcase, parse_testcase, TestcaseConfig};
-pub use load_vehicle::{load_vehicle, parse_vehicle, BatteryChoice, HvacChoice, MotorChoice, VehicleConfig, WasmRef};
+pub use load_testcase::{load_testcase, parse_testcase, parse_testcase_tree, TestcaseConfig};
+pub use load_vehicle::{load_vehicle, parse_vehicle, parse_vehicle_tree, BatteryChoice, HvacChoice, MotorChoice, VehicleConfig, WasmRef};
 pub use motor_map::{parse_motor_map, MotorMap};
 pub use pair::PairCheck;
 pub use params::{parse_param_file, parse_table_csv, ParamMap};
@@ -63,6 +63,13 @@ pub fn io_reason(e: &std::io::Error) -> String {
         std::io::ErrorKind::PermissionDenied => "permission denied".into(),
         _ => e.to_string(),
     }
+}
+
+/// The YAML tree of a vehicle or testcase file, with the limits and
+/// checks [`parse_vehicle`] applies before reading it: for callers that
+/// load one file many times with edits ([`parse_vehicle_tree`]).
+pub fn parse_config_tree(bytes: &[u8], display: &str) -> Result<Node, ConfigError> {
+    parse_root(bytes, display, Limits::default())
 }
 
 pub(crate) fn parse_root(bytes: &[u8], display: &str, limits: Limits) -> Result<Node, ConfigError> {

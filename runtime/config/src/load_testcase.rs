@@ -105,9 +105,15 @@ pub fn load_testcase(path: &Path, files: &dyn FileSource) -> Result<TestcaseConf
 
 pub fn parse_testcase(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn FileSource) -> Result<TestcaseConfig, ConfigError> {
     let root = crate::parse_root(bytes, display, Limits::default())?;
+    parse_testcase_tree(&root, bytes, display, base_dir, files)
+}
+
+/// [`parse_testcase`] of a tree parsed already and perhaps edited (see
+/// [`parse_vehicle_tree`](crate::parse_vehicle_tree)).
+pub fn parse_testcase_tree(root: &crate::yaml::Node, bytes: &[u8], display: &str, base_dir: &Path, files: &dyn FileSource) -> Result<TestcaseConfig, ConfigError> {
     let mut d = Diags::new(display);
-    crate::check_file_kind(&root, &mut d, "testcase", TESTCASE_SECTIONS, VEHICLE_ONLY, "--vehicle")?;
-    let mut top = MapView::new(Some(&root), "", &mut d);
+    crate::check_file_kind(root, &mut d, "testcase", TESTCASE_SECTIONS, VEHICLE_ONLY, "--vehicle")?;
+    let mut top = MapView::new(Some(root), "", &mut d);
     let identity = read_section(&mut top, &mut d, "testcase", true, Identity::read_fields, Identity::KEYS, &[]);
     let environment = read_section(&mut top, &mut d, "environment", false, Environment::read_fields, Environment::KEYS, &[]);
     let mut route = read_section(&mut top, &mut d, "route", true, Route::read_fields, Route::KEYS, &[]);
@@ -127,11 +133,11 @@ pub fn parse_testcase(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn 
     top.finish(&mut d, TESTCASE_SECTIONS, OUTPUTS_INERT);
 
     let mut inputs = vec![crate::named_input("testcase", display, bytes, files)];
-    let route_node = crate::section_node(&root, "route");
+    let route_node = crate::section_node(root, "route");
     let rpos = |k: &str| crate::key_pos(route_node, k);
     let cycle = check_route(&route, &mut d, &rpos, files, base_dir, &mut inputs);
-    check_windows(&simulation, &charging, &mut d, &root);
-    check_air(&environment, &mut d, crate::section_node(&root, "environment"));
+    check_windows(&simulation, &charging, &mut d, root);
+    check_air(&environment, &mut d, crate::section_node(root, "environment"));
     let warnings = d.finish()?;
     crate::defaults::resolve_testcase(&mut route, &mut simulation);
     let mut environment = environment;

@@ -142,9 +142,18 @@ pub fn load_vehicle(path: &Path, files: &dyn FileSource) -> Result<VehicleConfig
 
 pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn FileSource) -> Result<VehicleConfig, ConfigError> {
     let root = crate::parse_root(bytes, display, Limits::default())?;
+    parse_vehicle_tree(&root, bytes, display, base_dir, files)
+}
+
+/// [`parse_vehicle`] of a tree parsed already (by
+/// [`parse_config_tree`](crate::parse_config_tree)) and perhaps edited:
+/// a sweep parses each base file once and loads every case from a copy of
+/// the tree with the case's values set, through these same checks.
+/// `bytes` are recorded as the vehicle file's input.
+pub fn parse_vehicle_tree(root: &Node, bytes: &[u8], display: &str, base_dir: &Path, files: &dyn FileSource) -> Result<VehicleConfig, ConfigError> {
     let mut d = Diags::new(display);
-    crate::check_file_kind(&root, &mut d, "vehicle", VEHICLE_SECTIONS, TESTCASE_ONLY, "--testcase")?;
-    let mut top = MapView::new(Some(&root), "", &mut d);
+    crate::check_file_kind(root, &mut d, "vehicle", VEHICLE_SECTIONS, TESTCASE_ONLY, "--testcase")?;
+    let mut top = MapView::new(Some(root), "", &mut d);
 
     let body = read_section(&mut top, &mut d, "vehicle", true, Body::read_fields, Body::KEYS, &[]);
     let battery = read_section(&mut top, &mut d, "battery", true, Battery::read_fields, Battery::KEYS, &[]);
@@ -158,7 +167,7 @@ pub fn parse_vehicle(bytes: &[u8], display: &str, base_dir: &Path, files: &dyn F
     let trusted_signers = crate::trust::read_trusted_signers(&mut top, &mut d);
     top.finish(&mut d, VEHICLE_SECTIONS, SECTION_INERT);
 
-    let sect = |name: &str| crate::section_node(&root, name);
+    let sect = |name: &str| crate::section_node(root, name);
     if thermal.battery_model == BatteryThermalKind::Trend {
         warn_present(&mut d, sect("battery"), "battery", BATTERY_INERT_FIELDS);
     }

@@ -102,6 +102,7 @@ pub fn read_spec(text: &str, display: &str) -> Result<Spec, ConfigError> {
     let testcases = read_files(view.take("testcases"), &mut d, "testcases", sweep.pos, "testcases/wltc.yaml");
     let combine_node = view.take("combine");
     let combine = read_combine(combine_node, &mut d);
+    let parameters_pos = view.key_pos("parameters");
     let parameters_node = view.take("parameters");
     let parameters = read_parameters(parameters_node, &mut d, combine);
     let outputs = read_outputs(view.take("outputs"), &mut d);
@@ -110,7 +111,7 @@ pub fn read_spec(text: &str, display: &str) -> Result<Spec, ConfigError> {
         return Err(ConfigError { diagnostics: d.items });
     }
     let per_pair = per_pair(&parameters, combine, &mut d, combine_node.map_or(sweep.pos, |n| n.pos));
-    let count = per_pair.and_then(|p| count_cases(vehicles.len() as u64, testcases.len() as u64, p, &parameters, combine, &mut d, parameters_node.or(combine_node).map_or(sweep.pos, |n| n.pos)));
+    let count = per_pair.and_then(|p| count_cases(vehicles.len() as u64, testcases.len() as u64, p, &parameters, combine, &mut d, parameters_pos.or(combine_node.map(|n| n.pos)).unwrap_or(sweep.pos)));
     match (per_pair, count) {
         (Some(per_pair), Some(count)) if !d.has_errors() => Ok(Spec { name, description, vehicles, testcases, parameters, combine, outputs, per_pair, count }),
         _ => Err(ConfigError { diagnostics: d.items }),
@@ -317,6 +318,8 @@ fn read_range(node: &Node, d: &mut Diags, at: &str, sampled: bool) -> Option<Val
                 d.error(Some(pos), &format!("{at}.{k}"), format!("`{k}` has no place under `combine: sample`"), Some("the sampler places the values: give only `from` and `to`".into()));
             }
         }
+    } else if d.items.len() > errors_before {
+        // An unknown key is likely the misspelt `step` or `n`: say that only.
     } else if get("step").is_some() && get("n").is_some() {
         d.error(get("n").map(|(p, _)| p), &format!("{at}.n"), "give `step` or `n`, not both", Some(range_forms(false)));
     } else if get("step").is_none() && get("n").is_none() {

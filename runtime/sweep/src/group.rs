@@ -68,7 +68,14 @@ impl Groups {
         for (error, n) in [(false, hidden[0]), (true, hidden[1])].into_iter().filter(|(_, n)| *n > 0) {
             let what = if error { "errors" } else { "warnings" };
             let severity = if error { Severity::Error } else { Severity::Warning };
-            out.push(Diagnostic { severity, file: String::new(), pos: None, yaml_path: String::new(), message: format!("{n} further distinct {what} are not shown (the first {MAX_GROUPS} are above)"), hint: None });
+            out.push(Diagnostic {
+                severity,
+                file: String::new(),
+                pos: None,
+                yaml_path: String::new(),
+                message: format!("{n} further distinct {what} are not shown (the first {MAX_GROUPS} are above)"),
+                hint: None,
+            });
         }
         out
     }

@@ -127,7 +127,8 @@ fn sweep_node<'n>(root: &'n Node, d: &mut Diags) -> Option<&'n Node> {
         return None;
     };
     for (k, _) in entries.iter().filter(|(k, _)| k.name != "sweep") {
-        let hint = if k.name == "vehicle" || k.name == "testcase" { "this looks like a vehicle or testcase file; pass the sweep file that names it" } else { "a sweep file holds one `sweep:` mapping" };
+        let hint =
+            if k.name == "vehicle" || k.name == "testcase" { "this looks like a vehicle or testcase file; pass the sweep file that names it" } else { "a sweep file holds one `sweep:` mapping" };
         d.error(Some(k.pos), &k.name, format!("unknown key `{}`", excerpt(&k.name)), Some(hint.into()));
     }
     let sweep = entries.iter().find(|(k, _)| k.name == "sweep").map(|(_, v)| v);
@@ -348,14 +349,24 @@ fn read_range(node: &Node, d: &mut Diags, at: &str, sampled: bool) -> Option<Val
     let step = step?;
     let step_pos = get("step").map(|(_, v)| v.pos);
     if step <= 0.0 {
-        d.error(step_pos, &format!("{at}.step"), format!("expected a number > 0, found {}", compact(step)), Some("`step` is the distance between values; ranges run upwards from `from` to `to`".into()));
+        d.error(
+            step_pos,
+            &format!("{at}.step"),
+            format!("expected a number > 0, found {}", compact(step)),
+            Some("`step` is the distance between values; ranges run upwards from `from` to `to`".into()),
+        );
         return None;
     }
     match Stepped::new(from, to, step, MAX_CASES) {
         Some(s) => Some(Values::Stepped(s)),
         None => {
             let values = ((to - from) / step).floor() + 1.0;
-            d.error(Some(node.pos), at, format!("the range has {} values; a sweep has at most {MAX_CASES} cases", compact(values)), Some("is the step a thousand times too small? use a larger `step`, or `n` to say how many values".into()));
+            d.error(
+                Some(node.pos),
+                at,
+                format!("the range has {} values; a sweep has at most {MAX_CASES} cases", compact(values)),
+                Some("is the step a thousand times too small? use a larger `step`, or `n` to say how many values".into()),
+            );
             None
         }
     }
@@ -372,10 +383,15 @@ fn range_forms(sampled: bool) -> String {
 /// Cases per vehicle × testcase pair, or `None` after an error.
 fn per_pair(parameters: &[Parameter], combine: Combine, d: &mut Diags, combine_pos: Pos) -> Option<u64> {
     match combine {
-        Combine::Grid => parameters.iter().try_fold(1u64, |acc, p| acc.checked_mul(p.values.len())).or(Some(u64::MAX)),
+        Combine::Grid => parameters.iter().try_fold(1u64, |acc, p| acc.checked_mul(p.values.count())).or(Some(u64::MAX)),
         Combine::Sample { n, .. } => {
             if !parameters.iter().any(|p| matches!(p.values, Values::Interval { .. })) {
-                d.error(Some(combine_pos), "sweep.combine", "`sample` needs at least one parameter with a range", Some("give a parameter as `{from: 60, to: 80}`; the sampler places its values".into()));
+                d.error(
+                    Some(combine_pos),
+                    "sweep.combine",
+                    "`sample` needs at least one parameter with a range",
+                    Some("give a parameter as `{from: 60, to: 80}`; the sampler places its values".into()),
+                );
                 return None;
             }
             Some(n)
@@ -385,18 +401,18 @@ fn per_pair(parameters: &[Parameter], combine: Combine, d: &mut Diags, combine_p
             for p in parameters.iter().filter(|p| !p.fixed) {
                 match first {
                     None => first = Some(p),
-                    Some(f) if f.values.len() != p.values.len() => {
+                    Some(f) if f.values.count() != p.values.count() => {
                         d.error(
                             Some(p.value_pos),
                             &format!("sweep.parameters.{}", p.name),
-                            format!("has {} values but `{}` (line {}) has {}", p.values.len(), f.name, f.key_pos.line, f.values.len()),
+                            format!("has {} values but `{}` (line {}) has {}", p.values.count(), f.name, f.key_pos.line, f.values.count()),
                             Some("under `combine: zip` case k takes the k-th value of every parameter, so every list and range needs the same length (a single value is used in every case)".into()),
                         );
                     }
                     Some(_) => {}
                 }
             }
-            Some(first.map_or(1, |f| f.values.len()))
+            Some(first.map_or(1, |f| f.values.count()))
         }
     }
 }
@@ -412,8 +428,8 @@ fn count_cases(vehicles: u64, testcases: u64, per_pair: u64, parameters: &[Param
     match combine {
         Combine::Grid => {
             for p in parameters {
-                product *= p.values.len() as f64;
-                factors.push(format!("{} {}", p.values.len(), p.name));
+                product *= p.values.count() as f64;
+                factors.push(format!("{} {}", p.values.count(), p.name));
             }
         }
         _ => {

@@ -57,9 +57,8 @@ impl Sweep {
     pub fn load(path: &Path, fs: &dyn FileSource) -> Result<Sweep, ConfigError> {
         let display = path.display().to_string();
         let bytes = vehron_config::read_config_file(path, &display)?;
-        let text = std::str::from_utf8(&bytes).map_err(|e| {
-            ConfigError::single(&display, None, "", format!("is not UTF-8 text (invalid byte at offset {})", e.valid_up_to()), Some("save the file as UTF-8".into()))
-        })?;
+        let text = std::str::from_utf8(&bytes)
+            .map_err(|e| ConfigError::single(&display, None, "", format!("is not UTF-8 text (invalid byte at offset {})", e.valid_up_to()), Some("save the file as UTF-8".into())))?;
         let spec = read_spec(text, &display)?;
         let sweep_input = input("sweep", &display, &fs.record(path), &bytes);
         let folder = path.parent().unwrap_or(Path::new(""));
@@ -150,8 +149,8 @@ impl Sweep {
                 // Mixed radix, the last parameter varying fastest.
                 let mut rest = r;
                 for (k, p) in ks.iter_mut().zip(params).rev() {
-                    *k = rest % p.values.len();
-                    rest /= p.values.len();
+                    *k = rest % p.values.count();
+                    rest /= p.values.count();
                 }
             }
             Combine::Zip => ks.iter_mut().zip(params).filter(|(_, p)| !p.fixed).for_each(|(k, _)| *k = r),
@@ -252,12 +251,12 @@ impl Sweep {
 
 fn parameter_json(p: &Parameter) -> Json {
     let values = match &p.values {
-        Values::List(items) => json!(items.iter().map(|n| crate::base::node_json(n)).collect::<Vec<_>>()),
+        Values::List(items) => json!(items.iter().map(crate::base::node_json).collect::<Vec<_>>()),
         Values::Stepped(st) => json!({"from": st.from, "to": st.to, "step": st.step}),
         Values::Spaced { from, to, n } => json!({"from": from, "to": to, "n": n}),
         Values::Interval { from, to } => json!({"from": from, "to": to}),
     };
-    let count = if matches!(p.values, Values::Interval { .. }) { Json::Null } else { json!(p.values.len()) };
+    let count = if matches!(p.values, Values::Interval { .. }) { Json::Null } else { json!(p.values.count()) };
     json!({"name": p.name, "file": p.target.as_str(), "key": p.path.join("."), "values": values, "count": count})
 }
 

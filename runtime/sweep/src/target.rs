@@ -49,10 +49,7 @@ pub fn resolve(name: &str) -> Result<(Target, Vec<String>), Unresolved> {
     let hits: Vec<Target> = [Target::Vehicle, Target::Testcase].into_iter().filter(|t| declares(*t, &parts)).collect();
     match hits.as_slice() {
         [one] => Ok((*one, own(&parts))),
-        [_, _] => Err(Unresolved {
-            message: format!("`{name}` is a key of both the vehicle and the testcase file"),
-            hint: format!("say which: `vehicle.{name}` or `testcase.{name}`"),
-        }),
+        [_, _] => Err(Unresolved { message: format!("`{name}` is a key of both the vehicle and the testcase file"), hint: format!("say which: `vehicle.{name}` or `testcase.{name}`") }),
         _ => Err(unknown(name, &parts)),
     }
 }

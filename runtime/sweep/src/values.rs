@@ -49,7 +49,7 @@ impl Stepped {
             Some((_, [f, t, s])) => (t - f) / s,
             None => {
                 let q = (to - from) / step;
-                if !(q < limit as f64) {
+                if q.is_nan() || q >= limit as f64 {
                     return None;
                 }
                 // A bound meant to be hit (0..1 by 0.1) may fall a hair short.
@@ -64,7 +64,7 @@ impl Stepped {
         Some(Stepped { from, to, step, decimal, count })
     }
 
-    pub fn len(&self) -> u64 {
+    pub fn count(&self) -> u64 {
         self.count
     }
 
@@ -109,10 +109,10 @@ fn decimals(x: f64) -> Option<i32> {
 }
 
 impl Values {
-    pub fn len(&self) -> u64 {
+    pub fn count(&self) -> u64 {
         match self {
             Values::List(items) => items.len() as u64,
-            Values::Stepped(s) => s.len(),
+            Values::Stepped(s) => s.count(),
             Values::Spaced { n, .. } => *n,
             // A sampled parameter takes as many values as there are samples.
             Values::Interval { .. } => 0,
@@ -170,7 +170,7 @@ mod tests {
     use super::*;
 
     fn all(s: &Stepped) -> Vec<f64> {
-        (0..s.len()).map(|k| s.value(k)).collect()
+        (0..s.count()).map(|k| s.value(k)).collect()
     }
 
     #[test]
@@ -195,7 +195,7 @@ mod tests {
     fn huge_ranges_are_refused_without_being_listed() {
         assert!(Stepped::new(0.0, 1e300, 1.0, 1_000_000).is_none());
         assert!(Stepped::new(0.0, 1e6, 1.0, 1_000_000).is_none());
-        assert_eq!(Stepped::new(0.0, 999_999.0, 1.0, 1_000_000).unwrap().len(), 1_000_000);
+        assert_eq!(Stepped::new(0.0, 999_999.0, 1.0, 1_000_000).unwrap().count(), 1_000_000);
     }
 
     #[test]

@@ -133,8 +133,14 @@ fn files_that_are_not_sweeps_are_refused_whole() {
         ("sweep:\n  name: n\n  vehicles: [a.yaml, a.yaml]\n  testcases: t.yaml\n", "`a.yaml` is listed twice (first at line 3)"),
         ("sweep:\n  name: n\n  vehicles: a.yaml\n  testcases: t.yaml\n  combine: grdi\n", "hint: did you mean `grid`?"),
         ("sweep:\n  name: n\n  vehicles: a.yaml\n  testcases: t.yaml\n  parameters: {battery.capacity_kwh: [[1]]}\n", "expected a number, a text or true/false, found a list"),
-        ("sweep:\n  name: n\n  vehicles: a.yaml\n  testcases: t.yaml\n  parameters: {battery.capacity_kwh: {from: 0, to: 1e300, step: 1}}\n", "the range has 1e300 values; a sweep has at most 1000000 cases"),
-        ("sweep:\n  name: n\n  vehicles: a.yaml\n  testcases: t.yaml\n  parameters: {battery.capacity_kwh: [1], vehicle.battery.capacity_kwh: [2]}\n", "sets the same key as `battery.capacity_kwh` (line 5)"),
+        (
+            "sweep:\n  name: n\n  vehicles: a.yaml\n  testcases: t.yaml\n  parameters: {battery.capacity_kwh: {from: 0, to: 1e300, step: 1}}\n",
+            "the range has 1e300 values; a sweep has at most 1000000 cases",
+        ),
+        (
+            "sweep:\n  name: n\n  vehicles: a.yaml\n  testcases: t.yaml\n  parameters: {battery.capacity_kwh: [1], vehicle.battery.capacity_kwh: [2]}\n",
+            "sets the same key as `battery.capacity_kwh` (line 5)",
+        ),
     ];
     for (i, (text, expected)) in cases.iter().enumerate() {
         let path = dir.join(format!("s{i}.yaml"));

@@ -53,6 +53,9 @@
 //! - `{from, to}` under `combine: sample` (the sampler places the values);
 //! - a single value: held in every case (a column of the tables still).
 //!
+//! A value that is a path (`route.drive_cycle_file: [a.csv, b.csv]`) is
+//! read as if written in the base file: relative to the base file's folder.
+//!
 //! Each case's values are set into a copy of the base file's parsed tree
 //! and loaded by the same loader as a hand-written file. A finding about
 //! a set value (a type mismatch, a value out of range) is reported at

@@ -151,6 +151,15 @@ mod tests {
     }
 
     #[test]
+    fn the_strata_and_jitter_are_pinned_so_every_machine_draws_the_same() {
+        // Computed by an independent implementation of the same algorithm
+        // (SplitMix64, Fisher–Yates by multiply-high, 24-bit jitter).
+        let s = Sampler::new(Method::Lhs, 8, 7, vec![(0.0, 8.0), (0.0, 8.0)]);
+        assert_eq!(s.strata, [[7, 4, 6, 1, 2, 5, 0, 3], [4, 1, 5, 3, 6, 7, 0, 2]]);
+        assert_eq!((0..3).map(|k| s.value(0, k)).collect::<Vec<_>>(), [7.344788432121277, 4.492161273956299, 6.505514919757843]);
+    }
+
+    #[test]
     fn samples_follow_the_seed_only() {
         let a = Sampler::new(Method::Lhs, 50, 7, vec![(0.0, 1.0)]);
         let b = Sampler::new(Method::Lhs, 50, 7, vec![(0.0, 1.0)]);

@@ -6,7 +6,7 @@ use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::path::Path;
 use vehron_config::{FileError, FileSource, Filesystem, Resolved};
-use vehron_sweep::{CaseSource, Packages, Sweep};
+use vehron_sweep::{CaseSource, Packages, Sweep, SweptValue};
 
 #[test]
 fn the_spec_is_recorded_normalised_with_its_count() {
@@ -107,4 +107,19 @@ fn a_packaged_testcase_is_named_without_a_folder() {
     assert_eq!(paths, ["packaged:wltc_class3b.yaml", "packaged:wltc_class3b.csv"]);
     assert!(s.warnings().is_empty(), "{:?}", s.warnings());
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_swept_path_is_read_from_the_base_files_folder_and_once() {
+    let fs = Counting { inner: Filesystem { packaged: None }, reads: RefCell::new(BTreeMap::new()) };
+    let s = Sweep::load(&fixture("cycles.yaml"), &fs).unwrap();
+    assert_eq!(fs.reads.borrow().get("udds.csv"), Some(&1));
+    let names: Vec<String> = (0..2).map(|i| s.prepare(i).unwrap().testcase.cycle.unwrap().name).collect();
+    assert_eq!(names, ["wltc_class3b", "udds"]);
+    assert_eq!(s.prepare(1).unwrap().values[0], SweptValue::Text("../drive_cycles/udds.csv".into()));
+    let roles: Vec<String> = s.inputs().into_iter().map(|i| i.role).collect();
+    assert_eq!(roles, ["sweep", "vehicle", "testcase", "drive_cycle", "drive_cycle"]);
+    // The loader's warning about a set key is the sweep file's, once.
+    let warnings: Vec<String> = s.warnings().iter().map(|w| w.to_string()).collect();
+    assert_eq!(warnings, ["warning: ../../tests/fixtures/sweep/cycles.yaml:8:21: sweep.parameters.battery.r1_ohm: only affects the ecm_2rc model; this battery is `rint` (in all 2 cases)"]);
 }

@@ -97,4 +97,4 @@ pub mod values;
 pub use case::{CaseSource, PreparedCase, SweptValue};
 pub use shard::Shard;
 pub use spec::{Outputs, Packages, MAX_CASES};
-pub use sweep::{Sweep, SweepInput};
+pub use sweep::{PairCheckFn, Sweep, SweepInput};

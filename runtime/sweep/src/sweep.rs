@@ -14,6 +14,10 @@ use std::path::Path;
 use vehron_config::yaml::{Node, Pos};
 use vehron_config::{ConfigError, Diagnostic, FileSource, Severity, TestcaseConfig, VehicleConfig};
 
+/// A check of a case's vehicle and testcase together: `Err` says why
+/// they cannot run (see [`Sweep::load_checked`]).
+pub type PairCheckFn<'a> = dyn Fn(&VehicleConfig, &TestcaseConfig) -> Result<(), String> + 'a;
+
 /// One input of a sweep as `sweep.json` lists it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepInput {
@@ -55,6 +59,14 @@ impl Sweep {
     /// every case. `Err` lists every problem, each once, with the cases
     /// that have it.
     pub fn load(path: &Path, fs: &dyn FileSource) -> Result<Sweep, ConfigError> {
+        Self::load_checked(path, fs, &|_, _| Ok(()))
+    }
+
+    /// [`Sweep::load`], also running `pair` on every case's vehicle and
+    /// testcase (the checks that need both files, such as the engine's
+    /// run planning), so a pair that cannot run is refused with the rest
+    /// before anything runs. Its messages are grouped like the loader's.
+    pub fn load_checked(path: &Path, fs: &dyn FileSource, pair: &PairCheckFn<'_>) -> Result<Sweep, ConfigError> {
         let display = path.display().to_string();
         let bytes = vehron_config::read_config_file(path, &display)?;
         let text = std::str::from_utf8(&bytes)
@@ -79,14 +91,14 @@ impl Sweep {
         let sampler = sampler(&spec);
         let mut sweep = Sweep { spec, display, sweep_input, vehicles, testcases, sampler, names, reads: Frozen::default(), warnings };
         let recording = Recording::new(fs, reads);
-        sweep.validate(&recording)?;
+        sweep.validate(&recording, pair)?;
         sweep.reads = Frozen(recording.into_reads());
         Ok(sweep)
     }
 
     /// Loads every case once (the base files without parameters once in
     /// all), grouping the findings.
-    fn validate(&mut self, files: &Recording<'_>) -> Result<(), ConfigError> {
+    fn validate(&mut self, files: &Recording<'_>, pair: &PairCheckFn<'_>) -> Result<(), ConfigError> {
         for b in &mut self.vehicles {
             b.load_fixed(&self.spec.parameters, files);
         }
@@ -97,9 +109,21 @@ impl Sweep {
         for index in 0..self.spec.count {
             let (v, t, r) = self.split(index);
             let assigned = self.assigned(r);
-            for found in [self.findings(&self.vehicles[v], &assigned, files), self.findings(&self.testcases[t], &assigned, files)] {
-                let (Ok(items) | Err(items)) = found;
-                for d in &items {
+            let vehicle = self.build(&self.vehicles[v], &assigned, files);
+            let testcase = self.build(&self.testcases[t], &assigned, files);
+            if let (Ok(vehicle), Ok(testcase)) = (&vehicle, &testcase) {
+                if let Err(text) = pair(vehicle, testcase) {
+                    errors.add(&self.pair_error(&text), index);
+                }
+            }
+            let vehicle = vehicle.as_deref().map(Loaded::warnings);
+            let testcase = testcase.as_deref().map(Loaded::warnings);
+            for found in [vehicle, testcase] {
+                let items = match &found {
+                    Ok(warnings) => *warnings,
+                    Err(e) => e.diagnostics.as_slice(),
+                };
+                for d in items {
                     if d.severity == Severity::Error {
                         errors.add(d, index);
                     } else {
@@ -123,13 +147,12 @@ impl Sweep {
         Ok(())
     }
 
-    /// The findings of one base file in a case (a shared load's, or a
-    /// fresh load's): `Ok` warnings, or `Err` every diagnostic.
-    fn findings<T: Loaded>(&self, base: &Base<T>, assigned: &[Assigned], files: &dyn FileSource) -> Result<Vec<Diagnostic>, Vec<Diagnostic>> {
-        match self.build(base, assigned, files) {
-            Ok(config) => Ok(config.warnings().to_vec()),
-            Err(e) => Err(e.diagnostics),
-        }
+    /// A pair check's message (already located in the base files) as one
+    /// diagnostic of the sweep file.
+    fn pair_error(&self, text: &str) -> Diagnostic {
+        let text = text.strip_prefix("error: ").unwrap_or(text).replace("\n  hint:", "; hint:").replace('\n', " ");
+        let message = format!("the vehicle and testcase cannot run together: {text}");
+        vehron_config::ConfigError::single(&self.display, None, "", message, None).diagnostics.remove(0)
     }
 
     /// Case `index` as (vehicle, testcase, combination of values).

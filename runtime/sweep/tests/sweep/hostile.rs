@@ -150,3 +150,32 @@ fn files_that_are_not_sweeps_are_refused_whole() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_pair_check_runs_on_every_case_and_its_refusals_are_grouped() {
+    use vehron_config::{TestcaseConfig, VehicleConfig};
+    let check = |v: &VehicleConfig, _: &TestcaseConfig| {
+        if v.battery.capacity_kwh > 75.0 {
+            Err("error: car.yaml:9:3: battery.capacity_kwh: too big for this test\n  hint: use a smaller pack".to_string())
+        } else {
+            Ok(())
+        }
+    };
+    let fs = vehron_config::Filesystem { packaged: None };
+    let e = vehron_sweep::Sweep::load_checked(&crate::fixture("grid.yaml"), &fs, &check).err().unwrap().to_string();
+    assert_eq!(
+        e,
+        "error: ../../tests/fixtures/sweep/grid.yaml: the vehicle and testcase cannot run together: car.yaml:9:3: battery.capacity_kwh: too big for this test; hint: use a smaller pack (in 10 of 30 cases: c20, c21, c22, c23, c24, …)"
+    );
+    assert!(vehron_sweep::Sweep::load_checked(&crate::fixture("grid.yaml"), &fs, &|_, _| Ok(())).is_ok());
+}
+
+#[test]
+fn the_engines_planning_refuses_a_pair_before_anything_runs() {
+    let fs = vehron_config::Filesystem { packaged: None };
+    let plan = |v: &vehron_config::VehicleConfig, t: &vehron_config::TestcaseConfig| vehron_engine::Plan::new(v, t).map(|_| ());
+    let e = vehron_sweep::Sweep::load_checked(&crate::fixture("short_tau.yaml"), &fs, &plan).err().unwrap().to_string();
+    assert!(e.starts_with("error: ../../tests/fixtures/sweep/short_tau.yaml: the vehicle and testcase cannot run together: "), "{e}");
+    assert!(e.contains("case_a_compact_fastback_84kwh.yaml: thermal.coolant_tau_s: must be > 10 s, found 0.05 s"), "{e}");
+    assert!(e.ends_with("(in 1 of 2 cases: c1)"), "{e}");
+}

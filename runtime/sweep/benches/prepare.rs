@@ -28,6 +28,11 @@ fn main() {
     let n = sweep.len();
     assert_eq!(n, 10_000);
 
+    let start = Instant::now();
+    let plan = |v: &vehron_config::VehicleConfig, t: &vehron_config::TestcaseConfig| vehron_engine::Plan::new(v, t).map(|_| ());
+    Sweep::load_checked(&path, &fs, &plan).expect("every pair plans");
+    let checked_s = start.elapsed().as_secs_f64();
+
     let runs = 3;
     let mut best_s = f64::INFINITY;
     for _ in 0..runs {
@@ -38,6 +43,7 @@ fn main() {
         best_s = best_s.min(start.elapsed().as_secs_f64());
     }
     println!("sweep load + validation of {n} cases: {:.3} s ({:.1} µs per case)", load_s, load_s / n as f64 * 1e6);
+    println!("the same with the engine's Plan::new as pair check: {:.3} s ({:.1} µs per case)", checked_s, checked_s / n as f64 * 1e6);
     println!("prepare, one thread, best of {runs}: {:.3} s ({:.1} µs per case)", best_s, best_s / n as f64 * 1e6);
     let _ = std::fs::remove_dir_all(&dir);
 }

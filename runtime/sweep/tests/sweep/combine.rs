@@ -61,3 +61,26 @@ fn lhs_puts_one_sample_in_each_stratum_of_each_range_and_follows_the_seed() {
     let again = load("lhs.yaml").unwrap();
     assert_eq!((0..10).map(|i| numbers(&again.prepare(i).unwrap())).collect::<Vec<_>>(), samples);
 }
+
+#[test]
+fn vehicles_vary_slowest_then_testcases_then_parameters() {
+    let s = load("two_of_each.yaml").unwrap();
+    let short = |label: &str| std::path::Path::new(label).file_stem().unwrap().to_string_lossy().into_owned();
+    let got: Vec<(String, String, String, f64)> = (0..s.len())
+        .map(|i| {
+            let c = s.prepare(i).unwrap();
+            (c.id.clone(), short(&c.vehicle_label), short(&c.testcase_label), numbers(&c)[0])
+        })
+        .collect();
+    let (a, d) = ("case_a_compact_fastback_84kwh", "case_d_city_hatchback_52kwh");
+    let expected =
+        [(a, "wltc_class3b", 60.0), (a, "wltc_class3b", 70.0), (a, "midc", 60.0), (a, "midc", 70.0), (d, "wltc_class3b", 60.0), (d, "wltc_class3b", 70.0), (d, "midc", 60.0), (d, "midc", 70.0)];
+    let expected: Vec<(String, String, String, f64)> = expected.iter().enumerate().map(|(i, (v, t, x))| (format!("c{i}"), v.to_string(), t.to_string(), *x)).collect();
+    assert_eq!(got, expected);
+    assert_eq!(s.prepare(6).unwrap().vehicle.body.name, load_vehicle_name("case_d_city_hatchback_52kwh"));
+}
+
+fn load_vehicle_name(stem: &str) -> String {
+    let path = format!("../../resources/vehicles/{stem}.yaml");
+    vehron_config::load_vehicle(std::path::Path::new(&path), &vehron_config::Filesystem { packaged: None }).unwrap().body.name
+}

@@ -107,9 +107,9 @@ pub fn read_spec(text: &str, display: &str) -> Result<Spec, ConfigError> {
     let parameters = read_parameters(parameters_node, &mut d, combine);
     let outputs = read_outputs(view.take("outputs"), &mut d);
     view.finish(&mut d, SWEEP_KEYS, &[]);
-    if d.has_errors() {
-        return Err(ConfigError { diagnostics: d.items });
-    }
+    // Counted even after other errors, so a sweep far too large says so
+    // with them (parameters refused above count as one value, so the
+    // count shown is a lower bound).
     let per_pair = per_pair(&parameters, combine, &mut d, combine_node.map_or(sweep.pos, |n| n.pos));
     let count = per_pair.and_then(|p| count_cases(vehicles.len() as u64, testcases.len() as u64, p, &parameters, combine, &mut d, parameters_pos.or(combine_node.map(|n| n.pos)).unwrap_or(sweep.pos)));
     match (per_pair, count) {
@@ -386,6 +386,10 @@ fn per_pair(parameters: &[Parameter], combine: Combine, d: &mut Diags, combine_p
         Combine::Grid => parameters.iter().try_fold(1u64, |acc, p| acc.checked_mul(p.values.count())).or(Some(u64::MAX)),
         Combine::Sample { n, .. } => {
             if !parameters.iter().any(|p| matches!(p.values, Values::Interval { .. })) {
+                // After other errors the range may be among the parameters refused.
+                if d.has_errors() {
+                    return None;
+                }
                 d.error(
                     Some(combine_pos),
                     "sweep.combine",

@@ -141,6 +141,11 @@ fn files_that_are_not_sweeps_are_refused_whole() {
             "sweep:\n  name: n\n  vehicles: a.yaml\n  testcases: t.yaml\n  parameters: {battery.capacity_kwh: [1], vehicle.battery.capacity_kwh: [2]}\n",
             "sets the same key as `battery.capacity_kwh` (line 5)",
         ),
+        (
+            "sweep:\n  name: n\n  vehicles: a.yaml\n  testcases: t.yaml\n  parameters: {battery.capacity_kwh: 70}\n  combine: {sample: {n: 5}}\n",
+            "6:12: sweep.combine: `sample` needs at least one parameter with a range",
+        ),
+        ("sweep:\n  name: n\n  vehicles: a.yaml\n  testcases: t.yaml\n  combine: sample\n", "sweep.combine: `sample` needs its settings"),
     ];
     for (i, (text, expected)) in cases.iter().enumerate() {
         let path = dir.join(format!("s{i}.yaml"));
@@ -178,4 +183,23 @@ fn the_engines_planning_refuses_a_pair_before_anything_runs() {
     assert!(e.starts_with("error: ../../tests/fixtures/sweep/short_tau.yaml: the vehicle and testcase cannot run together: "), "{e}");
     assert!(e.contains("case_a_compact_fastback_84kwh.yaml: thermal.coolant_tau_s: must be > 10 s, found 0.05 s"), "{e}");
     assert!(e.ends_with("(in 1 of 2 cases: c1)"), "{e}");
+}
+
+#[test]
+fn a_sweep_far_too_large_says_so_with_its_other_errors() {
+    let dir = std::env::temp_dir().join(format!("vehron-sweep-large-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = "sweep:\n  name: x\n  vehicles: a.yaml\n  testcases: b.yaml\n  combin: zip\n  parameters:\n    battery.capacity_kwh: {from: 1, to: 1001, step: 1}\n    vehicle.mass_kg: {from: 1001, to: 2000, step: 1}\n    battery.soc_mn: [0.1]\n";
+    std::fs::write(dir.join("s.yaml"), text).unwrap();
+    let e = vehron_sweep::Sweep::load(&dir.join("s.yaml"), &vehron_config::Filesystem { packaged: None }).err().unwrap();
+    let lines: Vec<String> = e.errors().map(|d| format!("{}:{}: {}", d.pos.unwrap().line, d.yaml_path, d.message)).collect();
+    assert_eq!(
+        lines,
+        [
+            "9:sweep.parameters.battery.soc_mn: `battery.soc_mn` is not a key of the vehicle or the testcase file",
+            "5:sweep.combin: unknown key `combin`",
+            "6:sweep.parameters: the sweep makes 1001000 cases (1 vehicle × 1 testcase × 1001 battery.capacity_kwh × 1000 vehicle.mass_kg); the limit is 1000000",
+        ]
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -2,7 +2,10 @@
 //! a 100 × 100 grid over two parameters of one vehicle against WLTC
 //! class 3b. `cargo bench -p vehron-sweep --bench prepare` prints the
 //! figures; the target is at most 100 µs per case (10 000 cases
-//! validated in at most 1 s).
+//! validated in at most 1 s). Measured on the shared 2-core machine,
+//! 2026-12-23: validation 43–78 µs per case (60 µs with the engine's
+//! Plan::new as pair check), prepare 36–78 µs per case, of which the
+//! loader itself is about 22 µs and cloning the testcase 11 µs.
 
 use std::path::Path;
 use std::time::Instant;

@@ -10,6 +10,25 @@ pub enum SweptValue {
     Bool(bool),
 }
 
+impl SweptValue {
+    pub fn kind(&self) -> ValueKind {
+        match self {
+            SweptValue::Number(_) => ValueKind::Number,
+            SweptValue::Text(_) => ValueKind::Text,
+            SweptValue::Bool(_) => ValueKind::Bool,
+        }
+    }
+}
+
+/// What a parameter's values are, which fixes its column type in the
+/// tables before any case runs (so every shard writes the same schema).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ValueKind {
+    Number,
+    Text,
+    Bool,
+}
+
 /// A case ready to run.
 pub struct PreparedCase {
     /// Position in the sweep, from 0; the tables are sorted by it.
@@ -39,4 +58,17 @@ pub trait CaseSource: Sync {
     /// Builds case `index`. Every case is validated before a sweep runs,
     /// so an error here is reported against that case alone.
     fn prepare(&self, index: u64) -> Result<PreparedCase, String>;
+    /// The kind of each parameter, in the order of
+    /// [`parameter_names`](Self::parameter_names). A source that knows
+    /// them (a sweep file does) should say so; this default reads them
+    /// from the first case, by index, that prepares, so it is the same on
+    /// every shard, and takes text when none of the first thousand prepares.
+    fn parameter_kinds(&self) -> Vec<ValueKind> {
+        let n = self.parameter_names().len();
+        (0..self.len().min(1000))
+            .find_map(|i| self.prepare(i).ok())
+            .map(|c| c.values.iter().map(SweptValue::kind).collect::<Vec<_>>())
+            .filter(|k| k.len() == n)
+            .unwrap_or_else(|| vec![ValueKind::Text; n])
+    }
 }

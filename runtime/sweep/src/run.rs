@@ -1,0 +1,270 @@
+//! The batch runner: every case of a shard on worker threads, summary
+//! only, into the journal, then the tables in case order.
+//!
+//! Each worker has its own slot factory (a WebAssembly host need not be
+//! shared between threads) and takes the next case from a shared
+//! counter. Finished rows go over a bounded channel to the calling
+//! thread, which alone writes the journal and reports progress. A row is
+//! a function of its case only, and the tables are written from the
+//! journal sorted by case index, so nothing depends on the thread count
+//! or the order in which cases finish.
+
+use crate::case::CaseSource;
+use crate::columns::Layout;
+use crate::error::SweepError;
+use crate::journal::{self, Header, Journal, SyncPolicy, JOURNAL_FILE};
+use crate::meta::{self, Counts, SweepIdentity};
+use crate::row::{self, Row};
+use crate::shard::Shard;
+use crate::tables::{TableMeta, Tables};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::mpsc;
+use std::time::Instant;
+use vehron_engine::{Recorder, Simulation, SlotFactory};
+
+/// Makes one worker's slot factory.
+pub type FactoryFn<'a> = dyn Fn() -> Box<dyn SlotFactory> + Sync + 'a;
+
+pub struct RunOptions<'a> {
+    /// The sweep's folder: journal, tables and sweep.json.
+    pub output: &'a Path,
+    /// Worker threads; 0 means one per available core.
+    pub jobs: usize,
+    pub shard: Shard,
+    pub identity: &'a SweepIdentity,
+    pub sync: SyncPolicy,
+}
+
+/// Seconds spent, summed over the workers for the per-case stages.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Timings {
+    /// Building cases (`CaseSource::prepare`).
+    pub prepare_s: f64,
+    /// Loading the models and running the engine.
+    pub engine_s: f64,
+    /// `summary_json` and its flattening into a row.
+    pub summary_s: f64,
+    /// Writing and syncing the journal (calling thread).
+    pub journal_s: f64,
+    /// Reading the journal back and writing both tables and sweep.json.
+    pub tables_s: f64,
+    /// The whole call.
+    pub wall_s: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct RunReport {
+    pub counts: Counts,
+    /// Cases found already done in the journal (a resumed sweep).
+    pub resumed: u64,
+    /// Cases run by this call.
+    pub ran: u64,
+    pub timings: Timings,
+    pub output: PathBuf,
+}
+
+impl RunReport {
+    pub fn all_ok(&self) -> bool {
+        self.counts.failed == 0
+    }
+}
+
+/// Runs the shard's cases not yet in the journal, then writes the
+/// tables and sweep.json. `progress(done, of)` is called from this
+/// thread after each case (and once at the start with the resumed count).
+pub fn run(source: &dyn CaseSource, opts: &RunOptions, factory: &FactoryFn, progress: &mut dyn FnMut(u64, u64)) -> Result<RunReport, SweepError> {
+    let start = Instant::now();
+    let layout = Layout::new(source.parameter_names(), &source.parameter_kinds()).map_err(|e| SweepError::input(e, "rename the parameter in the sweep file"))?;
+    let total = source.len();
+    let id = opts.identity;
+    let header = Header { program_version: id.program_version.clone(), spec_sha256: id.spec_sha256(), shard: opts.shard, total, layout: layout.clone() };
+    std::fs::create_dir_all(opts.output).map_err(|e| SweepError::io(opts.output, "create the output folder", &e))?;
+    let (mut journal, done) = Journal::open(opts.output, &header, opts.sync)?;
+    let mut done: Vec<u64> = done.iter().map(|e| e.index).collect();
+    done.sort_unstable();
+    let shard_len = opts.shard.len_of(total);
+    let resumed = done.len() as u64;
+    progress(resumed, shard_len);
+
+    let mut timings = Timings::default();
+    let ran = run_cases(source, &layout, opts, &done, factory, &mut journal, &mut timings, &mut |n| progress(resumed + n, shard_len))?;
+    drop(journal);
+
+    let t = Instant::now();
+    let counts = write_outputs(opts.output, &header, id)?;
+    timings.tables_s = t.elapsed().as_secs_f64();
+    timings.wall_s = start.elapsed().as_secs_f64();
+    Ok(RunReport { counts, resumed, ran, timings, output: opts.output.to_path_buf() })
+}
+
+/// One finished case and what its stages cost, seconds.
+struct Done {
+    row: Row,
+    stages_s: [f64; 3],
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run_cases(
+    source: &dyn CaseSource,
+    layout: &Layout,
+    opts: &RunOptions,
+    done: &[u64],
+    factory: &FactoryFn,
+    journal: &mut Journal,
+    timings: &mut Timings,
+    progress: &mut dyn FnMut(u64),
+) -> Result<u64, SweepError> {
+    let shard = opts.shard;
+    let shard_len = shard.len_of(source.len());
+    let todo = shard_len - done.len() as u64;
+    let jobs = if opts.jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { opts.jobs };
+    let jobs = jobs.min(todo.max(1) as usize);
+    let next = AtomicU64::new(0);
+    let stop = AtomicBool::new(false);
+    let version = opts.identity.program_version.as_str();
+    std::thread::scope(|s| {
+        // bounded: a slow disk holds the workers back instead of filling memory
+        let (tx, rx) = mpsc::sync_channel::<Done>(1024);
+        for _ in 0..jobs {
+            let tx = tx.clone();
+            let (next, stop) = (&next, &stop);
+            s.spawn(move || {
+                let mut slots = factory();
+                while !stop.load(Ordering::Relaxed) {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    if k >= shard_len {
+                        break;
+                    }
+                    let index = u64::from(shard.index) + k * u64::from(shard.count);
+                    if done.binary_search(&index).is_ok() {
+                        continue;
+                    }
+                    let mut stages_s = [0.0; 3];
+                    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_case(source, layout, index, &*slots, version, &mut stages_s)));
+                    let row = outcome.unwrap_or_else(|panic| {
+                        // the models may be left in any state: start afresh
+                        slots = factory();
+                        row::failed_row(layout, index, None, format!("internal error: the run panicked: {}", panic_text(&panic)))
+                    });
+                    if tx.send(Done { row, stages_s }).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(tx);
+        collect(rx, journal, timings, progress).inspect_err(|_| stop.store(true, Ordering::Relaxed))
+    })
+}
+
+/// Journals rows as they come, committing in batches; returns how many.
+fn collect(rx: mpsc::Receiver<Done>, journal: &mut Journal, timings: &mut Timings, progress: &mut dyn FnMut(u64)) -> Result<u64, SweepError> {
+    let mut n = 0;
+    loop {
+        match rx.recv_timeout(journal.due_in()) {
+            Ok(d) => {
+                let t = Instant::now();
+                journal.append(&d.row)?;
+                timings.journal_s += t.elapsed().as_secs_f64();
+                timings.prepare_s += d.stages_s[0];
+                timings.engine_s += d.stages_s[1];
+                timings.summary_s += d.stages_s[2];
+                n += 1;
+                progress(n);
+            }
+            Err(mpsc::RecvTimeoutError::Timeout) => journal.commit()?,
+            Err(mpsc::RecvTimeoutError::Disconnected) => break,
+        }
+    }
+    let t = Instant::now();
+    journal.commit()?;
+    timings.journal_s += t.elapsed().as_secs_f64();
+    Ok(n)
+}
+
+fn panic_text(p: &Box<dyn std::any::Any + Send>) -> String {
+    p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "(no message)".into())
+}
+
+/// One case, start to row. Stage times go into `stages_s`.
+fn run_case(source: &dyn CaseSource, layout: &Layout, index: u64, slots: &dyn SlotFactory, version: &str, stages_s: &mut [f64; 3]) -> Row {
+    let t = Instant::now();
+    let prepared = source.prepare(index);
+    stages_s[0] = t.elapsed().as_secs_f64();
+    let mut case = match prepared {
+        Ok(c) => c,
+        Err(e) => return row::failed_row(layout, index, None, e),
+    };
+    let mut row = match row::start(layout, &case) {
+        Ok(r) => r,
+        Err((mut r, why)) => {
+            row::fail(layout, &mut r, why);
+            return r;
+        }
+    };
+    let t = Instant::now();
+    let result = Simulation::new(&case.vehicle, &case.testcase, slots)
+        .map_err(|e| format!("cannot load the models: {e}"))
+        .and_then(|sim| sim.run(Recorder::none(), &mut |_, _| {}).map_err(|e| e.to_string()));
+    stages_s[1] = t.elapsed().as_secs_f64();
+    let run = match result {
+        Ok(r) => r,
+        Err(e) => {
+            row::fail(layout, &mut row, e);
+            return row;
+        }
+    };
+    let t = Instant::now();
+    // The summary's list of inputs is no figure of the case (sweep.json
+    // has the inputs), and hashing them for every case costs more than
+    // the rest of the summary.
+    case.vehicle.inputs.clear();
+    case.testcase.inputs.clear();
+    let inputs = vehron_case::CaseInputs { vehicle: &case.vehicle, testcase: &case.testcase, program_version: version };
+    let summary = vehron_case::summary_json(&inputs, &run);
+    if let Err(e) = row::fill_summary(layout, &mut row, &summary) {
+        row::fail(layout, &mut row, e);
+    }
+    stages_s[2] = t.elapsed().as_secs_f64();
+    row
+}
+
+/// Writes the tables from the journal in case order, then sweep.json.
+/// Used by [`run`] and by a resume that finds every case done.
+pub(crate) fn write_outputs(dir: &Path, header: &Header, id: &SweepIdentity) -> Result<Counts, SweepError> {
+    let path = dir.join(JOURNAL_FILE);
+    let scan = journal::scan(&path)?;
+    let mut entries = scan.entries;
+    entries.sort_unstable_by_key(|e| e.index);
+    let counts = write_tables(dir, &header.layout, id, &[(path, entries)], header.total, header.shard)?;
+    meta::write(dir, id, header.shard, counts, &header.layout)?;
+    Ok(counts)
+}
+
+/// Writes both tables from journals whose entries are each sorted by
+/// index, merging them in index order (one journal for a run, one per
+/// shard for a merge).
+pub(crate) fn write_tables(dir: &Path, layout: &Layout, id: &SweepIdentity, journals: &[(PathBuf, Vec<journal::Entry>)], total: u64, shard: Shard) -> Result<Counts, SweepError> {
+    let spec_sha256 = id.spec_sha256();
+    let mut tables = Tables::create(dir, layout, &TableMeta { program_version: &id.program_version, spec_sha256: &spec_sha256 })?;
+    let mut readers = journals.iter().map(|(p, _)| journal::RowReader::open(p)).collect::<Result<Vec<_>, _>>()?;
+    let mut pos = vec![0usize; journals.len()];
+    let mut counts = Counts { total, shard: shard.len_of(total), ..Counts::default() };
+    loop {
+        // the journal whose next case has the lowest index
+        let next = (0..journals.len()).filter(|&j| pos[j] < journals[j].1.len()).min_by_key(|&j| journals[j].1[pos[j]].index);
+        let Some(j) = next else { break };
+        let e = journals[j].1[pos[j]];
+        pos[j] += 1;
+        let row = readers[j].read(layout, &e)?;
+        if e.ok {
+            counts.ok += 1;
+        } else {
+            counts.failed += 1;
+        }
+        tables.push(&row)?;
+    }
+    tables.finish()?;
+    Ok(counts)
+}

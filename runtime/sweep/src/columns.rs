@@ -173,11 +173,7 @@ impl Layout {
 
     /// Reads [`to_json`](Self::to_json) back (for merge and resume).
     pub fn from_json(v: &Value, n_params: usize) -> Option<Layout> {
-        let columns = v
-            .as_array()?
-            .iter()
-            .map(|c| Some(Column { name: c.get("name")?.as_str()?.to_string(), kind: Kind::parse(c.get("type")?.as_str()?)? }))
-            .collect::<Option<Vec<_>>>()?;
+        let columns = v.as_array()?.iter().map(|c| Some(Column { name: c.get("name")?.as_str()?.to_string(), kind: Kind::parse(c.get("type")?.as_str()?)? })).collect::<Option<Vec<_>>>()?;
         (columns.len() >= IDENTITY.len() + n_params + 2).then_some(Layout { columns, n_params })
     }
 }

@@ -98,7 +98,16 @@ impl Header {
         }
         if self.shard != want.shard || self.total != want.total || self.layout != want.layout {
             return Some(SweepError::input(
-                format!("{} is the journal of shard {}/{} of {} cases, not of shard {}/{} of {}", path.display(), self.shard.index, self.shard.count, self.total, want.shard.index, want.shard.count, want.total),
+                format!(
+                    "{} is the journal of shard {}/{} of {} cases, not of shard {}/{} of {}",
+                    path.display(),
+                    self.shard.index,
+                    self.shard.count,
+                    self.total,
+                    want.shard.index,
+                    want.shard.count,
+                    want.total
+                ),
                 format!("resume with the same --shard; {fresh}"),
             ));
         }

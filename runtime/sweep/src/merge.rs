@@ -28,18 +28,21 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Counts, SweepError> {
     for (k, (m, dir)) in metas.iter().zip(dirs).enumerate() {
         check_same(first, first_dir, m, dir)?;
         if let Some(other) = by_shard[m.shard.index as usize].replace(k) {
-            return Err(SweepError::input(
-                format!("{} and {} are both shard {}/{count}", dirs[other].display(), dir.display(), m.shard.index),
-                "give each shard's folder once",
-            ));
+            return Err(SweepError::input(format!("{} and {} are both shard {}/{count}", dirs[other].display(), dir.display(), m.shard.index), "give each shard's folder once"));
         }
         if m.counts.ok + m.counts.failed != m.shard.len_of(m.counts.total) {
-            return Err(SweepError::input(format!("{} holds {} of its {} cases", dir.display(), m.counts.ok + m.counts.failed, m.shard.len_of(m.counts.total)), "rerun that shard: it resumes where it stopped"));
+            return Err(SweepError::input(
+                format!("{} holds {} of its {} cases", dir.display(), m.counts.ok + m.counts.failed, m.shard.len_of(m.counts.total)),
+                "rerun that shard: it resumes where it stopped",
+            ));
         }
     }
     let missing: Vec<String> = by_shard.iter().enumerate().filter(|(_, k)| k.is_none()).map(|(i, _)| format!("{i}/{count}")).collect();
     if !missing.is_empty() {
-        return Err(SweepError::input(format!("shard {} of this sweep is missing (merging {} folders)", missing.join(", "), dirs.len()), "run the missing shards with `--shard I/N` and name their folders too"));
+        return Err(SweepError::input(
+            format!("shard {} of this sweep is missing (merging {} folders)", missing.join(", "), dirs.len()),
+            "run the missing shards with `--shard I/N` and name their folders too",
+        ));
     }
 
     let mut journals = Vec::with_capacity(dirs.len());
@@ -54,6 +57,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Counts, SweepError> {
         entries.sort_unstable_by_key(|e| e.index);
         journals.push((path, entries));
     }
+    // in shard order, so case i is in journals[i mod N]
+    let journals: Vec<_> = by_shard.iter().map(|k| journals[k.expect("every shard is there")].clone()).collect();
     prepare_output(out, first)?;
     let counts = write_tables(out, &first.layout, &first.identity, &journals, first.counts.total, Shard::ALL)?;
     write_merged_journal(out, first, &journals)?;

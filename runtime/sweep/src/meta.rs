@@ -102,7 +102,10 @@ pub fn read(dir: &Path) -> Result<SweepMeta, SweepError> {
     let path = dir.join(SWEEP_FILE);
     let bytes = std::fs::read(&path).map_err(|e| {
         if e.kind() == std::io::ErrorKind::NotFound {
-            SweepError::input(format!("{} has no {SWEEP_FILE}: it is not a finished sweep folder", dir.display()), "a shard writes sweep.json when its last case is done; rerun that shard to finish it")
+            SweepError::input(
+                format!("{} has no {SWEEP_FILE}: it is not a finished sweep folder", dir.display()),
+                "a shard writes sweep.json when its last case is done; rerun that shard to finish it",
+            )
         } else {
             SweepError::io(&path, "read", &e)
         }
@@ -125,12 +128,7 @@ pub fn read(dir: &Path) -> Result<SweepMeta, SweepError> {
         .ok_or_else(|| bad("inputs is not a list"))?
         .iter()
         .map(|i| {
-            Some(InputRecord {
-                role: i.get("role")?.as_str()?.into(),
-                path: i.get("path")?.as_str()?.into(),
-                sha256: i.get("sha256")?.as_str()?.into(),
-                size_bytes: i.get("size_bytes")?.as_u64()?,
-            })
+            Some(InputRecord { role: i.get("role")?.as_str()?.into(), path: i.get("path")?.as_str()?.into(), sha256: i.get("sha256")?.as_str()?.into(), size_bytes: i.get("size_bytes")?.as_u64()? })
         })
         .collect::<Option<Vec<_>>>()
         .ok_or_else(|| bad("an input without role, path, sha256 or size_bytes"))?;

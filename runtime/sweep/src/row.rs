@@ -43,7 +43,13 @@ pub fn start(layout: &Layout, case: &PreparedCase) -> Result<Row, (Row, String)>
         let col = &layout.columns[4 + k];
         row.cells[4 + k] = match (col.kind, v) {
             // a non-finite value reads back from the journal as null: make it null now
-            (Kind::Float, SweptValue::Number(x)) => if x.is_finite() { Cell::Float(*x) } else { Cell::Null },
+            (Kind::Float, SweptValue::Number(x)) => {
+                if x.is_finite() {
+                    Cell::Float(*x)
+                } else {
+                    Cell::Null
+                }
+            }
             (Kind::Text, SweptValue::Text(s)) => Cell::Text(s.clone()),
             (Kind::Bool, SweptValue::Bool(b)) => Cell::Bool(*b),
             _ => return Err((row, format!("parameter `{}` is a {:?} here but its column holds {} values", col.name, v.kind(), col.kind.as_str()))),

@@ -204,9 +204,8 @@ fn run_case(source: &dyn CaseSource, layout: &Layout, index: u64, slots: &dyn Sl
         }
     };
     let t = Instant::now();
-    let result = Simulation::new(&case.vehicle, &case.testcase, slots)
-        .map_err(|e| format!("cannot load the models: {e}"))
-        .and_then(|sim| sim.run(Recorder::none(), &mut |_, _| {}).map_err(|e| e.to_string()));
+    let result =
+        Simulation::new(&case.vehicle, &case.testcase, slots).map_err(|e| format!("cannot load the models: {e}")).and_then(|sim| sim.run(Recorder::none(), &mut |_, _| {}).map_err(|e| e.to_string()));
     stages_s[1] = t.elapsed().as_secs_f64();
     let run = match result {
         Ok(r) => r,

@@ -27,8 +27,8 @@ use arrow_array::builder::{ArrayBuilder, BooleanBuilder, Float64Builder, Int64Bu
 use arrow_array::{ArrayRef, RecordBatch};
 use arrow_schema::{DataType, Field, Schema};
 use parquet::arrow::ArrowWriter;
-use parquet::file::properties::WriterProperties;
 use parquet::file::metadata::KeyValue;
+use parquet::file::properties::WriterProperties;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -200,7 +200,13 @@ impl Tables {
                     int = i.to_string();
                     int.as_bytes()
                 }
-                Cell::Bool(v) => if *v { b"true" } else { b"false" },
+                Cell::Bool(v) => {
+                    if *v {
+                        b"true"
+                    } else {
+                        b"false"
+                    }
+                }
             };
             self.csv.write_field(text).map_err(|e| csv_err(&self.csv_temp.tmp, e))?;
         }
@@ -216,7 +222,11 @@ impl Tables {
             return Ok(());
         }
         let arrays: Vec<ArrayRef> = self.builders.iter_mut().map(Builder::finish).collect();
-        let batch = RecordBatch::try_new(self.schema.clone(), arrays).map_err(|e| SweepError { message: format!("internal error: a results batch does not fit its schema: {e}"), hint: None, is_input: false })?;
+        let batch = RecordBatch::try_new(self.schema.clone(), arrays).map_err(|e| SweepError {
+            message: format!("internal error: a results batch does not fit its schema: {e}"),
+            hint: None,
+            is_input: false,
+        })?;
         self.parquet.write(&batch).map_err(|e| pq_err(&self.parquet_temp.tmp, e))
     }
 

@@ -1,0 +1,110 @@
+//! Running cases: rows equal single runs, failures are rows, threads
+//! change nothing.
+
+use crate::common::{self, Grid};
+use vehron_case::CaseInputs;
+use vehron_engine::{NativeSlots, Recorder, Simulation};
+use vehron_sweep::{CaseSource, Shard};
+
+fn read_csv(dir: &std::path::Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut r = csv::Reader::from_path(dir.join("results.csv")).unwrap();
+    let header = r.headers().unwrap().iter().map(String::from).collect();
+    let rows = r.records().map(|rec| rec.unwrap().iter().map(String::from).collect()).collect();
+    (header, rows)
+}
+
+#[test]
+fn each_row_holds_the_summary_of_its_case_run_alone() {
+    let grid = Grid::new(vec![1800.0, 2100.0], vec![0.0, 500.0, 1500.0], common::highway(3.0, 0.5));
+    let dir = tempfile::tempdir().unwrap();
+    let report = common::run(&grid, dir.path(), &common::identity("exact"), 2, Shard::ALL).unwrap();
+    assert_eq!((report.counts.total, report.counts.ok, report.counts.failed, report.ran), (6, 6, 0, 6));
+    let (header, rows) = read_csv(dir.path());
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name}"));
+    assert_eq!(rows.len(), 6);
+    for (i, row) in rows.iter().enumerate() {
+        // the same case, run on its own with the inputs kept
+        let case = grid.prepare(i as u64).unwrap();
+        let run = Simulation::new(&case.vehicle, &case.testcase, &NativeSlots).unwrap().run(Recorder::none(), &mut |_, _| {}).unwrap();
+        let summary = vehron_case::summary_json(&CaseInputs { vehicle: &case.vehicle, testcase: &case.testcase, program_version: "0.1.0" }, &run);
+        assert_eq!(row[col("case_id")], format!("case-{i:05}"));
+        assert_eq!(row[col("case_index")], i.to_string());
+        let (m, a) = grid.values(i as u64);
+        assert_eq!(row[col("vehicle.mass_kg")], ryu::Buffer::new().format(m));
+        assert_eq!(row[col("aux_loads.other_w")], ryu::Buffer::new().format(a));
+        for key in ["energy_wh", "kwh_per_100km", "soc_final", "distance_km", "wall_energy_wh"] {
+            let want = summary[key].as_f64().unwrap();
+            assert_eq!(row[col(key)].parse::<f64>().unwrap().to_bits(), want.to_bits(), "case {i} {key}");
+        }
+        assert_eq!(row[col("steps")], summary["steps"].to_string());
+        assert_eq!(row[col("stop_reason")], "distance_reached");
+        assert_eq!(row[col("energy_breakdown_wh.aero")].parse::<f64>().unwrap(), summary["energy_breakdown_wh"]["aero"].as_f64().unwrap());
+        assert_eq!(row[col("balance.dc_bus_rel_residual")].parse::<f64>().unwrap(), summary["balance"]["dc_bus_rel_residual"].as_f64().unwrap());
+        assert_eq!((row[col("status")].as_str(), row[col("error")].as_str()), ("ok", ""));
+        // no cycle on a parametric route, and no range test
+        assert_eq!((row[col("cycle_passes")].as_str(), row[col("range_km")].as_str()), ("", ""));
+    }
+    // more aux load, more energy; more mass, more energy
+    let e = |i: usize| rows[i][col("energy_wh")].parse::<f64>().unwrap();
+    assert!(e(0) < e(1) && e(1) < e(2) && e(0) < e(3), "{:?}", (0..6).map(e).collect::<Vec<_>>());
+}
+
+#[test]
+fn a_drive_cycle_fills_every_summary_column_it_has() {
+    // the drift check: a summary key with no column fails the case
+    let grid = Grid::new(vec![1925.0], vec![0.0], common::wltc(1.0));
+    let dir = tempfile::tempdir().unwrap();
+    let report = common::run(&grid, dir.path(), &common::identity("wltc"), 1, Shard::ALL).unwrap();
+    let (header, rows) = read_csv(dir.path());
+    assert_eq!(report.counts.ok, 1, "{:?}", rows[0].last());
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    assert_eq!(rows[0][col("cycle_passes")], "1.0");
+    assert_eq!(rows[0][col("stop_reason")], "cycle_complete");
+    assert_eq!(rows[0][col("route_mode")], "drive_cycle");
+    let empty: Vec<&str> = header.iter().zip(&rows[0]).filter(|(_, v)| v.is_empty()).map(|(h, _)| h.as_str()).collect();
+    assert_eq!(empty, ["route_distance_km_target", "range_km", "warnings", "error"]);
+}
+
+#[test]
+fn a_failing_case_is_a_row_and_the_others_run() {
+    let grid = Grid::new(vec![1800.0, -5.0, 2000.0], vec![0.0], common::highway(2.0, 1.0));
+    let dir = tempfile::tempdir().unwrap();
+    let report = common::run(&grid, dir.path(), &common::identity("fail"), 2, Shard::ALL).unwrap();
+    assert_eq!((report.counts.ok, report.counts.failed), (2, 1));
+    assert!(!report.all_ok());
+    let (header, rows) = read_csv(dir.path());
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    assert_eq!(rows.iter().map(|r| r[col("status")].as_str()).collect::<Vec<_>>(), ["ok", "failed", "ok"]);
+    let err = &rows[1][col("error")];
+    assert!(err.contains("mass_kg"), "{err}");
+    // a case that could not be built has no id, values or figures
+    assert_eq!((rows[1][col("case_id")].as_str(), rows[1][col("case_index")].as_str(), rows[1][col("energy_wh")].as_str()), ("", "1", ""));
+    let sweep: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("sweep.json")).unwrap()).unwrap();
+    assert_eq!(sweep["counts"], serde_json::json!({"total": 3, "shard": 3, "ok": 2, "failed": 1}));
+}
+
+#[test]
+fn tables_do_not_depend_on_the_thread_count() {
+    let grid = Grid::new(vec![1700.0, 1900.0, 2100.0, 2300.0, -1.0], vec![0.0, 300.0, 900.0], common::highway(2.0, 1.0));
+    let id = common::identity("threads");
+    let outs: Vec<_> = [1, 2, 5]
+        .into_iter()
+        .map(|jobs| {
+            let dir = tempfile::tempdir().unwrap();
+            common::run(&grid, dir.path(), &id, jobs, Shard::ALL).unwrap();
+            common::outputs(dir.path())
+        })
+        .collect();
+    assert!(outs[0] == outs[1] && outs[1] == outs[2], "tables differ between 1, 2 and 5 threads");
+}
+
+#[test]
+fn an_empty_sweep_writes_empty_tables() {
+    let grid = Grid::new(vec![], vec![0.0], common::highway(2.0, 1.0));
+    let dir = tempfile::tempdir().unwrap();
+    let report = common::run(&grid, dir.path(), &common::identity("empty"), 2, Shard::ALL).unwrap();
+    assert_eq!(report.counts.total, 0);
+    let text = std::fs::read_to_string(dir.path().join("results.csv")).unwrap();
+    assert_eq!(text.lines().count(), 1);
+    assert!(text.starts_with("case_id,case_index,vehicle,testcase,vehicle.mass_kg,aux_loads.other_w,vehicle_name,"), "{text}");
+}

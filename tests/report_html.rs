@@ -60,10 +60,7 @@ fn a_packaged_run_s_report_loads_clean_offline() {
     for name in ["motion", "soc", "power", "temperatures", "energy_budget"] {
         assert!(pkg.join(format!("plots/{name}.svg")).exists());
     }
-    assert_eq!(
-        std::fs::read_to_string(pkg.join("report.html")).unwrap().matches("<figure>").count(),
-        std::fs::read_dir(pkg.join("plots")).unwrap().filter(|e| e.as_ref().unwrap().path().extension().is_some_and(|x| x == "svg")).count()
-    );
+    assert_eq!(std::fs::read_to_string(pkg.join("report.html")).unwrap().matches("<figure>").count(), std::fs::read_dir(pkg.join("plots")).unwrap().filter(|e| e.as_ref().unwrap().path().extension().is_some_and(|x| x == "svg")).count());
 }
 
 #[test]
@@ -82,11 +79,7 @@ fn the_checker_flags_an_outside_load_and_a_console_error() {
     // refusal itself must still be flagged.
     let policed = tmp.path().join("policed.html");
     let csp = vehron_case::html::CONTENT_SECURITY_POLICY;
-    std::fs::write(
-        &policed,
-        format!("<!DOCTYPE html><html><head><meta http-equiv=\"Content-Security-Policy\" content=\"{csp}\"></head><body><img src=\"http://example.invalid/y.png\"></body></html>"),
-    )
-    .unwrap();
+    std::fs::write(&policed, format!("<!DOCTYPE html><html><head><meta http-equiv=\"Content-Security-Policy\" content=\"{csp}\"></head><body><img src=\"http://example.invalid/y.png\"></body></html>")).unwrap();
     let found = cdp::problems(&cdp::load(&file_url(&policed), (800, 600), false));
     assert!(found.iter().any(|p| p.contains("example.invalid/y.png")), "a load refused by the policy went unnoticed: {found:?}");
 }

@@ -68,22 +68,12 @@ impl Browser {
         let mut cmd = Command::new(chromium());
         // The networking flags keep Chromium's own background traffic
         // (updates, sync, QUIC probes) off this closed network.
-        cmd.args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--remote-debugging-pipe",
-        ])
-        .arg(format!("--user-data-dir={}", profile.path().join("user-data").display()))
-        .arg("about:blank")
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(stderr);
+        cmd.args(["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync", "--remote-debugging-pipe"])
+            .arg(format!("--user-data-dir={}", profile.path().join("user-data").display()))
+            .arg("about:blank")
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(stderr);
         // SAFETY: only async-signal-safe calls between fork and exec. The
         // ends go through descriptors >= 10 first, so placing one on 3 or
         // 4 cannot close the other; dup2 leaves 3 and 4 open across exec.

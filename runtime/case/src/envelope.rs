@@ -275,7 +275,12 @@ impl Envelope {
                 e.min.1 / 2.0 + e.max.1 / 2.0
             }
         };
-        self.buckets.iter().map(|b| b[c]).filter(Extremes::seen).map(|e| Sample { t0_s: e.span_s.0, t1_s: e.span_s.1, min: e.min.1, max: e.max.1, mean: finite_mean(&e) }).collect()
+        self.buckets
+            .iter()
+            .map(|b| b[c])
+            .filter(Extremes::seen)
+            .map(|e| Sample { t0_s: e.span_s.0, t1_s: e.span_s.1, min: e.min.1, max: e.max.1, mean: finite_mean(&e) })
+            .collect()
     }
 
     /// Time of the last row, s (0 before any row).

@@ -127,8 +127,12 @@ pub fn readme(inputs: &CaseInputs, run: &RunResult, with_plots: bool) -> String 
     let _ = writeln!(s, "- Net energy: {} Wh", figure::wh(wh(l.net_j())));
     let km = run.distance_km();
     let wall = if km > 0.0 { vehron_engine::plan::wall_energy_j(v, l) / 3.6e6 / km * 100.0 } else { 0.0 };
-    let _ =
-        writeln!(s, "- Consumption: {} kWh/100 km at the battery terminals, {} kWh/100 km at the wall (`kwh_per_100km_wall`)", figure::kwh_per_100km(run.kwh_per_100km()), figure::kwh_per_100km(wall));
+    let _ = writeln!(
+        s,
+        "- Consumption: {} kWh/100 km at the battery terminals, {} kWh/100 km at the wall (`kwh_per_100km_wall`)",
+        figure::kwh_per_100km(run.kwh_per_100km()),
+        figure::kwh_per_100km(wall)
+    );
     let _ = writeln!(s, "- Regen stored: {} Wh", figure::wh(wh(l.regen_j)));
     if let Some(p) = run.cycle_passes {
         let _ = writeln!(s, "- Drive-cycle passes: {}", figure::passes(p));

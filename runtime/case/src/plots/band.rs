@@ -190,13 +190,7 @@ pub fn shapes(samples: &[PixelSample], frame: Frame) -> (Vec<Vec<(i32, i32)>>, V
 /// Draws `samples` as a band and mean line in `color` on `area`, mapping
 /// data to pixels with `to_px(t, value)` (the chart's own mapping, so the
 /// data meets its ticks). Returns the number of vertices drawn.
-pub fn draw_band<DB: DrawingBackend>(
-    area: &DrawingArea<DB, plotters::coord::Shift>,
-    frame: Frame,
-    samples: &[Sample],
-    to_px: &dyn Fn(f64, f64) -> (f64, f64),
-    color: RGBColor,
-) -> Result<usize, String> {
+pub fn draw_band<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, frame: Frame, samples: &[Sample], to_px: &dyn Fn(f64, f64) -> (f64, f64), color: RGBColor) -> Result<usize, String> {
     let pixels: Vec<PixelSample> = samples
         .iter()
         .map(|s| {

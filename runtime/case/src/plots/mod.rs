@@ -15,9 +15,9 @@ pub mod budget;
 pub mod legend;
 pub mod panels;
 pub mod style;
+pub mod title;
 #[cfg(test)]
 mod tests;
-pub mod title;
 
 use crate::envelope::{Envelope, Sample, CHANNELS};
 use band::Frame;

@@ -52,8 +52,14 @@ where
     let (y0, y1) = value_range(&panel.series, panel.include_zero);
     let t_end = if panel.t_end_s.is_finite() && panel.t_end_s > 0.0 { panel.t_end_s } else { 1.0 };
     let right = if panel.legend { LEGEND_PX + LEGEND_GAP_PX as u32 } else { 24 };
-    let mut chart =
-        ChartBuilder::on(area).caption(panel.caption, (FAMILY, 16)).margin(8).margin_right(right).x_label_area_size(40).y_label_area_size(76).build_cartesian_2d(0.0..t_end, y0..y1).map_err(err)?;
+    let mut chart = ChartBuilder::on(area)
+        .caption(panel.caption, (FAMILY, 16))
+        .margin(8)
+        .margin_right(right)
+        .x_label_area_size(40)
+        .y_label_area_size(76)
+        .build_cartesian_2d(0.0..t_end, y0..y1)
+        .map_err(err)?;
     chart
         .configure_mesh()
         .x_desc("Time [s]")

@@ -216,10 +216,7 @@ fn the_budget_has_a_legend_entry_for_every_colour_it_uses() {
 
 /// The y coordinate of the SVG text element reading exactly `label`.
 fn text_y(svg: &str, label: &str) -> Option<i32> {
-    svg.split("<text")
-        .find(|e| e.split('>').nth(1).is_some_and(|t| t.trim_start().starts_with(label) && t.trim_start()[label.len()..].trim_start().starts_with("</text")))
-        .and_then(|e| attr(e, "y"))
-        .and_then(|y| y.parse().ok())
+    svg.split("<text").find(|e| e.split('>').nth(1).is_some_and(|t| t.trim_start().starts_with(label) && t.trim_start()[label.len()..].trim_start().starts_with("</text"))).and_then(|e| attr(e, "y")).and_then(|y| y.parse().ok())
 }
 
 #[test]

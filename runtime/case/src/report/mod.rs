@@ -118,7 +118,8 @@ pub(crate) fn write(pkg: &mut PendingCase) -> Result<(), CaseError> {
         std::fs::read_to_string(&path).map_err(|e| crate::io_err(&path, "read back", e))
     };
     let summary_text = read("summary.json")?;
-    let summary = serde_json::from_str(&summary_text).map_err(|e| CaseError { path: pkg.root().join("summary.json"), action: "read back", reason: format!("not JSON: {e}") })?;
+    let summary = serde_json::from_str(&summary_text)
+        .map_err(|e| CaseError { path: pkg.root().join("summary.json"), action: "read back", reason: format!("not JSON: {e}") })?;
     let mut resolved = Vec::new();
     for name in RESOLVED {
         resolved.push((name.to_string(), read(name)?));

@@ -49,17 +49,7 @@ pub(super) fn models(page: &mut Page, s: &Value) {
                 (Some(p), None) => Cell::code(p),
                 _ => Cell::Text(MISSING.into()),
             };
-            vec![
-                Cell::Text(text(m, "slot")),
-                Cell::Text(text(m, "name")),
-                Cell::Text(text(m, "version")),
-                Cell::Text(text(m, "kind")),
-                Cell::nowrap(&every),
-                sha,
-                signer(m),
-                wit,
-                Cell::Text(made_by(m)),
-            ]
+            vec![Cell::Text(text(m, "slot")), Cell::Text(text(m, "name")), Cell::Text(text(m, "version")), Cell::Text(text(m, "kind")), Cell::nowrap(&every), sha, signer(m), wit, Cell::Text(made_by(m))]
         })
         .collect();
     page.table(&["slot", "model", "version", "kind", "runs every", "sha256", "signer", "WIT package / world", "made by"], &rows);

@@ -29,7 +29,13 @@ pub(super) fn energy_budget(page: &mut Page, s: &Value) {
     let mut rows: Vec<Vec<Cell>> = Vec::new();
     for term in by_section() {
         let label = if term.section == Section::Total { format!("<strong>{}</strong>", escape(term.label)) } else { escape(term.label) };
-        rows.push(vec![Cell::Text(section_name(term.section).into()), Cell::Html(label), Cell::code(term.key), Cell::Num(wh_cell(&breakdown, term.key)), Cell::Text(term.about.into())]);
+        rows.push(vec![
+            Cell::Text(section_name(term.section).into()),
+            Cell::Html(label),
+            Cell::code(term.key),
+            Cell::Num(wh_cell(&breakdown, term.key)),
+            Cell::Text(term.about.into()),
+        ]);
     }
     if let Some(map) = breakdown.as_object() {
         for (key, _) in map.iter().filter(|(k, _)| !ENERGY_TERMS.iter().any(|t| t.key == k.as_str())) {

@@ -44,7 +44,11 @@ fn summary(vehicle: &str) -> serde_json::Value {
 }
 
 fn sources(vehicle: &str, plots: Vec<(String, String)>) -> Sources {
-    Sources { summary: summary(vehicle), resolved: vec![("vehicle_resolved.yaml".into(), "body:\n  name: \"</pre><script>x</script>\"\n".into())], plots }
+    Sources {
+        summary: summary(vehicle),
+        resolved: vec![("vehicle_resolved.yaml".into(), "body:\n  name: \"</pre><script>x</script>\"\n".into())],
+        plots,
+    }
 }
 
 fn svg(label: &str) -> String {

@@ -80,6 +80,13 @@ pub fn run(source: &dyn CaseSource, opts: &RunOptions, factory: &FactoryFn, prog
     let id = opts.identity;
     let header = Header { program_version: id.program_version.clone(), spec_sha256: id.spec_sha256(), shard: opts.shard, total, layout: layout.clone() };
     std::fs::create_dir_all(opts.output).map_err(|e| SweepError::io(opts.output, "create the output folder", &e))?;
+    if !opts.output.join(JOURNAL_FILE).exists() && opts.output.join(meta::SWEEP_FILE).exists() {
+        // without its journal nothing says these results are of this sweep
+        return Err(SweepError::input(
+            format!("{} holds sweep results but no journal ({JOURNAL_FILE})", opts.output.display()),
+            "give this sweep another --output; the results there are left as they are",
+        ));
+    }
     let (mut journal, done) = Journal::open(opts.output, &header, opts.sync)?;
     let mut done: Vec<u64> = done.iter().map(|e| e.index).collect();
     done.sort_unstable();

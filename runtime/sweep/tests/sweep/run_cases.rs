@@ -108,3 +108,30 @@ fn an_empty_sweep_writes_empty_tables() {
     assert_eq!(text.lines().count(), 1);
     assert!(text.starts_with("case_id,case_index,vehicle,testcase,vehicle.mass_kg,aux_loads.other_w,vehicle_name,"), "{text}");
 }
+
+#[test]
+fn progress_counts_every_case_of_the_shard_once() {
+    let grid = Grid::new(vec![1800.0, 1900.0, 2000.0], vec![0.0, 100.0, 200.0], common::highway(2.0, 1.0));
+    let dir = tempfile::tempdir().unwrap();
+    let opts = vehron_sweep::RunOptions { output: dir.path(), jobs: 2, shard: Shard { index: 1, count: 2 }, identity: &common::identity("p"), sync: Default::default() };
+    let mut seen = Vec::new();
+    let report = vehron_sweep::run(&grid, &opts, &common::native, &mut |done, of| seen.push((done, of))).unwrap();
+    assert_eq!(seen, [(0, 4), (1, 4), (2, 4), (3, 4), (4, 4)]);
+    assert_eq!((report.counts.shard, report.ran), (4, 4));
+    // shard 1/2 holds the odd cases
+    let text = std::fs::read_to_string(dir.path().join("results.csv")).unwrap();
+    let idx: Vec<&str> = text.lines().skip(1).map(|l| l.split(',').nth(1).unwrap()).collect();
+    assert_eq!(idx, ["1", "3", "5", "7"]);
+}
+
+#[test]
+fn results_without_a_journal_are_not_overwritten() {
+    let grid = Grid::new(vec![1800.0], vec![0.0], common::highway(2.0, 1.0));
+    let dir = tempfile::tempdir().unwrap();
+    common::run(&grid, dir.path(), &common::identity("j"), 1, Shard::ALL).unwrap();
+    std::fs::remove_file(dir.path().join("journal.jsonl")).unwrap();
+    let before = common::outputs(dir.path());
+    let e = common::run(&grid, dir.path(), &common::identity("j"), 1, Shard::ALL).unwrap_err();
+    assert!(e.message.contains("holds sweep results but no journal"), "{e}");
+    assert!(common::outputs(dir.path()) == before);
+}

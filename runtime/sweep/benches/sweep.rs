@@ -76,7 +76,7 @@ fn main() {
     for n in [1_000u64, 10_000] {
         let grid = Grid { vehicle: vehicle.clone(), testcase: testcase.clone(), n, names: vec!["vehicle.mass_kg".into(), "aux_loads.other_w".into()] };
         let dir = tmp.join(n.to_string());
-        let opts = RunOptions { output: &dir, jobs: 2, shard: Shard::ALL, identity: &id, sync: SyncPolicy::default() };
+        let opts = RunOptions { output: &dir, jobs: 2, shard: Shard::ALL, identity: &id, sync: SyncPolicy::default(), packages: vehron_sweep::Packages::None, timeseries: false };
         let t = Instant::now();
         let report = vehron_sweep::run(&grid, &opts, &native, &mut |_, _| {}).unwrap();
         let wall = t.elapsed().as_secs_f64();

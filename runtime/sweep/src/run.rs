@@ -14,6 +14,7 @@ use crate::columns::Layout;
 use crate::error::SweepError;
 use crate::journal::{self, Header, Journal, SyncPolicy, JOURNAL_FILE};
 use crate::meta::{self, Counts, SweepIdentity};
+use crate::package;
 use crate::row::{self, Row};
 use crate::shard::Shard;
 use crate::tables::{TableMeta, Tables};
@@ -34,6 +35,36 @@ pub struct RunOptions<'a> {
     pub shard: Shard,
     pub identity: &'a SweepIdentity,
     pub sync: SyncPolicy,
+    /// Which cases also get a case package, in `output/cases/<case id>`.
+    pub packages: Packages,
+    /// Whether those packages hold `timeseries.csv` (and its plots).
+    pub timeseries: bool,
+}
+
+impl<'a> RunOptions<'a> {
+    /// The whole sweep on every core, no packages, default journal batches.
+    pub fn new(output: &'a Path, identity: &'a SweepIdentity) -> Self {
+        RunOptions { output, jobs: 0, shard: Shard::ALL, identity, sync: SyncPolicy::default(), packages: Packages::None, timeseries: false }
+    }
+}
+
+/// `outputs.packages`. A case that failed has no run to package, so
+/// there is no "failed" choice here: its error is in the tables.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Packages {
+    #[default]
+    None,
+    All,
+}
+
+/// Where the case packages go, inside the sweep's folder.
+pub const CASES_DIR: &str = "cases";
+
+/// What a worker needs to write a case package.
+#[derive(Clone, Copy)]
+struct PackageOpts<'a> {
+    parent: &'a Path,
+    timeseries: bool,
 }
 
 /// Seconds spent, summed over the workers for the per-case stages.
@@ -130,6 +161,11 @@ fn run_cases(
     let next = AtomicU64::new(0);
     let stop = AtomicBool::new(false);
     let version = opts.identity.program_version.as_str();
+    let cases_dir = opts.output.join(CASES_DIR);
+    let package = (opts.packages == Packages::All).then_some(PackageOpts { parent: &cases_dir, timeseries: opts.timeseries });
+    if package.is_some() {
+        std::fs::create_dir_all(&cases_dir).map_err(|e| SweepError::io(&cases_dir, "create", &e))?;
+    }
     std::thread::scope(|s| {
         // bounded: a slow disk holds the workers back instead of filling memory
         let (tx, rx) = mpsc::sync_channel::<Done>(1024);
@@ -148,7 +184,7 @@ fn run_cases(
                         continue;
                     }
                     let mut stages_s = [0.0; 3];
-                    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_case(source, layout, index, &*slots, version, &mut stages_s)));
+                    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_case(source, layout, index, &*slots, version, package, &mut stages_s)));
                     let row = outcome.unwrap_or_else(|panic| {
                         // the models may be left in any state: start afresh
                         slots = factory();
@@ -195,7 +231,7 @@ fn panic_text(p: &Box<dyn std::any::Any + Send>) -> String {
 }
 
 /// One case, start to row. Stage times go into `stages_s`.
-fn run_case(source: &dyn CaseSource, layout: &Layout, index: u64, slots: &dyn SlotFactory, version: &str, stages_s: &mut [f64; 3]) -> Row {
+fn run_case(source: &dyn CaseSource, layout: &Layout, index: u64, slots: &dyn SlotFactory, version: &str, package: Option<PackageOpts>, stages_s: &mut [f64; 3]) -> Row {
     let t = Instant::now();
     let prepared = source.prepare(index);
     stages_s[0] = t.elapsed().as_secs_f64();
@@ -210,6 +246,19 @@ fn run_case(source: &dyn CaseSource, layout: &Layout, index: u64, slots: &dyn Sl
             return r;
         }
     };
+    if let Some(p) = package {
+        // the package's own summary and inputs, then the row from the same run
+        let t = Instant::now();
+        let result = package::run_and_write(&case, slots, version, p.parent, p.timeseries);
+        stages_s[1] = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        match result {
+            Ok(summary) => fill(layout, &mut row, &summary),
+            Err(e) => row::fail(layout, &mut row, e),
+        }
+        stages_s[2] = t.elapsed().as_secs_f64();
+        return row;
+    }
     let t = Instant::now();
     let result =
         Simulation::new(&case.vehicle, &case.testcase, slots).map_err(|e| format!("cannot load the models: {e}")).and_then(|sim| sim.run(Recorder::none(), &mut |_, _| {}).map_err(|e| e.to_string()));
@@ -228,12 +277,15 @@ fn run_case(source: &dyn CaseSource, layout: &Layout, index: u64, slots: &dyn Sl
     case.vehicle.inputs.clear();
     case.testcase.inputs.clear();
     let inputs = vehron_case::CaseInputs { vehicle: &case.vehicle, testcase: &case.testcase, program_version: version };
-    let summary = vehron_case::summary_json(&inputs, &run);
-    if let Err(e) = row::fill_summary(layout, &mut row, &summary) {
-        row::fail(layout, &mut row, e);
-    }
+    fill(layout, &mut row, &vehron_case::summary_json(&inputs, &run));
     stages_s[2] = t.elapsed().as_secs_f64();
     row
+}
+
+fn fill(layout: &Layout, row: &mut Row, summary: &serde_json::Value) {
+    if let Err(e) = row::fill_summary(layout, row, summary) {
+        row::fail(layout, row, e);
+    }
 }
 
 /// Writes the tables from the journal in case order, then sweep.json.

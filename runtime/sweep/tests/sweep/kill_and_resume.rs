@@ -21,7 +21,15 @@ fn child_sweep() {
     let Some(dir) = std::env::var_os(CHILD_ENV) else { return };
     let mut g = grid();
     g.delay = Duration::from_millis(10);
-    let opts = RunOptions { output: Path::new(&dir), jobs: 2, shard: Shard::ALL, identity: &common::identity("kill"), sync: SyncPolicy { max_cases: 8, max_interval: Duration::from_millis(50) } };
+    let opts = RunOptions {
+        output: Path::new(&dir),
+        jobs: 2,
+        shard: Shard::ALL,
+        identity: &common::identity("kill"),
+        sync: SyncPolicy { max_cases: 8, max_interval: Duration::from_millis(50) },
+        packages: vehron_sweep::Packages::None,
+        timeseries: false,
+    };
     vehron_sweep::run(&g, &opts, &common::native, &mut |_, _| {}).unwrap();
 }
 

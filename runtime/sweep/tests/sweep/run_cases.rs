@@ -113,7 +113,15 @@ fn an_empty_sweep_writes_empty_tables() {
 fn progress_counts_every_case_of_the_shard_once() {
     let grid = Grid::new(vec![1800.0, 1900.0, 2000.0], vec![0.0, 100.0, 200.0], common::highway(2.0, 1.0));
     let dir = tempfile::tempdir().unwrap();
-    let opts = vehron_sweep::RunOptions { output: dir.path(), jobs: 2, shard: Shard { index: 1, count: 2 }, identity: &common::identity("p"), sync: Default::default() };
+    let opts = vehron_sweep::RunOptions {
+        output: dir.path(),
+        jobs: 2,
+        shard: Shard { index: 1, count: 2 },
+        identity: &common::identity("p"),
+        sync: Default::default(),
+        packages: vehron_sweep::Packages::None,
+        timeseries: false,
+    };
     let mut seen = Vec::new();
     let report = vehron_sweep::run(&grid, &opts, &common::native, &mut |done, of| seen.push((done, of))).unwrap();
     assert_eq!(seen, [(0, 4), (1, 4), (2, 4), (3, 4), (4, 4)]);
@@ -134,4 +142,30 @@ fn results_without_a_journal_are_not_overwritten() {
     let e = common::run(&grid, dir.path(), &common::identity("j"), 1, Shard::ALL).unwrap_err();
     assert!(e.message.contains("holds sweep results but no journal"), "{e}");
     assert!(common::outputs(dir.path()) == before);
+}
+
+#[test]
+fn packages_hold_the_summary_the_row_was_made_from() {
+    let grid = Grid::new(vec![1800.0, -2.0], vec![0.0, 600.0], common::highway(2.0, 1.0));
+    let dir = tempfile::tempdir().unwrap();
+    let id = common::identity("pkg");
+    let opts = vehron_sweep::RunOptions { output: dir.path(), jobs: 2, shard: Shard::ALL, identity: &id, sync: Default::default(), packages: vehron_sweep::Packages::All, timeseries: true };
+    let report = vehron_sweep::run(&grid, &opts, &common::native, &mut |_, _| {}).unwrap();
+    assert_eq!((report.counts.ok, report.counts.failed), (2, 2));
+    let mut names: Vec<String> = std::fs::read_dir(dir.path().join("cases")).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    assert_eq!(names, ["case_00000_001", "case_00001_001"], "one package per case that ran, none for the failed");
+    let (header, rows) = read_csv(dir.path());
+    let k = header.iter().position(|h| h == "energy_wh").unwrap();
+    for (i, name) in names.iter().enumerate() {
+        let pkg = dir.path().join("cases").join(name);
+        let s: serde_json::Value = serde_json::from_slice(&std::fs::read(pkg.join("summary.json")).unwrap()).unwrap();
+        assert_eq!(rows[i][k].parse::<f64>().unwrap(), s["energy_wh"].as_f64().unwrap());
+        let ts = std::fs::read_to_string(pkg.join("timeseries.csv")).unwrap();
+        assert_eq!(ts.lines().count() as u64, s["steps"].as_u64().unwrap() / s["record_stride"].as_u64().unwrap() + 1, "a header and a row per recorded step");
+    }
+    // the tables are those of a sweep without packages
+    let plain = tempfile::tempdir().unwrap();
+    common::run(&grid, plain.path(), &id, 1, Shard::ALL).unwrap();
+    assert!(common::outputs(plain.path()) == common::outputs(dir.path()));
 }

@@ -96,7 +96,7 @@ pub fn native() -> Box<dyn vehron_engine::SlotFactory> {
 }
 
 pub fn run(source: &dyn CaseSource, dir: &Path, id: &SweepIdentity, jobs: usize, shard: Shard) -> Result<RunReport, vehron_sweep::SweepError> {
-    let opts = RunOptions { output: dir, jobs, shard, identity: id, sync: SyncPolicy::default() };
+    let opts = RunOptions { output: dir, jobs, shard, identity: id, sync: SyncPolicy::default(), packages: vehron_sweep::Packages::None, timeseries: false };
     vehron_sweep::run(source, &opts, &native, &mut |_, _| {})
 }
 

@@ -61,6 +61,21 @@ fn peak_rss_mb() -> f64 {
     status.lines().find_map(|l| l.strip_prefix("VmHWM:")).and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok()).map_or(f64::NAN, |kb| kb / 1024.0)
 }
 
+/// CPU seconds this process has used (user + system), from /proc: on a
+/// shared machine the wall time says how busy the others were, this
+/// says what the sweep cost.
+fn cpu_s() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // fields after the command name (which is in parentheses)
+    let rest = stat.rsplit_once(')').map_or("", |(_, r)| r);
+    let f: Vec<f64> = rest.split_whitespace().skip(11).take(2).filter_map(|x| x.parse().ok()).collect();
+    if f.len() == 2 {
+        (f[0] + f[1]) / 100.0
+    } else {
+        f64::NAN
+    }
+}
+
 fn native() -> Box<dyn vehron_engine::SlotFactory> {
     Box::new(vehron_engine::NativeSlots)
 }
@@ -71,18 +86,20 @@ fn main() {
     let testcase = parse_testcase(&tc, "wltc_class3b.yaml", &resources().join("testcases"), &FS).unwrap();
     let id = SweepIdentity { spec: serde_json::json!({"bench": "wltc 100x100"}), inputs: vec![], program_version: env!("CARGO_PKG_VERSION").into() };
     let tmp = std::env::temp_dir().join(format!("vehron-sweep-bench-{}", std::process::id()));
-    let mut md = String::from("| sweep (WLTC class 3b, dt 0.1 s, summary only, 2 threads) | cases | wall s | cases/s | M steps/s | peak RSS MB |\n|---|---|---|---|---|---|\n");
+    let mut md = String::from(
+        "| sweep (WLTC class 3b, dt 0.1 s, summary only, 2 threads) | cases | wall s | cases/s | M steps/s | CPU s | cases per CPU s | peak RSS MB |\n|---|---|---|---|---|---|---|---|\n",
+    );
     let mut last = None;
     for n in [1_000u64, 10_000] {
         let grid = Grid { vehicle: vehicle.clone(), testcase: testcase.clone(), n, names: vec!["vehicle.mass_kg".into(), "aux_loads.other_w".into()] };
         let dir = tmp.join(n.to_string());
         let opts = RunOptions { output: &dir, jobs: 2, shard: Shard::ALL, identity: &id, sync: SyncPolicy::default(), packages: vehron_sweep::Packages::None, timeseries: false };
-        let t = Instant::now();
+        let (t, cpu0) = (Instant::now(), cpu_s());
         let report = vehron_sweep::run(&grid, &opts, &native, &mut |_, _| {}).unwrap();
         let wall = t.elapsed().as_secs_f64();
         assert_eq!(report.counts.ok, n, "every bench case runs");
-        let rss = peak_rss_mb();
-        md.push_str(&format!("| {n} cases, 100-step grid | {n} | {wall:.2} | {:.0} | {:.1} | {rss:.0} |\n", n as f64 / wall, n as f64 * 18_000.0 / wall / 1e6));
+        let (rss, cpu) = (peak_rss_mb(), cpu_s() - cpu0);
+        md.push_str(&format!("| {n} cases, 100-step grid | {n} | {wall:.2} | {:.0} | {:.1} | {cpu:.1} | {:.0} | {rss:.0} |\n", n as f64 / wall, n as f64 * 18_000.0 / wall / 1e6, n as f64 / cpu));
         last = Some((report, wall));
         let _ = std::fs::remove_dir_all(&dir);
     }

@@ -276,6 +276,10 @@ fn run_case(source: &dyn CaseSource, layout: &Layout, index: u64, slots: &dyn Sl
     // the rest of the summary.
     case.vehicle.inputs.clear();
     case.testcase.inputs.clear();
+    // likewise the models with every parameter and table they were given
+    // (the vehicle's own figures): the same for every case of a vehicle
+    let mut run = run;
+    run.modules.clear();
     let inputs = vehron_case::CaseInputs { vehicle: &case.vehicle, testcase: &case.testcase, program_version: version };
     fill(layout, &mut row, &vehron_case::summary_json(&inputs, &run));
     stages_s[2] = t.elapsed().as_secs_f64();

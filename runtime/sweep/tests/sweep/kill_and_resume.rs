@@ -14,9 +14,10 @@ fn grid() -> Grid {
     Grid::new(masses, vec![0.0, 150.0, 300.0, 450.0, 600.0, 750.0, 900.0, 1050.0, 1200.0, 1350.0], common::highway(1.0, 1.0))
 }
 
-/// The child: runs the sweep slowly into the folder it is given. Does
-/// nothing in a normal test run.
+/// The child: runs the sweep slowly into the folder it is given. Only
+/// the parent below runs it (with `--ignored`).
 #[test]
+#[ignore = "the child process of a_killed_sweep_resumes_to_the_same_tables"]
 fn child_sweep() {
     let Some(dir) = std::env::var_os(CHILD_ENV) else { return };
     let mut g = grid();
@@ -41,7 +42,8 @@ fn records(dir: &Path) -> usize {
 fn a_killed_sweep_resumes_to_the_same_tables() {
     let tmp = tempfile::tempdir().unwrap();
     let killed = tmp.path().join("killed");
-    let mut child = Command::new(std::env::current_exe().unwrap()).args(["--exact", "kill_and_resume::child_sweep", "--nocapture", "--test-threads=1"]).env(CHILD_ENV, &killed).spawn().unwrap();
+    let mut child =
+        Command::new(std::env::current_exe().unwrap()).args(["--exact", "kill_and_resume::child_sweep", "--ignored", "--nocapture", "--test-threads=1"]).env(CHILD_ENV, &killed).spawn().unwrap();
     let deadline = Instant::now() + Duration::from_secs(60);
     while records(&killed) < 40 {
         assert!(Instant::now() < deadline, "the child journaled nothing in 60 s");

@@ -81,20 +81,45 @@
 //! **Outputs.** `packages` says which cases also get a full case package
 //! (`none`, `failed`, `all`; default none); `timeseries` whether those
 //! carry the time series (default false).
+//!
+//! Running: [`run::run`] takes a source, [`RunOptions`] (output folder,
+//! `--jobs`, `--shard`, the sweep's [`SweepIdentity`]) and a slot-factory
+//! maker, runs every case summary-only on worker threads into the
+//! [`journal`], and writes [`tables`] (`results.csv`, `results.parquet`)
+//! and `sweep.json` ([`meta`]). Rerun on the same folder, it resumes.
+//! [`merge::merge`] joins shard folders into the tables of one run.
+//! The tables' columns are fixed by [`columns::Layout`].
 
 pub mod base;
 pub mod case;
+pub mod columns;
+pub mod error;
 pub mod group;
+pub mod journal;
+pub mod merge;
+pub mod meta;
 pub mod overrides;
+pub mod package;
+pub mod progress;
 pub mod reads;
+pub mod row;
+pub mod run;
 pub mod sample;
 pub mod shard;
 pub mod spec;
 pub mod sweep;
+pub mod tables;
 pub mod target;
 pub mod values;
 
-pub use case::{CaseSource, PreparedCase, SweptValue};
+pub use case::{CaseSource, PreparedCase, SweptValue, ValueKind};
+pub use error::SweepError;
+pub use journal::SyncPolicy;
+pub use merge::merge;
+pub use meta::{Counts, InputRecord, SweepIdentity};
+pub use progress::Progress;
+pub use run::{run, FactoryFn, Packages, RunOptions, RunReport, Timings};
 pub use shard::Shard;
-pub use spec::{Outputs, Packages, MAX_CASES};
+// The sweep file's own `outputs.packages` is `spec::Packages`.
+pub use spec::{Outputs, MAX_CASES};
 pub use sweep::{PairCheckFn, Sweep, SweepInput};

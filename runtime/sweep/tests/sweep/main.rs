@@ -6,6 +6,15 @@
 //! - `same_loader`: a case equals the config loaded from a hand-edited copy;
 //! - `hostile`: bad sweep files and their exact, located messages;
 //! - `record`: what `sweep.json` needs, and files read once per sweep.
+//! - the runner end to end (`common` holds a small case source of its own):
+//!   `run_cases`, `tables`, `resume`, `kill_and_resume`, `merge_shards`.
+
+mod common;
+mod kill_and_resume;
+mod merge_shards;
+mod resume;
+mod run_cases;
+mod tables;
 
 mod combine;
 mod hostile;

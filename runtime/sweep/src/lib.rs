@@ -10,6 +10,7 @@
 //! count or the order in which cases finish.
 
 pub mod case;
+pub mod emit;
 pub mod shard;
 
 pub use case::{CaseSource, PreparedCase, SweptValue};

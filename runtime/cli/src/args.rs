@@ -54,11 +54,22 @@ pub enum Command {
     /// Compare two or more case packages: figures, energy budget, models, inputs, configuration.
     #[command(after_help = COMPARE_HELP)]
     Compare(CompareArgs),
+    /// Studies of many cases: write a sharded sweep's cluster jobs (Slurm, Kubernetes).
+    #[command(subcommand)]
+    Sweep(SweepCommand),
     /// Print shell completions.
     Completions {
         /// Shell to write completions for.
         shell: clap_complete::Shell,
     },
+}
+
+/// `vehron sweep`.
+#[derive(Subcommand, Debug)]
+pub enum SweepCommand {
+    /// Write the jobs that run a sweep's shards on a cluster, then merge them.
+    #[command(subcommand)]
+    Emit(crate::commands::sweep_emit::EmitCommand),
 }
 
 #[derive(Args, Debug)]

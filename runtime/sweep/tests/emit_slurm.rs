@@ -8,9 +8,10 @@ use std::process::Command;
 use vehron_sweep::emit::{slurm_script, Plan, SlurmOptions};
 
 /// Spaces, both quotes, `$(…)`, backquotes, a glob, `%` (a Slurm
-/// filename pattern), a backslash and a newline: nothing here may run,
-/// expand or split.
-const HOSTILE: &str = "st udy/it's \"$(touch PWNED)\" $HOME `touch PWNED` *?[a] %a \\n\nVEHRON_SHARD\n";
+/// filename pattern) and a newline: nothing here may run, expand or
+/// split. (A backslash, which turns Slurm's log patterns off, is refused
+/// in the results folder and tried in the other paths.)
+const HOSTILE: &str = "st udy/it's \"$(touch PWNED)\" $HOME `touch PWNED` *?[a] %a %%\nVEHRON_SHARD\n";
 
 fn write_program(path: &Path, body: &str) {
     std::fs::create_dir_all(path.parent().unwrap()).unwrap();
@@ -47,10 +48,10 @@ fn setup() -> Setup {
     let (log, fakes) = (tmp.path().join("log"), tmp.path().join("bin"));
     std::fs::create_dir_all(&log).unwrap();
     write_program(&fakes.join("sbatch"), FAKE_SBATCH);
-    let vehron = root.join("bin/veh ron");
+    let vehron = root.join("bin/veh\\ ron");
     write_program(&vehron, FAKE_VEHRON);
     let s = |p: PathBuf| p.to_str().unwrap().to_owned();
-    let plan = Plan { name: "pack".into(), vehron: s(vehron), spec: s(root.join("pack.yaml")), results: s(root.join("results")), shards: 3, cpus_per_shard: 2 };
+    let plan = Plan { name: "pack".into(), vehron: s(vehron), spec: s(root.join("pack\\n.yaml")), results: s(root.join("results")), shards: 3, cpus_per_shard: 2 };
     Setup { root, log, fakes, plan, _tmp: tmp }
 }
 
@@ -82,10 +83,10 @@ fn driver_submits_the_array_then_the_merge_and_the_jobs_get_every_path_whole() {
     let array = nul_list(&s.log.join("sbatch-args-1"));
     let expected_common = ["--time=2-00:00:00".to_owned(), "--partition=a'b".into(), "--comment=$(touch PWNED) x".into(), format!("--chdir={results}")];
     let head = ["--parsable", "--job-name=pack", "--array=0-2", "--ntasks=1", "--cpus-per-task=2"];
-    assert_eq!(array, head.iter().map(|a| a.to_string()).chain(expected_common.clone()).chain(["--output=logs/shard-%a.out".into()]).collect::<Vec<_>>());
+    assert_eq!(array, head.iter().map(|a| a.to_string()).chain(expected_common.clone()).chain([format!("--output={}/logs/shard-%a.out", results.replace('%', "%%"))]).collect::<Vec<_>>());
     let merge = nul_list(&s.log.join("sbatch-args-2"));
     let head = ["--parsable", "--job-name=pack-merge", "--dependency=afterok:4711", "--kill-on-invalid-dep=yes", "--ntasks=1", "--cpus-per-task=1"];
-    assert_eq!(merge, head.iter().map(|a| a.to_string()).chain(expected_common).chain(["--output=logs/merge.out".into()]).collect::<Vec<_>>());
+    assert_eq!(merge, head.iter().map(|a| a.to_string()).chain(expected_common).chain([format!("--output={}/logs/merge.out", results.replace('%', "%%"))]).collect::<Vec<_>>());
 
     // Each job script as Slurm would run it.
     let shard_job = s.log.join("sbatch-script-1");
@@ -103,7 +104,7 @@ fn driver_submits_the_array_then_the_merge_and_the_jobs_get_every_path_whole() {
 
     let pwned = walk(s.log.parent().unwrap()).into_iter().filter(|p| p.file_name().is_some_and(|n| n == "PWNED")).collect::<Vec<_>>();
     assert!(pwned.is_empty(), "a path was run as a command: {pwned:?}");
-    assert!(s.root.join("bin/veh ron").is_file());
+    assert!(s.root.join("bin/veh\\ ron").is_file());
 }
 
 #[test]
@@ -139,4 +140,17 @@ fn walk(dir: &Path) -> Vec<PathBuf> {
         found.push(p);
     }
     found
+}
+
+#[test]
+fn results_folders_slurm_would_misread_are_refused() {
+    let s = setup();
+    let backslash = Plan { results: format!("{}/a\\b", s.plan.results), ..s.plan.clone() };
+    let e = slurm_script(&backslash, &SlurmOptions::default()).unwrap_err();
+    assert!(e.message.contains("holds a backslash"), "{e}");
+    let relative = Plan { results: "results".into(), ..s.plan.clone() };
+    let e = slurm_script(&relative, &SlurmOptions::default()).unwrap_err();
+    assert_eq!(e.message, "the results folder `results` is not an absolute path");
+    let bare = Plan { vehron: "vehron".into(), ..s.plan.clone() };
+    assert!(slurm_script(&bare, &SlurmOptions::default()).is_ok(), "a program name on PATH is fine");
 }

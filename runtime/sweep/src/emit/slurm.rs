@@ -44,6 +44,22 @@ pub fn slurm_script(plan: &Plan, options: &SlurmOptions) -> Result<String, EmitE
         }
         write!(common, " {}", shell_word(a)).unwrap();
     }
+    // The jobs start in another folder, perhaps on another node.
+    let bare_name = !plan.vehron.contains('/');
+    for (what, path) in [("the sweep file", &plan.spec), ("the results folder", &plan.results), ("the vehron program", &plan.vehron)] {
+        if !path.starts_with('/') && !(bare_name && what == "the vehron program") {
+            return Err(EmitError::new(format!("{what} `{path}` is not an absolute path"), "Slurm jobs start in another folder: give paths from / (the vehron program may also be a bare name on PATH)"));
+        }
+    }
+    let results = plan.results.trim_end_matches('/');
+    if results.contains('\\') {
+        return Err(EmitError::new(
+            format!("the results folder `{results}` holds a backslash, which makes Slurm ignore the `%a` in the log file names"),
+            "choose a results folder without a backslash (--results DIR)",
+        ));
+    }
+    // Slurm expands `%` patterns over the whole log path: a literal `%` is `%%`.
+    let log = |file: &str| shell_word(&format!("{}/logs/{file}", results.replace('%', "%%")));
     let (n, last) = (plan.shards, plan.shards - 1);
     let name = &plan.name;
     let mut s = String::new();
@@ -66,7 +82,7 @@ pub fn slurm_script(plan: &Plan, options: &SlurmOptions) -> Result<String, EmitE
     let values = |w: &mut String| {
         writeln!(w, "vehron={}", shell_word(&plan.vehron)).unwrap();
         writeln!(w, "spec={}", shell_word(&plan.spec)).unwrap();
-        writeln!(w, "results={}", shell_word(plan.results.trim_end_matches('/'))).unwrap();
+        writeln!(w, "results={}", shell_word(results)).unwrap();
     };
     values(w);
     writeln!(w).unwrap();
@@ -75,7 +91,8 @@ pub fn slurm_script(plan: &Plan, options: &SlurmOptions) -> Result<String, EmitE
     writeln!(w).unwrap();
     writeln!(
         w,
-        "array_job=$(sbatch --parsable --job-name={name} --array=0-{last} --ntasks=1 --cpus-per-task={cpus}{common} --chdir=\"$results\" --output=logs/shard-%a.out <<'VEHRON_SHARD'",
+        "array_job=$(sbatch --parsable --job-name={name} --array=0-{last} --ntasks=1 --cpus-per-task={cpus}{common} --chdir=\"$results\" --output={} <<'VEHRON_SHARD'",
+        log("shard-%a.out"),
         cpus = plan.cpus_per_shard
     )
     .unwrap();
@@ -90,13 +107,14 @@ pub fn slurm_script(plan: &Plan, options: &SlurmOptions) -> Result<String, EmitE
     writeln!(w).unwrap();
     writeln!(
         w,
-        "merge_job=$(sbatch --parsable --job-name={name}-merge --dependency=afterok:\"$array_job\" --kill-on-invalid-dep=yes --ntasks=1 --cpus-per-task=1{common} --chdir=\"$results\" --output=logs/merge.out <<'VEHRON_MERGE'"
+        "merge_job=$(sbatch --parsable --job-name={name}-merge --dependency=afterok:\"$array_job\" --kill-on-invalid-dep=yes --ntasks=1 --cpus-per-task=1{common} --chdir=\"$results\" --output={} <<'VEHRON_MERGE'",
+        log("merge.out")
     )
     .unwrap();
     writeln!(w, "#!/bin/bash").unwrap();
     writeln!(w, "set -euo pipefail").unwrap();
     writeln!(w, "vehron={}", shell_word(&plan.vehron)).unwrap();
-    writeln!(w, "results={}", shell_word(plan.results.trim_end_matches('/'))).unwrap();
+    writeln!(w, "results={}", shell_word(results)).unwrap();
     writeln!(w, "shards=()").unwrap();
     writeln!(w, "for ((i = 0; i < {n}; i++)); do shards+=(\"$results/shard-$i\"); done").unwrap();
     writeln!(w, "exec \"$vehron\" sweep merge \"${{shards[@]}}\" --output \"$results/merged\"").unwrap();

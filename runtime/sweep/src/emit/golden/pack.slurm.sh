@@ -19,7 +19,7 @@ results=/scratch/ana/pack-results
 
 mkdir -p -- "$results/logs"
 
-array_job=$(sbatch --parsable --job-name=pack --array=0-3 --ntasks=1 --cpus-per-task=2 --time=01:00:00 --partition=compute --account=ev-lab --chdir="$results" --output=logs/shard-%a.out <<'VEHRON_SHARD'
+array_job=$(sbatch --parsable --job-name=pack --array=0-3 --ntasks=1 --cpus-per-task=2 --time=01:00:00 --partition=compute --account=ev-lab --chdir="$results" --output=/scratch/ana/pack-results/logs/shard-%a.out <<'VEHRON_SHARD'
 #!/bin/bash
 set -euo pipefail
 vehron=/opt/vehron/bin/vehron
@@ -30,7 +30,7 @@ VEHRON_SHARD
 )
 array_job=${array_job%%;*}
 
-merge_job=$(sbatch --parsable --job-name=pack-merge --dependency=afterok:"$array_job" --kill-on-invalid-dep=yes --ntasks=1 --cpus-per-task=1 --time=01:00:00 --partition=compute --account=ev-lab --chdir="$results" --output=logs/merge.out <<'VEHRON_MERGE'
+merge_job=$(sbatch --parsable --job-name=pack-merge --dependency=afterok:"$array_job" --kill-on-invalid-dep=yes --ntasks=1 --cpus-per-task=1 --time=01:00:00 --partition=compute --account=ev-lab --chdir="$results" --output=/scratch/ana/pack-results/logs/merge.out <<'VEHRON_MERGE'
 #!/bin/bash
 set -euo pipefail
 vehron=/opt/vehron/bin/vehron

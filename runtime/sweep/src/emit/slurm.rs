@@ -45,9 +45,11 @@ pub fn slurm_script(plan: &Plan, options: &SlurmOptions) -> Result<String, EmitE
         write!(common, " {}", shell_word(a)).unwrap();
     }
     // The jobs start in another folder, perhaps on another node.
-    let bare_name = !plan.vehron.contains('/');
-    for (what, path) in [("the sweep file", &plan.spec), ("the results folder", &plan.results), ("the vehron program", &plan.vehron)] {
-        if !path.starts_with('/') && !(bare_name && what == "the vehron program") {
+    // A program without a folder is looked up on the job's PATH instead.
+    let program = Some(&plan.vehron).filter(|v| v.contains('/'));
+    for (what, path) in [("the sweep file", Some(&plan.spec)), ("the results folder", Some(&plan.results)), ("the vehron program", program)] {
+        let Some(path) = path else { continue };
+        if !path.starts_with('/') {
             return Err(EmitError::new(format!("{what} `{path}` is not an absolute path"), "Slurm jobs start in another folder: give paths from / (the vehron program may also be a bare name on PATH)"));
         }
     }

@@ -5,6 +5,9 @@
 use super::*;
 use vehron_config::yaml::{self, Node, Value};
 
+/// One change that makes a value wrong.
+type Spoil<T> = fn(&mut T);
+
 fn plan() -> Plan {
     Plan { name: "pack".into(), vehron: "/opt/vehron/bin/vehron".into(), spec: "/home/ana/study/pack.yaml".into(), results: "/scratch/ana/pack-results".into(), shards: 4, cpus_per_shard: 2 }
 }
@@ -157,7 +160,7 @@ fn k8s_paths_must_lie_inside_the_volume() {
 
 #[test]
 fn bad_k8s_options_are_refused_by_name() {
-    let cases: [(fn(&mut K8sOptions), &str); 6] = [
+    let cases: [(Spoil<K8sOptions>, &str); 6] = [
         (|o| o.image = "my image".into(), "is not a container image"),
         (|o| o.claim = "Vehron_Sweep".into(), "is not a PersistentVolumeClaim name"),
         (|o| o.mount_path = "data".into(), "is not a mount path"),
@@ -175,7 +178,7 @@ fn bad_k8s_options_are_refused_by_name() {
 
 #[test]
 fn bad_plans_and_slurm_options_are_refused_by_name() {
-    let plans: [(fn(&mut Plan), &str); 5] = [
+    let plans: [(Spoil<Plan>, &str); 5] = [
         (|p| p.shards = 0, "--shards 0 is out of range: expected 1 to 10000"),
         (|p| p.shards = MAX_SHARDS + 1, "--shards 10001 is out of range"),
         (|p| p.cpus_per_shard = 0, "--cpus-per-task 0 is out of range"),
@@ -188,7 +191,7 @@ fn bad_plans_and_slurm_options_are_refused_by_name() {
         let e = slurm_script(&p, &SlurmOptions::default()).unwrap_err();
         assert!(e.message.contains(expected), "{e}");
     }
-    let options: [(fn(&mut SlurmOptions), &str); 3] = [
+    let options: [(Spoil<SlurmOptions>, &str); 3] = [
         (|o| o.time_limit = Some("1h".into()), "`1h` is not a Slurm time limit"),
         (|o| o.partition = Some("a b".into()), "`a b` is not a partition name"),
         (|o| o.sbatch_args = vec!["account=x".into()], "`account=x` is not an sbatch option"),

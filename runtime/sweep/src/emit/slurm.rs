@@ -50,7 +50,10 @@ pub fn slurm_script(plan: &Plan, options: &SlurmOptions) -> Result<String, EmitE
     for (what, path) in [("the sweep file", Some(&plan.spec)), ("the results folder", Some(&plan.results)), ("the vehron program", program)] {
         let Some(path) = path else { continue };
         if !path.starts_with('/') {
-            return Err(EmitError::new(format!("{what} `{path}` is not an absolute path"), "Slurm jobs start in another folder: give paths from / (the vehron program may also be a bare name on PATH)"));
+            return Err(EmitError::new(
+                format!("{what} `{path}` is not an absolute path"),
+                "Slurm jobs start in another folder: give paths from / (the vehron program may also be a bare name on PATH)",
+            ));
         }
     }
     let results = plan.results.trim_end_matches('/');

@@ -93,6 +93,7 @@
 pub mod base;
 pub mod case;
 pub mod columns;
+pub mod emit;
 pub mod error;
 pub mod group;
 pub mod journal;

@@ -54,9 +54,8 @@ pub enum Command {
     /// Compare two or more case packages: figures, energy budget, models, inputs, configuration.
     #[command(after_help = COMPARE_HELP)]
     Compare(CompareArgs),
-    /// Studies of many cases: write a sharded sweep's cluster jobs (Slurm, Kubernetes).
-    #[command(subcommand)]
-    Sweep(SweepCommand),
+    /// Run a study of many cases from a sweep file; merge shards; write cluster jobs.
+    Sweep(SweepArgs),
     /// Print shell completions.
     Completions {
         /// Shell to write completions for.
@@ -64,9 +63,63 @@ pub enum Command {
     },
 }
 
-/// `vehron sweep`.
+/// `vehron sweep SPEC --output DIR`, or one of its sub-commands.
+#[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true, after_help = SWEEP_HELP)]
+pub struct SweepArgs {
+    #[command(subcommand)]
+    pub command: Option<SweepCommand>,
+    /// The sweep file.
+    #[arg(value_name = "SPEC", required = true)]
+    pub spec: Option<PathBuf>,
+    /// Folder for the journal, results.csv, results.parquet and sweep.json
+    /// (rerun on the same folder to resume).
+    #[arg(long, value_name = "DIR", required = true)]
+    pub output: Option<PathBuf>,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub jobs: usize,
+    /// Run only shard I of N (0 <= I < N; cases dealt round-robin).
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Folder that every file the sweep names must lie in (default: the
+    /// sweep file's folder).
+    #[arg(long, value_name = "DIR")]
+    pub root: Option<PathBuf>,
+    /// Print nothing but errors.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+const SWEEP_HELP: &str = "\
+Every case is loaded and checked before any runs (all problems reported together, located in
+the sweep file or the base file). Cases run summary-only on every core; a failing case is
+recorded with its error. Exit 0 all cases ok, 1 some failed, 2 bad input, 3 the output could
+not be written. Results never depend on --jobs or on the order cases finish; a killed sweep
+rerun with the same command continues from its journal.
+
+Examples:
+  vehron sweep study.yaml --output results
+  vehron sweep study.yaml --output results/shard-0 --shard 0/4
+  vehron sweep merge results/shard-* --output results/all
+  vehron sweep emit slurm study.yaml --shards 4 --output run-study.sh
+  bash run-study.sh";
+
+/// Sub-commands of `vehron sweep`.
 #[derive(Subcommand, Debug)]
 pub enum SweepCommand {
+    /// Merge shard folders into the tables of one run (refuses shards of different sweeps).
+    Merge {
+        /// Shard output folders.
+        #[arg(value_name = "DIR", required = true)]
+        dirs: Vec<PathBuf>,
+        /// Folder for the merged tables.
+        #[arg(long, value_name = "DIR")]
+        output: PathBuf,
+        /// Print nothing but errors.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Write the jobs that run a sweep's shards on a cluster, then merge them.
     #[command(subcommand)]
     Emit(crate::commands::sweep_emit::EmitCommand),

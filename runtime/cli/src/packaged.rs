@@ -31,6 +31,9 @@ pub fn lookup(kind: &str, rel: &str) -> Option<(&'static str, &'static [u8])> {
         // A vehicle's own data files (parameter tables, motor maps) are
         // packaged beside it.
         "param_table" | "motor_map" => "vehicles",
+        // A sweep file's bases named without a folder (`wltc_class3b`).
+        "vehicle" => "vehicles",
+        "testcase" => "testcases",
         _ => return None,
     };
     let name = Path::new(rel).file_name()?.to_str()?;

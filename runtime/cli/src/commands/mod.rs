@@ -8,11 +8,12 @@ mod list;
 mod model;
 mod run;
 mod schema;
+mod sweep;
 pub(crate) mod sweep_emit;
 mod validate;
 mod verify;
 
-use crate::args::{Cli, Command, SweepCommand};
+use crate::args::{Cli, Command};
 use crate::error::CliError;
 
 pub fn dispatch(cli: Cli) -> Result<(), CliError> {
@@ -31,7 +32,7 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
         Command::Cache(c) => cache::cache(c),
         Command::Verify(a) => verify::verify(a),
         Command::Compare(a) => compare::compare(a),
-        Command::Sweep(SweepCommand::Emit(e)) => sweep_emit::emit(e),
+        Command::Sweep(a) => sweep::sweep(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             clap_complete::generate(shell, &mut cmd, "vehron", &mut std::io::stdout());

@@ -6,13 +6,13 @@ use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::path::Path;
 use vehron_config::{FileError, FileSource, Filesystem, Resolved};
-use vehron_sweep::{CaseSource, Packages, Sweep, SweptValue};
+use vehron_sweep::{CaseSource, Sweep, SweptValue};
 
 #[test]
 fn the_spec_is_recorded_normalised_with_its_count() {
     let s = load("grid.yaml").unwrap();
     assert_eq!(s.name(), "pack-and-climate");
-    assert_eq!((s.outputs().packages, s.outputs().timeseries), (Packages::Failed, false));
+    assert_eq!((s.outputs().packages, s.outputs().timeseries), (vehron_sweep::spec::Packages::Failed, false));
     assert_eq!(
         s.spec_json(),
         json!({

@@ -1,0 +1,84 @@
+//! `vehron sweep SPEC --output DIR` and `vehron sweep merge`: the study
+//! runs in the vehron-sweep crate; this file turns arguments into its
+//! options and its outcome into messages and exit codes.
+
+use crate::args::{SweepArgs, SweepCommand};
+use crate::error::CliError;
+use crate::{packaged, report, slots};
+use std::path::Path;
+use vehron_config::RootedFilesystem;
+use vehron_engine::SlotFactory;
+use vehron_sweep::{spec, InputRecord, Packages, Progress, RunOptions, Shard, Sweep, SweepIdentity};
+
+pub fn sweep(a: SweepArgs) -> Result<(), CliError> {
+    match a.command {
+        Some(SweepCommand::Emit(e)) => super::sweep_emit::emit(e),
+        Some(SweepCommand::Merge { dirs, output, quiet }) => {
+            let counts = vehron_sweep::merge(&dirs, &output).map_err(sweep_error)?;
+            if !quiet {
+                eprintln!("merged {} shard folder(s): {} cases, {} ok, {} failed", dirs.len(), counts.total, counts.ok, counts.failed);
+            }
+            println!("{}", output.display());
+            failed_cases(counts.failed, counts.total)
+        }
+        None => {
+            // clap requires both when there is no sub-command.
+            let (Some(spec_path), Some(output)) = (a.spec, a.output) else { return Err(CliError::input("give a sweep file and --output DIR", None)) };
+            let shard = a.shard.as_deref().map_or(Ok(Shard::ALL), Shard::parse).map_err(|e| CliError::input(e, Some("--shard 0/4 runs the first of four shards".into())))?;
+            run(&spec_path, &output, a.root.as_deref(), a.jobs, shard, a.quiet)
+        }
+    }
+}
+
+fn run(spec_path: &Path, output: &Path, root: Option<&Path>, jobs: usize, shard: Shard, quiet: bool) -> Result<(), CliError> {
+    let root = crate::root::for_files(root, &[spec_path])?;
+    let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
+    // Every case is planned as the engine would, so a pair that cannot
+    // run is refused with the others before anything runs.
+    let sweep = Sweep::load_checked(spec_path, &fs, &|v, t| vehron_engine::Plan::new(v, t).map(|_| ()))?;
+    if !quiet {
+        for w in sweep.warnings() {
+            report::say(w);
+        }
+    }
+    let outputs = sweep.outputs();
+    let packages = match outputs.packages {
+        spec::Packages::None => Packages::None,
+        spec::Packages::All => Packages::All,
+        spec::Packages::Failed => {
+            if !quiet {
+                eprintln!("note: outputs.packages `failed` writes no package: a case that failed has no run to package; its error is in results.csv");
+            }
+            Packages::None
+        }
+    };
+    let inputs = sweep.inputs().into_iter().map(|i| InputRecord { role: i.role, path: i.path, sha256: i.sha256, size_bytes: i.size_bytes }).collect();
+    let identity = SweepIdentity { spec: sweep.spec_json(), inputs, program_version: env!("CARGO_PKG_VERSION").into() };
+    let opts = RunOptions { jobs, shard, packages, timeseries: outputs.timeseries, ..RunOptions::new(output, &identity) };
+    let factory = || Box::new(slots::Slots::new()) as Box<dyn SlotFactory>;
+    let mut bar = Progress::for_stderr(quiet);
+    let result = vehron_sweep::run(&sweep, &opts, &factory, &mut |done, of| bar.update(done, of));
+    bar.finish();
+    let r = result.map_err(sweep_error)?;
+    if !quiet {
+        let resumed = if r.resumed > 0 { format!(" ({} already in the journal)", r.resumed) } else { String::new() };
+        eprintln!("{} of {} case(s) ok, {} failed{resumed}; tables in {}", r.counts.ok, r.counts.shard, r.counts.failed, r.output.display());
+    }
+    println!("{}", r.output.display());
+    failed_cases(r.counts.failed, r.counts.shard)
+}
+
+fn failed_cases(failed: u64, of: u64) -> Result<(), CliError> {
+    if failed == 0 {
+        return Ok(());
+    }
+    Err(CliError::run(format!("{failed} of {of} case(s) failed; each row of results.csv with status `failed` gives its error")))
+}
+
+fn sweep_error(e: vehron_sweep::SweepError) -> CliError {
+    if e.is_input {
+        CliError::input(e.message, e.hint)
+    } else {
+        CliError::output(e.message)
+    }
+}

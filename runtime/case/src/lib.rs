@@ -213,6 +213,29 @@ impl PendingCase {
     }
 }
 
+impl PendingCase {
+    /// Writes what it takes to reproduce a case whose run failed (a
+    /// sweep's `outputs.packages: failed`): the inputs, the resolved
+    /// vehicle and testcase naming them, `error.txt` and a README saying
+    /// how to rerun it. No summary and no manifest: it is not a case
+    /// package, and `vehron verify` says so rather than passing it.
+    pub fn finish_failed(mut self, inputs: &CaseInputs, error: &str) -> Result<PathBuf, CaseError> {
+        for (dest, f) in input_files(inputs) {
+            self.write(&dest, &f.bytes)?;
+        }
+        let (vehicle_resolved, testcase_resolved) = resolved_yaml(inputs);
+        self.write("vehicle_resolved.yaml", vehicle_resolved.as_bytes())?;
+        self.write("testcase_resolved.yaml", testcase_resolved.as_bytes())?;
+        self.write("error.txt", format!("{error}\n").as_bytes())?;
+        let readme = format!(
+            "# {name}: this case failed\n\n{error}\n\nThe folder holds the case's inputs, not a case package (no results). To see the failure again, from this folder:\n\n    vehron run vehicle_resolved.yaml testcase_resolved.yaml\n",
+            name = self.name()
+        );
+        self.write("README.md", readme.as_bytes())?;
+        self.publish()
+    }
+}
+
 fn write_plots(pkg: &mut PendingCase, inputs: &CaseInputs, run: &RunResult, envelope: &Envelope) -> Result<(), CaseError> {
     let dir = pkg.create_dir("plots")?;
     let title = format!("{} · {}", inputs.vehicle.body.name, inputs.testcase.identity.name);

@@ -4,6 +4,9 @@
 //! creation time, so a package is a function of its case like the
 //! tables; a case rerun after a crash whose package was already written
 //! gets a second package (`_002`), never a replaced one.
+//!
+//! With `outputs.packages: failed` only a case whose run failed gets a
+//! folder, of its inputs and error, to rerun it from ([`write_failed`]).
 
 use crate::case::PreparedCase;
 use serde_json::Value;
@@ -33,4 +36,16 @@ pub(crate) fn run_and_write(case: &PreparedCase, slots: &dyn SlotFactory, versio
         run
     };
     Ok(vehron_case::summary_json(&inputs, &run))
+}
+
+/// Writes the folder a failed case is rerun from (`cases/<id>_001`) and
+/// returns the error for its row. The row does not name the folder: a
+/// case rerun after a crash may get `_002`, and the tables must not
+/// depend on that; it says so only when the folder could not be written.
+pub(crate) fn write_failed(case: &PreparedCase, version: &str, parent: &Path, error: String) -> String {
+    let inputs = CaseInputs { vehicle: &case.vehicle, testcase: &case.testcase, program_version: version };
+    match PendingCase::create(parent, &vehron_case::slug(&case.id)).and_then(|p| p.finish_failed(&inputs, &error)) {
+        Ok(_) => error,
+        Err(e) => format!("{error} (its folder of inputs could not be written: {e})"),
+    }
 }

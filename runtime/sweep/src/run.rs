@@ -48,12 +48,14 @@ impl<'a> RunOptions<'a> {
     }
 }
 
-/// `outputs.packages`. A case that failed has no run to package, so
-/// there is no "failed" choice here: its error is in the tables.
+/// `outputs.packages`. A failed case has no results to package: with
+/// `Failed` it gets a folder of its inputs and error to rerun it from
+/// (see [`vehron_case::PendingCase::finish_failed`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Packages {
     #[default]
     None,
+    Failed,
     All,
 }
 
@@ -65,6 +67,8 @@ pub const CASES_DIR: &str = "cases";
 struct PackageOpts<'a> {
     parent: &'a Path,
     timeseries: bool,
+    /// Only cases whose run failed get a folder (their inputs and error).
+    failed_only: bool,
 }
 
 /// Seconds spent, summed over the workers for the per-case stages.
@@ -162,7 +166,7 @@ fn run_cases(
     let stop = AtomicBool::new(false);
     let version = opts.identity.program_version.as_str();
     let cases_dir = opts.output.join(CASES_DIR);
-    let package = (opts.packages == Packages::All).then_some(PackageOpts { parent: &cases_dir, timeseries: opts.timeseries });
+    let package = (opts.packages != Packages::None).then_some(PackageOpts { parent: &cases_dir, timeseries: opts.timeseries, failed_only: opts.packages == Packages::Failed });
     if package.is_some() {
         std::fs::create_dir_all(&cases_dir).map_err(|e| SweepError::io(&cases_dir, "create", &e))?;
     }
@@ -246,7 +250,7 @@ fn run_case(source: &dyn CaseSource, layout: &Layout, index: u64, slots: &dyn Sl
             return r;
         }
     };
-    if let Some(p) = package {
+    if let Some(p) = package.filter(|p| !p.failed_only) {
         // the package's own summary and inputs, then the row from the same run
         let t = Instant::now();
         let result = package::run_and_write(&case, slots, version, p.parent, p.timeseries);
@@ -266,6 +270,10 @@ fn run_case(source: &dyn CaseSource, layout: &Layout, index: u64, slots: &dyn Sl
     let run = match result {
         Ok(r) => r,
         Err(e) => {
+            let e = match package {
+                Some(p) => package::write_failed(&case, version, p.parent, e),
+                None => e,
+            };
             row::fail(layout, &mut row, e);
             return row;
         }

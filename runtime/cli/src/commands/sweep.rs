@@ -45,12 +45,7 @@ fn run(spec_path: &Path, output: &Path, root: Option<&Path>, jobs: usize, shard:
     let packages = match outputs.packages {
         spec::Packages::None => Packages::None,
         spec::Packages::All => Packages::All,
-        spec::Packages::Failed => {
-            if !quiet {
-                eprintln!("note: outputs.packages `failed` writes no package: a case that failed has no run to package; its error is in results.csv");
-            }
-            Packages::None
-        }
+        spec::Packages::Failed => Packages::Failed,
     };
     let inputs = sweep.inputs().into_iter().map(|i| InputRecord { role: i.role, path: i.path, sha256: i.sha256, size_bytes: i.size_bytes }).collect();
     let identity = SweepIdentity { spec: sweep.spec_json(), inputs, program_version: env!("CARGO_PKG_VERSION").into() };

@@ -121,13 +121,6 @@ pub struct Sample {
     pub mean: f64,
 }
 
-impl Sample {
-    /// A single value at one instant.
-    pub fn at(t_s: f64, value: f64) -> Self {
-        Sample { t0_s: t_s, t1_s: t_s, min: value, max: value, mean: value }
-    }
-}
-
 /// Per-channel counts of values not drawn as they were.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Dropped {

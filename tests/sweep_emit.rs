@@ -1,6 +1,7 @@
 //! `vehron sweep emit` as a user runs it: stdout or an atomically written
 //! file, paths made absolute for Slurm and kept inside the volume for
-//! Kubernetes, and bad input refused with exit 2 before anything is written.
+//! Kubernetes, and bad input (a sweep that cannot run among it) refused
+//! with exit 2 before anything is written.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -17,10 +18,13 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// Packaged vehicle and testcase, so the sweep loads where it is written.
+const STUDY: &str = "sweep:\n  name: pack\n  vehicles: [case_d_city_hatchback_52kwh]\n  testcases: [midc]\n  parameters:\n    vehicle.mass_kg: [1400, 1600]\n    aux_loads.adas_w: {from: 0, to: 300, step: 100}\n";
+
 fn study() -> tempfile::TempDir {
     let tmp = tempfile::tempdir().unwrap();
     std::fs::create_dir(tmp.path().join("my study")).unwrap();
-    std::fs::write(tmp.path().join("my study/Pack Sweep.yaml"), "sweep: {name: pack}\n").unwrap();
+    std::fs::write(tmp.path().join("my study/Pack Sweep.yaml"), STUDY).unwrap();
     tmp
 }
 
@@ -119,4 +123,21 @@ fn an_unwritable_output_exits_3() {
     let o = vehron(tmp.path(), &["sweep", "emit", "slurm", "my study/Pack Sweep.yaml", "--output", "no/such/dir/x.sh"]);
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(stderr(&o).starts_with("error: cannot write beside no/such/dir/x.sh: "), "{}", stderr(&o));
+}
+
+#[test]
+fn a_sweep_that_cannot_run_is_not_sent_to_a_cluster() {
+    let tmp = study();
+    std::fs::write(tmp.path().join("my study/Pack Sweep.yaml"), STUDY.replace("[1400, 1600]", "[1400, -5]")).unwrap();
+    for args in [&["slurm", "my study/Pack Sweep.yaml", "--output", "x"][..], &["k8s", "my study/Pack Sweep.yaml", "--image", "i", "--output", "x"]] {
+        let o = vehron(tmp.path(), &[&["sweep", "emit"], args].concat());
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains("Pack Sweep.yaml:6:") && stderr(&o).contains("mass_kg"), "{args:?}: {}", stderr(&o));
+        assert!(!tmp.path().join("x").exists(), "{args:?} wrote its output");
+    }
+    // more shards than cases: written, with a warning
+    std::fs::write(tmp.path().join("my study/Pack Sweep.yaml"), STUDY).unwrap();
+    let o = vehron(tmp.path(), &["sweep", "emit", "slurm", "my study/Pack Sweep.yaml", "--shards", "9"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("warning: 9 shards for 8 case(s): 1 shard(s) will have nothing to run"), "{}", stderr(&o));
 }

@@ -122,6 +122,6 @@ fn main() {
     // a shared machine's load changes the figures more than any code does: say what it was
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     let load = load.split_whitespace().next().unwrap_or("?");
-    let head = format!("# Sweep performance\n\nWritten by `cargo bench -p vehron-sweep --bench sweep` (release build) on the project's 2-core machine; load average {load} at the end of the run.\n\n");
+    let head = format!("# Sweep performance\n\nWritten by `cargo bench -p vehron-sweep --bench sweep` (release build) on the project's 2-core machine; load average {load} at the end of the run.\n\nGoals: 10 000 cases in ≤ 10 s wall on 2 cores with both tables written (≥ 1 000 cases/s); peak memory ≤ 200 MB and independent of the case count. For scale: FASTSim 3.1 takes about 310 ms per WLTC case at dt 0.1 s on one core.\n\n");
     std::fs::write(doc, format!("{head}{md}")).unwrap();
 }

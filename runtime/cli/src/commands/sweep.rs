@@ -31,11 +31,7 @@ pub fn sweep(a: SweepArgs) -> Result<(), CliError> {
 }
 
 fn run(spec_path: &Path, output: &Path, root: Option<&Path>, jobs: usize, shard: Shard, quiet: bool) -> Result<(), CliError> {
-    let root = crate::root::for_files(root, &[spec_path])?;
-    let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
-    // Every case is planned as the engine would, so a pair that cannot
-    // run is refused with the others before anything runs.
-    let sweep = Sweep::load_checked(spec_path, &fs, &|v, t| vehron_engine::Plan::new(v, t).map(|_| ()))?;
+    let sweep = load(spec_path, root)?;
     if !quiet {
         for w in sweep.warnings() {
             report::say(w);
@@ -61,6 +57,15 @@ fn run(spec_path: &Path, output: &Path, root: Option<&Path>, jobs: usize, shard:
     }
     println!("{}", r.output.display());
     failed_cases(r.counts.failed, r.counts.shard)
+}
+
+/// Loads a sweep file and checks every case it generates. Each case is
+/// planned as the engine would, so a pair that cannot run is refused
+/// with the others before anything runs (or is sent to a cluster).
+pub(crate) fn load(spec_path: &Path, root: Option<&Path>) -> Result<Sweep, CliError> {
+    let root = crate::root::for_files(root, &[spec_path])?;
+    let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
+    Ok(Sweep::load_checked(spec_path, &fs, &|v, t| vehron_engine::Plan::new(v, t).map(|_| ()))?)
 }
 
 fn failed_cases(failed: u64, of: u64) -> Result<(), CliError> {

@@ -147,6 +147,9 @@ fn slurm(a: &SlurmArgs) -> Result<String, CliError> {
             std::env::current_exe().map_err(|e| CliError::input(format!("cannot tell where this vehron program is: {}", vehron_config::io_reason(&e)), Some("name it with --vehron PATH".into())))?
         }
     };
+    // The nodes read the same files: a sweep that cannot run is refused
+    // here, not after the jobs waited in the queue.
+    checked(&super::sweep::load(&spec, None)?, c.shards);
     let plan = plan(c, &spec, utf8("--vehron", &vehron)?, utf8("the sweep file", &spec)?, utf8("--results", &results)?)?;
     let options = SlurmOptions { time_limit: a.time.clone(), partition: a.partition.clone(), sbatch_args: a.sbatch_options.clone() };
     emit::slurm_script(&plan, &options).map_err(refused)
@@ -157,7 +160,26 @@ fn k8s(a: &K8sArgs) -> Result<String, CliError> {
     let results = c.results.clone().unwrap_or_else(|| default_results(&c.spec));
     let plan = plan(c, &c.spec, a.vehron.clone(), utf8("the sweep file", &c.spec)?, utf8("--results", &results)?)?;
     let options = K8sOptions { image: a.image.clone(), claim: a.claim.clone(), mount_path: a.mount_path.clone(), parallelism: a.parallelism.unwrap_or(c.shards), memory: a.memory.clone() };
-    emit::k8s_manifest(&plan, &options).map_err(refused)
+    let manifest = emit::k8s_manifest(&plan, &options).map_err(refused)?;
+    // SPEC is a path inside the volume; where the volume is at hand (the
+    // command is run from its root) the sweep is checked before it is sent.
+    if c.spec.is_file() {
+        checked(&super::sweep::load(&c.spec, None)?, c.shards);
+    } else {
+        eprintln!("note: {} is not here, so the sweep was not checked; it is read inside the volume when the jobs start", c.spec.display());
+    }
+    Ok(manifest)
+}
+
+/// Says what the cluster will run, and warns of shards left empty.
+fn checked(sweep: &vehron_sweep::Sweep, shards: u32) {
+    let n = vehron_sweep::CaseSource::len(sweep);
+    for w in sweep.warnings() {
+        crate::report::say(w);
+    }
+    if u64::from(shards) > n {
+        eprintln!("warning: {shards} shards for {n} case(s): {} shard(s) will have nothing to run", u64::from(shards) - n);
+    }
 }
 
 fn plan(c: &CommonArgs, spec_path: &Path, vehron: String, spec: String, results: String) -> Result<Plan, CliError> {

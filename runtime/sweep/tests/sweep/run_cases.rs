@@ -169,3 +169,70 @@ fn packages_hold_the_summary_the_row_was_made_from() {
     common::run(&grid, plain.path(), &id, 1, Shard::ALL).unwrap();
     assert!(common::outputs(plain.path()) == common::outputs(dir.path()));
 }
+
+/// Native models, except that the battery of a car over 2 000 kg fails
+/// on its 10th call: a case that loads and then fails while it runs.
+struct FailingWhenHeavy;
+
+struct Failing {
+    inner: Box<dyn vehron_core::BatteryModel>,
+    calls: u32,
+}
+
+impl vehron_core::BatteryModel for Failing {
+    fn info(&self) -> &vehron_core::ModelInfo {
+        self.inner.info()
+    }
+    fn initial(&self) -> vehron_core::BatteryOutput {
+        self.inner.initial()
+    }
+    fn step(&mut self, input: &vehron_core::BatteryInput, channels: &mut [f64]) -> Result<vehron_core::BatteryOutput, vehron_core::SlotError> {
+        self.calls += 1;
+        if self.calls == 10 {
+            return Err(vehron_core::SlotError::Guest("cell model diverged".into()));
+        }
+        self.inner.step(input, channels)
+    }
+}
+
+impl vehron_engine::SlotFactory for FailingWhenHeavy {
+    fn battery(&self, v: &vehron_config::VehicleConfig, setup: &vehron_core::BatterySetup) -> Result<Box<dyn vehron_core::BatteryModel>, vehron_core::slots::SlotLoadError> {
+        let inner = NativeSlots.battery(v, setup)?;
+        Ok(if v.body.mass_kg > 2000.0 { Box::new(Failing { inner, calls: 0 }) } else { inner })
+    }
+    fn hvac(&self, v: &vehron_config::VehicleConfig, setup: &vehron_core::HvacSetup, occupants: u32) -> Result<Box<dyn vehron_core::HvacModel>, vehron_core::slots::SlotLoadError> {
+        NativeSlots.hvac(v, setup, occupants)
+    }
+}
+
+#[test]
+fn failed_cases_get_a_folder_to_rerun_them_from() {
+    use vehron_engine::SlotFactory;
+    let grid = Grid::new(vec![1800.0, 2100.0, -3.0], vec![0.0], common::highway(2.0, 1.0));
+    let dir = tempfile::tempdir().unwrap();
+    let id = common::identity("failed-pkgs");
+    let opts = vehron_sweep::RunOptions { output: dir.path(), jobs: 2, shard: Shard::ALL, identity: &id, sync: Default::default(), packages: vehron_sweep::Packages::Failed, timeseries: false };
+    let factory = || Box::new(FailingWhenHeavy) as Box<dyn SlotFactory>;
+    let report = vehron_sweep::run(&grid, &opts, &factory, &mut |_, _| {}).unwrap();
+    assert_eq!((report.counts.ok, report.counts.failed), (1, 2));
+    // the case that ran and failed has a folder; the one that could not be built has none
+    let names: Vec<String> = std::fs::read_dir(dir.path().join("cases")).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    assert_eq!(names, ["case_00001_001"]);
+    let f = dir.path().join("cases/case_00001_001");
+    let error = std::fs::read_to_string(f.join("error.txt")).unwrap();
+    assert!(error.contains("cell model diverged") && error.contains("call 10"), "{error}");
+    assert!(!f.join("summary.json").exists() && !f.join("manifest.json").exists(), "not a case package");
+    // the resolved vehicle is the case's own, and loads as it was run
+    let v = vehron_config::load_vehicle(&f.join("vehicle_resolved.yaml"), &vehron_config::Filesystem { packaged: None }).unwrap();
+    assert_eq!(v.body.mass_kg, 2100.0);
+    vehron_config::load_testcase(&f.join("testcase_resolved.yaml"), &vehron_config::Filesystem { packaged: None }).unwrap();
+    // the row's error is the run's, whatever became of the folder
+    let (header, rows) = read_csv(dir.path());
+    let e = header.iter().position(|h| h == "error").unwrap();
+    assert_eq!(rows[1][e].trim_end(), error.trim_end());
+    // and the tables are those of a sweep that writes no folders
+    let plain = tempfile::tempdir().unwrap();
+    let opts = vehron_sweep::RunOptions { output: plain.path(), packages: vehron_sweep::Packages::None, ..opts };
+    vehron_sweep::run(&grid, &opts, &factory, &mut |_, _| {}).unwrap();
+    assert!(common::outputs(plain.path()) == common::outputs(dir.path()));
+}

@@ -19,7 +19,8 @@ fn stderr(o: &Output) -> String {
 }
 
 /// Packaged vehicle and testcase, so the sweep loads where it is written.
-const STUDY: &str = "sweep:\n  name: pack\n  vehicles: [case_d_city_hatchback_52kwh]\n  testcases: [midc]\n  parameters:\n    vehicle.mass_kg: [1400, 1600]\n    aux_loads.adas_w: {from: 0, to: 300, step: 100}\n";
+const STUDY: &str =
+    "sweep:\n  name: pack\n  vehicles: [case_d_city_hatchback_52kwh]\n  testcases: [midc]\n  parameters:\n    vehicle.mass_kg: [1400, 1600]\n    aux_loads.adas_w: {from: 0, to: 300, step: 100}\n";
 
 fn study() -> tempfile::TempDir {
     let tmp = tempfile::tempdir().unwrap();

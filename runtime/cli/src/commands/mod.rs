@@ -8,6 +8,8 @@ mod list;
 mod model;
 mod run;
 mod schema;
+mod sweep;
+pub(crate) mod sweep_emit;
 mod validate;
 mod verify;
 
@@ -30,6 +32,7 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
         Command::Cache(c) => cache::cache(c),
         Command::Verify(a) => verify::verify(a),
         Command::Compare(a) => compare::compare(a),
+        Command::Sweep(a) => sweep::sweep(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             clap_complete::generate(shell, &mut cmd, "vehron", &mut std::io::stdout());

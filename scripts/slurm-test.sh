@@ -199,7 +199,15 @@ mkdir -p -- "$out"
 { echo "case,spec_sha256"; for ((c = 0; c < 10; c++)); do if (( c % count == index )); then echo "$c,$hash"; fi; done; } > "$out/results.csv"
 EOF
   chmod 755 "$program"
-  echo "sweep: {name: selftest}" > "$study/sweep.yaml"
+  # `sweep emit` checks the sweep, so it must be one that could run.
+  cat > "$study/sweep.yaml" <<'EOF'
+sweep:
+  name: selftest
+  vehicles: [case_d_city_hatchback_52kwh]
+  testcases: [midc]
+  parameters:
+    vehicle.mass_kg: [1400, 1600, 1800]
+EOF
 fi
 
 step "local single-machine run ($mode)"

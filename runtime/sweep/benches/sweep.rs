@@ -5,7 +5,8 @@
 //! one aux load, on 2 threads, journal and both tables included. Prints
 //! wall time, cases/s, where the time went, and the peak resident memory
 //! after a 1 000-case and after the 10 000-case sweep (the two should be
-//! alike: memory must not grow with the case count). Writes
+//! alike: memory must not grow with the case count), then the peak
+//! after 10 000 short cases and at the 10^6-case limit. Writes
 //! docs/sweep-performance.md.
 
 use std::path::{Path, PathBuf};
@@ -101,6 +102,23 @@ fn main() {
         let (rss, cpu) = (peak_rss_mb(), cpu_s() - cpu0);
         md.push_str(&format!("| {n} cases, 100-step grid | {n} | {wall:.2} | {:.0} | {:.1} | {cpu:.1} | {:.0} | {rss:.0} |\n", n as f64 / wall, n as f64 * 18_000.0 / wall / 1e6, n as f64 / cpu));
         last = Some((report, wall));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    // Memory against the case count: the tables stream through bounded
+    // Parquet row groups, so 20 times the cases must not need 20 times
+    // the memory. Short cases, so the count is large and the run quick.
+    let hw = std::fs::read_to_string(resources().join("testcases/flat_highway_100kmh_25km.yaml")).unwrap();
+    let hw = hw.replace("distance_km: 25.0", "distance_km: 0.2").replace("dt_s: 0.1", "dt_s: 1.0");
+    let short = parse_testcase(hw.as_bytes(), "flat_highway.yaml", &resources().join("testcases"), &FS).unwrap();
+    md.push_str("\n| memory against the case count (0.2 km of flat highway at dt 1 s, 2 threads) | cases | wall s | peak RSS MB so far |\n|---|---|---|---|\n");
+    for n in [10_000u64, 1_000_000] {
+        let grid = Grid { vehicle: vehicle.clone(), testcase: short.clone(), n, names: vec!["vehicle.mass_kg".into(), "aux_loads.other_w".into()] };
+        let dir = tmp.join(format!("short-{n}"));
+        let opts = RunOptions { output: &dir, jobs: 2, shard: Shard::ALL, identity: &id, sync: SyncPolicy::default(), packages: vehron_sweep::Packages::None, timeseries: false };
+        let t = Instant::now();
+        let report = vehron_sweep::run(&grid, &opts, &native, &mut |_, _| {}).unwrap();
+        assert_eq!(report.counts.ok, n, "every bench case runs");
+        md.push_str(&format!("| {n} short cases | {n} | {:.2} | {:.0} |\n", t.elapsed().as_secs_f64(), peak_rss_mb()));
         let _ = std::fs::remove_dir_all(&dir);
     }
     let (r, wall) = last.unwrap();

@@ -190,17 +190,13 @@ impl PendingCase {
 
     fn complete(mut self, inputs: &CaseInputs, run: &RunResult, envelope: Option<&Envelope>, opts: &WriteOptions) -> Result<PathBuf, CaseError> {
         self.write("summary.json", &summary::summary_bytes(inputs, run))?;
-        for (dest, f) in input_files(inputs) {
-            self.write(&dest, &f.bytes)?;
-        }
+        self.write_input_copies(inputs)?;
         for m in &run.modules {
             if let Some(out) = &m.output {
                 self.write(&format!("models/{}_output.txt", m.slot), out.as_bytes())?;
             }
         }
-        let (vehicle_resolved, testcase_resolved) = resolved_yaml(inputs);
-        self.write("vehicle_resolved.yaml", vehicle_resolved.as_bytes())?;
-        self.write("testcase_resolved.yaml", testcase_resolved.as_bytes())?;
+        self.write_resolved(inputs)?;
         let plotted = envelope.filter(|e| !opts.no_plots && e.rows() > 0);
         self.write("README.md", readme::readme(inputs, run, plotted.is_some()).as_bytes())?;
         if let Some(e) = plotted {
@@ -211,21 +207,15 @@ impl PendingCase {
         self.write("manifest.json", &manifest)?;
         self.publish()
     }
-}
 
-impl PendingCase {
     /// Writes what it takes to reproduce a case whose run failed (a
     /// sweep's `outputs.packages: failed`): the inputs, the resolved
     /// vehicle and testcase naming them, `error.txt` and a README saying
     /// how to rerun it. No summary and no manifest: it is not a case
     /// package, and `vehron verify` says so rather than passing it.
     pub fn finish_failed(mut self, inputs: &CaseInputs, error: &str) -> Result<PathBuf, CaseError> {
-        for (dest, f) in input_files(inputs) {
-            self.write(&dest, &f.bytes)?;
-        }
-        let (vehicle_resolved, testcase_resolved) = resolved_yaml(inputs);
-        self.write("vehicle_resolved.yaml", vehicle_resolved.as_bytes())?;
-        self.write("testcase_resolved.yaml", testcase_resolved.as_bytes())?;
+        self.write_input_copies(inputs)?;
+        self.write_resolved(inputs)?;
         self.write("error.txt", format!("{error}\n").as_bytes())?;
         let readme = format!(
             "# {name}: this case failed\n\n{error}\n\nThe folder holds the case's inputs, not a case package (no results). To see the failure again, from this folder:\n\n    vehron run vehicle_resolved.yaml testcase_resolved.yaml\n",
@@ -233,6 +223,21 @@ impl PendingCase {
         );
         self.write("README.md", readme.as_bytes())?;
         self.publish()
+    }
+
+    /// Every input's copy (`inputs/...`, each file once).
+    fn write_input_copies(&mut self, inputs: &CaseInputs) -> Result<(), CaseError> {
+        for (dest, f) in input_files(inputs) {
+            self.write(&dest, &f.bytes)?;
+        }
+        Ok(())
+    }
+
+    /// The resolved vehicle and testcase, naming those copies.
+    fn write_resolved(&mut self, inputs: &CaseInputs) -> Result<(), CaseError> {
+        let (vehicle_resolved, testcase_resolved) = resolved_yaml(inputs);
+        self.write("vehicle_resolved.yaml", vehicle_resolved.as_bytes())?;
+        self.write("testcase_resolved.yaml", testcase_resolved.as_bytes())
     }
 }
 

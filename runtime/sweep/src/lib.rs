@@ -119,8 +119,7 @@ pub use journal::SyncPolicy;
 pub use merge::merge;
 pub use meta::{Counts, InputRecord, SweepIdentity};
 pub use progress::Progress;
-pub use run::{run, FactoryFn, Packages, RunOptions, RunReport, Timings};
+pub use run::{run, FactoryFn, RunOptions, RunReport, Timings};
 pub use shard::Shard;
-// The sweep file's own `outputs.packages` is `spec::Packages`.
-pub use spec::{Outputs, MAX_CASES};
+pub use spec::{Outputs, Packages, MAX_CASES};
 pub use sweep::{PairCheckFn, Sweep, SweepInput};

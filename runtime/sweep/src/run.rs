@@ -17,6 +17,7 @@ use crate::meta::{self, Counts, SweepIdentity};
 use crate::package;
 use crate::row::{self, Row};
 use crate::shard::Shard;
+use crate::spec::Packages;
 use crate::tables::{TableMeta, Tables};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -46,17 +47,6 @@ impl<'a> RunOptions<'a> {
     pub fn new(output: &'a Path, identity: &'a SweepIdentity) -> Self {
         RunOptions { output, jobs: 0, shard: Shard::ALL, identity, sync: SyncPolicy::default(), packages: Packages::None, timeseries: false }
     }
-}
-
-/// `outputs.packages`. A failed case has no results to package: with
-/// `Failed` it gets a folder of its inputs and error to rerun it from
-/// (see [`vehron_case::PendingCase::finish_failed`]).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Packages {
-    #[default]
-    None,
-    Failed,
-    All,
 }
 
 /// Where the case packages go, inside the sweep's folder.

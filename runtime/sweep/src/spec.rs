@@ -50,8 +50,13 @@ pub enum Combine {
     Sample { method: Method, n: u64, seed: u64 },
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// `outputs.packages`, in the sweep file and in [`crate::RunOptions`]. A
+/// failed case has no results to package: with `Failed` it gets a folder
+/// of its inputs and error to rerun it from (see
+/// [`vehron_case::PendingCase::finish_failed`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub enum Packages {
+    #[default]
     None,
     Failed,
     All,

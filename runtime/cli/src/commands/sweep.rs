@@ -8,7 +8,7 @@ use crate::{packaged, report, slots};
 use std::path::Path;
 use vehron_config::RootedFilesystem;
 use vehron_engine::SlotFactory;
-use vehron_sweep::{spec, InputRecord, Packages, Progress, RunOptions, Shard, Sweep, SweepIdentity};
+use vehron_sweep::{InputRecord, Progress, RunOptions, Shard, Sweep, SweepIdentity};
 
 pub fn sweep(a: SweepArgs) -> Result<(), CliError> {
     match a.command {
@@ -38,14 +38,9 @@ fn run(spec_path: &Path, output: &Path, root: Option<&Path>, jobs: usize, shard:
         }
     }
     let outputs = sweep.outputs();
-    let packages = match outputs.packages {
-        spec::Packages::None => Packages::None,
-        spec::Packages::All => Packages::All,
-        spec::Packages::Failed => Packages::Failed,
-    };
     let inputs = sweep.inputs().into_iter().map(|i| InputRecord { role: i.role, path: i.path, sha256: i.sha256, size_bytes: i.size_bytes }).collect();
     let identity = SweepIdentity { spec: sweep.spec_json(), inputs, program_version: env!("CARGO_PKG_VERSION").into() };
-    let opts = RunOptions { jobs, shard, packages, timeseries: outputs.timeseries, ..RunOptions::new(output, &identity) };
+    let opts = RunOptions { jobs, shard, packages: outputs.packages, timeseries: outputs.timeseries, ..RunOptions::new(output, &identity) };
     let factory = || Box::new(slots::Slots::new()) as Box<dyn SlotFactory>;
     let mut bar = Progress::for_stderr(quiet);
     let result = vehron_sweep::run(&sweep, &opts, &factory, &mut |done, of| bar.update(done, of));

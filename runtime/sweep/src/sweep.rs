@@ -250,6 +250,14 @@ impl Sweep {
         out
     }
 
+    /// What identifies this sweep's outputs (the spec, every input with
+    /// its sha256, the program), for [`crate::RunOptions`]: a journal,
+    /// shard or merge of another identity is refused.
+    pub fn identity(&self, program_version: &str) -> crate::SweepIdentity {
+        let inputs = self.inputs().into_iter().map(|i| crate::InputRecord { role: i.role, path: i.path, sha256: i.sha256, size_bytes: i.size_bytes }).collect();
+        crate::SweepIdentity { spec: self.spec_json(), inputs, program_version: program_version.into() }
+    }
+
     /// The sweep as `sweep.json` records it: what was asked, normalised
     /// (ranges as written, the number of values each gives, the count).
     pub fn spec_json(&self) -> Json {

@@ -8,7 +8,7 @@ use crate::{packaged, report, slots};
 use std::path::Path;
 use vehron_config::RootedFilesystem;
 use vehron_engine::SlotFactory;
-use vehron_sweep::{InputRecord, Progress, RunOptions, Shard, Sweep, SweepIdentity};
+use vehron_sweep::{Progress, RunOptions, Shard, Sweep};
 
 pub fn sweep(a: SweepArgs) -> Result<(), CliError> {
     match a.command {
@@ -38,8 +38,7 @@ fn run(spec_path: &Path, output: &Path, root: Option<&Path>, jobs: usize, shard:
         }
     }
     let outputs = sweep.outputs();
-    let inputs = sweep.inputs().into_iter().map(|i| InputRecord { role: i.role, path: i.path, sha256: i.sha256, size_bytes: i.size_bytes }).collect();
-    let identity = SweepIdentity { spec: sweep.spec_json(), inputs, program_version: env!("CARGO_PKG_VERSION").into() };
+    let identity = sweep.identity(env!("CARGO_PKG_VERSION"));
     let opts = RunOptions { jobs, shard, packages: outputs.packages, timeseries: outputs.timeseries, ..RunOptions::new(output, &identity) };
     let factory = || Box::new(slots::Slots::new()) as Box<dyn SlotFactory>;
     let mut bar = Progress::for_stderr(quiet);

@@ -45,3 +45,6 @@ cargo test --locked --manifest-path guest-models/Cargo.toml --workspace
 
 step "cargo test"
 cargo test --workspace --locked
+
+step "Python package (pip install ./python, pytest, the wheel in a fresh venv)"
+bash scripts/python-test.sh

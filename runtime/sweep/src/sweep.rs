@@ -69,11 +69,20 @@ impl Sweep {
     pub fn load_checked(path: &Path, fs: &dyn FileSource, pair: &PairCheckFn<'_>) -> Result<Sweep, ConfigError> {
         let display = path.display().to_string();
         let bytes = vehron_config::read_config_file(path, &display)?;
-        let text = std::str::from_utf8(&bytes)
+        let folder = path.parent().unwrap_or(Path::new(""));
+        Self::parse_checked(&bytes, &display, &fs.record(path), folder, fs, pair)
+    }
+
+    /// [`Sweep::load_checked`] of a sweep file's text that is not a file
+    /// on disk (the Python package's dict): `display` names it in
+    /// messages, `recorded` in `sweep.json`, and its bases are relative
+    /// to `folder`.
+    pub fn parse_checked(bytes: &[u8], display: &str, recorded: &str, folder: &Path, fs: &dyn FileSource, pair: &PairCheckFn<'_>) -> Result<Sweep, ConfigError> {
+        let display = display.to_string();
+        let text = std::str::from_utf8(bytes)
             .map_err(|e| ConfigError::single(&display, None, "", format!("is not UTF-8 text (invalid byte at offset {})", e.valid_up_to()), Some("save the file as UTF-8".into())))?;
         let spec = read_spec(text, &display)?;
-        let sweep_input = input("sweep", &display, &fs.record(path), &bytes);
-        let folder = path.parent().unwrap_or(Path::new(""));
+        let sweep_input = input("sweep", &display, recorded, bytes);
         let mut reads = Reads::default();
         let mut d = vehron_config::Diags::new(&display);
         let vehicles = crate::base::read_bases(&spec.vehicles, Target::Vehicle, folder, fs, &mut reads, &mut d);

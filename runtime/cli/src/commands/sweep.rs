@@ -69,7 +69,7 @@ fn failed_cases(failed: u64, of: u64) -> Result<(), CliError> {
     Err(CliError::run(format!("{failed} of {of} case(s) failed; each row of results.csv with status `failed` gives its error")))
 }
 
-fn sweep_error(e: vehron_sweep::SweepError) -> CliError {
+pub(crate) fn sweep_error(e: vehron_sweep::SweepError) -> CliError {
     if e.is_input {
         CliError::input(e.message, e.hint)
     } else {

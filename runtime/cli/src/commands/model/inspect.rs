@@ -70,7 +70,7 @@ fn print_params(info: &ModelInfo) {
 /// {fingerprint, public_key, valid}: a signature that does not hold is
 /// refused, so `valid` is true). Text the model gave is passed as it
 /// is (JSON escapes it); `provenance` is null where its WIT has none.
-fn as_json(i: &vehron_wasm_host::Inspection) -> Value {
+pub(crate) fn as_json(i: &vehron_wasm_host::Inspection) -> Value {
     let info = &i.info;
     let provenance = info.provenance.as_ref().map_or(Value::Null, |p| json!({"author": p.author, "license": p.license, "url": p.url}));
     let params: Vec<Value> = info

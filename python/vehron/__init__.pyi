@@ -1,0 +1,66 @@
+"""Type stubs of the vehron package (the runtime docstrings say more)."""
+
+import os
+from typing import Any, Dict, List, Mapping, Optional, Union
+
+import pyarrow
+
+__version__: str
+
+PathLike = Union[str, "os.PathLike[str]"]
+# A path, YAML text (a str with a line break), a dict, or a packaged example's name.
+ConfigSource = Union[str, "os.PathLike[str]", Mapping[str, Any]]
+
+class VehronError(Exception):
+    file: Optional[str]
+    line: Optional[int]
+    column: Optional[int]
+    yaml_path: Optional[str]
+    hint: Optional[str]
+    diagnostics: List[Dict[str, Any]]
+
+class ConfigError(VehronError): ...
+class ModelError(VehronError): ...
+class OutputError(VehronError): ...
+
+class Run:
+    @property
+    def summary(self) -> Dict[str, Any]: ...
+    @property
+    def energy_budget(self) -> Dict[str, Any]: ...
+    @property
+    def models(self) -> List[Dict[str, Any]]: ...
+    @property
+    def warnings(self) -> List[str]: ...
+    @property
+    def package(self) -> Optional[str]: ...
+    @property
+    def timeseries(self) -> pyarrow.Table: ...
+    def to_pandas(self) -> Any: ...
+    def to_polars(self) -> Any: ...
+    def write_package(self, parent: PathLike, *, plots: bool = True) -> str: ...
+    def __len__(self) -> int: ...
+
+class Sweep:
+    results: pyarrow.Table
+    output: Optional[str]
+    total: int
+    ok: int
+    failed: int
+    resumed: int
+    warnings: List[str]
+    def to_pandas(self) -> Any: ...
+    def to_polars(self) -> Any: ...
+
+def run(vehicle: ConfigSource, testcase: ConfigSource, *, output: Optional[PathLike] = None, root: Optional[PathLike] = None) -> Run: ...
+def sweep(
+    spec: Union[PathLike, Mapping[str, Any]],
+    *,
+    output: Optional[PathLike] = None,
+    jobs: int = 0,
+    root: Optional[PathLike] = None,
+    shard: Optional[str] = None,
+) -> Sweep: ...
+def list_examples() -> Dict[str, List[str]]: ...
+def example(name: str) -> Dict[str, Any]: ...
+def inspect_model(path: PathLike) -> Dict[str, Any]: ...

@@ -84,12 +84,6 @@ pub fn bad_argument(py: Python<'_>, what: &str, message: String, hint: &str) -> 
     raise::<ConfigError>(py, format!("{what}: {message}"), Location { file: Some(what), hint: Some(hint), ..Default::default() }, None)
 }
 
-/// A package folder that could not be written.
-pub fn output_error(py: Python<'_>, e: &vehron_case::CaseError) -> PyErr {
-    let path = e.path.display().to_string();
-    raise::<OutputError>(py, e.to_string(), Location { file: Some(&path), ..Default::default() }, None)
-}
-
 /// A failure the engine reports for a run or a model.
 pub fn model_error(py: Python<'_>, message: String) -> PyErr {
     raise::<ModelError>(py, message, Location::default(), None)

@@ -2,15 +2,16 @@
 //! hold the result for Python (summary, warnings, the time series as an
 //! Arrow batch, the case package on demand).
 
+use crate::columns::ColumnSink;
 use crate::inputs::{self, Given, Kind, LoadError};
-use crate::{columns, errors, to_py};
+use crate::{errors, to_py};
 use arrow_array::RecordBatch;
 use arrow_pyarrow::ToPyArrow;
 use pyo3::prelude::*;
 use std::path::{Path, PathBuf};
-use vehron_case::{CaseInputs, WriteOptions};
+use vehron_case::CaseInputs;
 use vehron_config::{TestcaseConfig, VehicleConfig};
-use vehron_engine::{Recorder, RunResult, Simulation};
+use vehron_engine::{Recorder, RunResult, Simulation, IN_MEMORY_ROW_CAP};
 
 const PROGRAM_VERSION: &str = env!("CARGO_PKG_VERSION");
 
@@ -30,8 +31,6 @@ pub struct RunCore {
 enum Failure {
     Load(LoadError),
     Model(String),
-    Output(vehron_case::CaseError),
-    Input(String),
 }
 
 impl Failure {
@@ -39,8 +38,6 @@ impl Failure {
         match self {
             Failure::Load(e) => e.into_py(py),
             Failure::Model(m) => errors::model_error(py, m),
-            Failure::Output(e) => errors::output_error(py, &e),
-            Failure::Input(m) => errors::cli_error(py, &vehron_cli::CliError::input(m, None)),
         }
     }
 }
@@ -57,26 +54,24 @@ fn execute(vehicle: &Given, testcase: &Given, root: Option<&Path>, output: Optio
     let (v, t) = (loaded.vehicle, loaded.testcase);
     let slots = vehron_cli::slots::Slots::new();
     let sim = Simulation::new(&v, &t, &slots).map_err(|e| Failure::Load(LoadError::Cli(vehron_cli::CliError::slot_load(e))))?;
-    let run = sim.run(Recorder::in_memory(), &mut |_, _| {}).map_err(|e| Failure::Model(e.to_string()))?;
-    let batch = columns::record_batch(&run).map_err(|e| Failure::Model(format!("cannot build the time-series table: {e}")))?;
+    let mut sink = ColumnSink::new(sim.plan().dt_s, sim.extra_columns().len(), sim.max_rows(), IN_MEMORY_ROW_CAP);
+    let mut run = sim.run(Recorder::streamed(&mut sink), &mut |_, _| {}).map_err(|e| Failure::Model(e.to_string()))?;
+    if sink.truncated() {
+        run.warnings.push(format!("the time series in memory holds the first {IN_MEMORY_ROW_CAP} rows only (the summary covers the whole run; write_package writes every row)"));
+    }
+    let batch = sink.finish(&run).map_err(|e| Failure::Model(format!("cannot build the time-series table: {e}")))?;
     let mut core = RunCore { vehicle: v, testcase: t, run, batch, package: None };
     if let Some(dir) = output {
-        core.package = Some(write(&core, dir, true)?);
+        core.package = Some(write(&core, dir)?);
     }
     Ok(core)
 }
 
-/// The case package, as `vehron run` writes it (the time series from the
-/// rows in memory; the same bytes as the streamed file).
-fn write(core: &RunCore, parent: &Path, plots: bool) -> Result<PathBuf, Failure> {
-    if let Some(outer) = vehron_case::enclosing_package(parent) {
-        return Err(Failure::Input(format!("the output folder {} is inside the case package {}; write new packages beside it", parent.display(), outer.display())));
-    }
-    if core.run.rows_truncated {
-        return Err(Failure::Input(format!("the run kept only its first {} rows in memory; run it with the command line to write its whole time series", core.run.rows.len())));
-    }
-    let opts = WriteOptions { created: Some(vehron_cli::slots::now_rfc3339()), no_plots: !plots };
-    vehron_case::write_case(parent, &core.inputs(), &core.run, &opts).map_err(Failure::Output)
+/// The case package, written as `vehron run` writes it: the pair is run
+/// again (the same bytes: runs are deterministic) with its time series
+/// streamed into the package, so no row needs to be kept in memory.
+fn write(core: &RunCore, parent: &Path) -> Result<PathBuf, Failure> {
+    vehron_cli::embed::run_and_package(&core.vehicle, &core.testcase, parent, &mut |_, _| {}).map(|(_, dir)| dir).map_err(|e| Failure::Load(LoadError::Cli(e)))
 }
 
 #[pyfunction]
@@ -111,8 +106,7 @@ impl RunCore {
     }
 
     /// Writes the case package under `parent` and returns its folder.
-    #[pyo3(signature = (parent, *, plots = true))]
-    fn write_package(&self, py: Python<'_>, parent: PathBuf, plots: bool) -> PyResult<PathBuf> {
-        py.detach(|| write(self, &parent, plots)).map_err(|f| f.into_py(py))
+    fn write_package(&self, py: Python<'_>, parent: PathBuf) -> PyResult<PathBuf> {
+        py.detach(|| write(self, &parent)).map_err(|f| f.into_py(py))
     }
 }

@@ -67,12 +67,13 @@ class Run:
         pl = _require("polars", "polars")
         return pl.from_arrow(self.timeseries)
 
-    def write_package(self, parent, *, plots=True):
+    def write_package(self, parent):
         """Writes the case package ``vehron run`` would write under
         ``parent`` (created when missing) and returns its folder. An
         existing package is never replaced: the name takes the next
-        free ``_NNN``."""
-        return os.fspath(self._core.write_package(os.fspath(parent), plots=plots))
+        free ``_NNN``. The case is run again for it (runs are
+        deterministic), its rows streamed into the package."""
+        return os.fspath(self._core.write_package(os.fspath(parent)))
 
     def __len__(self):
         return self._core.rows()

@@ -11,6 +11,10 @@ use vehron_sweep::Sweep;
 pub use crate::packaged::{find as find_packaged, lookup as packaged_lookup, stems as packaged_stems, PackagedOnly};
 pub use crate::root::for_files as root_for_files;
 
+/// Runs a loaded pair and writes its case package under `parent`, as
+/// `vehron run --output PARENT` does (printing nothing).
+pub use crate::commands::run::run_and_package;
+
 /// A sweep file on disk, loaded and checked as `vehron sweep` does.
 pub fn load_sweep(spec_path: &Path, root: Option<&Path>) -> Result<Sweep, CliError> {
     crate::commands::sweep::load(spec_path, root)

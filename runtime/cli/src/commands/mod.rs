@@ -6,7 +6,7 @@ mod compare;
 mod init;
 mod list;
 pub(crate) mod model;
-mod run;
+pub(crate) mod run;
 mod schema;
 pub(crate) mod sweep;
 pub(crate) mod sweep_emit;

@@ -74,12 +74,9 @@ pub fn load_example(vname: &str, tname: &str) -> Result<(VehicleConfig, Testcase
     Ok((v, t))
 }
 
-/// Runs a loaded pair and writes the case package under `parent`: the
-/// package folder is claimed before the run, the time series streams into
-/// it, and it is completed and renamed into place after the run. The
+/// Runs a loaded pair and writes the case package under `parent`. The
 /// package path is the last line on stdout (unless `--json`).
 pub fn execute(v: &VehicleConfig, t: &TestcaseConfig, parent: &Path, flags: &OutputFlags) -> Result<(), CliError> {
-    refuse_nested_output(parent)?;
     let quiet = flags.quiet;
     if !quiet {
         for w in v.warnings.iter().chain(&t.warnings) {
@@ -87,24 +84,11 @@ pub fn execute(v: &VehicleConfig, t: &TestcaseConfig, parent: &Path, flags: &Out
         }
         report::spec_sheet(v, t);
     }
-    let factory = slots::Slots::new();
-    let sim = vehron_engine::Simulation::new(v, t, &factory).map_err(CliError::slot_load)?;
-    let extra_columns = sim.extra_columns();
-    vehron_case::check_timeseries(t, sim.max_rows(), extra_columns.len()).map_err(|d| CliError::input(d.to_string(), None))?;
-    let inputs = vehron_case::CaseInputs { vehicle: v, testcase: t, program_version: env!("CARGO_PKG_VERSION") };
-    let out_err = |e: vehron_case::CaseError| CliError::output(e.to_string());
-    std::fs::create_dir_all(parent).map_err(|e| CliError::output(format!("cannot create output folder {}: {}", parent.display(), vehron_config::io_reason(&e))))?;
-    // Declared before the writer, so on an early return the writer stops
-    // first and then the unfinished package folder is removed.
-    let pending = vehron_case::PendingCase::create(parent, &vehron_case::case_name(&inputs)).map_err(out_err)?;
-    let mut writer = pending.timeseries_writer(&extra_columns, sim.plan().dt_s).map_err(out_err)?;
     let mut progress = report::Progress::new(quiet);
-    let result = sim.run(vehron_engine::Recorder::streamed(&mut writer), &mut |f, bus| progress.update(f, bus));
+    let result = run_and_package(v, t, parent, &mut |f, bus| progress.update(f, bus));
     progress.finish();
-    let run = result.map_err(|e| CliError::run(format!("{e}\n  no case package was written")))?;
-    let streamed = writer.finish().map_err(out_err)?;
-    let opts = vehron_case::WriteOptions { created: Some(slots::now_rfc3339()), ..Default::default() };
-    let dir = pending.finish(&inputs, &run, Some(streamed), &opts).map_err(out_err)?;
+    let (run, dir) = result?;
+    let inputs = vehron_case::CaseInputs { vehicle: v, testcase: t, program_version: env!("CARGO_PKG_VERSION") };
     if flags.json {
         let s = vehron_case::summary_json(&inputs, &run);
         println!("{}", serde_json::to_string_pretty(&s).expect("summary serialises"));
@@ -117,6 +101,30 @@ pub fn execute(v: &VehicleConfig, t: &TestcaseConfig, parent: &Path, flags: &Out
         println!("{}", dir.display());
     }
     Ok(())
+}
+
+/// The run and its package, printing nothing: the package folder is
+/// claimed before the run, the time series streams into it, and it is
+/// completed and renamed into place after the run.
+pub fn run_and_package(v: &VehicleConfig, t: &TestcaseConfig, parent: &Path, progress: &mut dyn FnMut(f64, &vehron_core::Bus)) -> Result<(vehron_engine::RunResult, PathBuf), CliError> {
+    refuse_nested_output(parent)?;
+    let factory = slots::Slots::new();
+    let sim = vehron_engine::Simulation::new(v, t, &factory).map_err(CliError::slot_load)?;
+    let extra_columns = sim.extra_columns();
+    vehron_case::check_timeseries(t, sim.max_rows(), extra_columns.len()).map_err(|d| CliError::input(d.to_string(), None))?;
+    let inputs = vehron_case::CaseInputs { vehicle: v, testcase: t, program_version: env!("CARGO_PKG_VERSION") };
+    let out_err = |e: vehron_case::CaseError| CliError::output(e.to_string());
+    std::fs::create_dir_all(parent).map_err(|e| CliError::output(format!("cannot create output folder {}: {}", parent.display(), vehron_config::io_reason(&e))))?;
+    // Declared before the writer, so on an early return the writer stops
+    // first and then the unfinished package folder is removed.
+    let pending = vehron_case::PendingCase::create(parent, &vehron_case::case_name(&inputs)).map_err(out_err)?;
+    let mut writer = pending.timeseries_writer(&extra_columns, sim.plan().dt_s).map_err(out_err)?;
+    let result = sim.run(vehron_engine::Recorder::streamed(&mut writer), progress);
+    let run = result.map_err(|e| CliError::run(format!("{e}\n  no case package was written")))?;
+    let streamed = writer.finish().map_err(out_err)?;
+    let opts = vehron_case::WriteOptions { created: Some(slots::now_rfc3339()), ..Default::default() };
+    let dir = pending.finish(&inputs, &run, Some(streamed), &opts).map_err(out_err)?;
+    Ok((run, dir))
 }
 
 /// A package written inside another would hold files the outer

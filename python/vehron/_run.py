@@ -80,8 +80,7 @@ class Run:
 
     def __repr__(self):
         s = self.summary
-        name = s.get("case", {}).get("name") if isinstance(s.get("case"), dict) else None
-        return "<vehron.Run {}: {} rows>".format(name or "case", len(self))
+        return "<vehron.Run {!r} on {!r}: {} rows, {:.3f} kWh/100 km>".format(s["vehicle_name"], s["testcase_name"], len(self), s["kwh_per_100km"])
 
 
 def run(vehicle, testcase, *, output=None, root=None):

@@ -46,9 +46,10 @@ impl Words {
 }
 
 /// Rows are gathered a block at a time: each column takes its values from
-/// a block still in the cache (measured: per-row gathering was slower,
-/// and so was transposing a whole run's rows after it).
-const BLOCK_ROWS: usize = 2048;
+/// a block still in the cache (256 rows, about 135 kB). Measured: per-row
+/// gathering was slower, and so was transposing a whole run's rows after
+/// it; blocks of 128 to 2048 rows were within this machine's noise.
+const BLOCK_ROWS: usize = 256;
 
 /// Appends the values of column `I` of `block`. `I` is a constant, so
 /// the column's accessor is known at compile time and inlined: a field

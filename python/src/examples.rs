@@ -5,7 +5,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
 
-/// `{"vehicles": [...], "testcases": [...]}`, as `vehron list-examples`.
+/// The packaged examples by name, as `vehron list-examples` lists them:
+/// `{"vehicles": [...], "testcases": [...]}`. Each name runs as it is
+/// (`vehron.run("case_a_compact_fastback_84kwh", "wltc_class3b")`).
 #[pyfunction]
 pub fn list_examples(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
@@ -14,7 +16,9 @@ pub fn list_examples(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     Ok(d)
 }
 
-/// A packaged vehicle or testcase as a dict (an editable copy).
+/// A packaged vehicle or testcase as a dict: an editable copy to pass
+/// to `vehron.run`. Its file references (drive cycles, models, tables)
+/// are found among the packaged files when no such file is on disk.
 #[pyfunction]
 pub fn example<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
     let found = vehron_cli::embed::find_packaged("vehicles", name).or_else(|| vehron_cli::embed::find_packaged("testcases", name));
@@ -26,7 +30,10 @@ pub fn example<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> 
     to_py::yaml_to_py(py, &tree)
 }
 
-/// What `vehron model inspect --json` prints, as a dict.
+/// What `vehron model inspect --json` prints for a `.wasm` model (a
+/// path, or a packaged model's file name), as a dict: file, sha256,
+/// size_bytes, package, world, version, slot, model, uses_wasi, exports,
+/// imports, params, channels, signer (None when unsigned).
 #[pyfunction]
 pub fn inspect_model(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
     let v = py.detach(|| vehron_cli::embed::inspect_model(&path)).map_err(|e| errors::cli_error(py, &e))?;

@@ -14,11 +14,49 @@ pub struct CycleRoute {
     cycle: DriveCycle,
     base_grade_rad: f64,
     cursor: usize,
+    /// One pass's duration, s (the cycle's last time, read once).
+    duration_s: f64,
+    /// The speed segment last interpolated on (see [`SpeedSegment`]).
+    segment: SpeedSegment,
+}
+
+/// The speed segment starting at trace point `index`, with the values its
+/// interpolation reads, taken from the trace by the same operations the
+/// lookup does; a query inside it while the cursor still stands on it is
+/// the lookup's own answer without re-reading the trace. Most steps fall
+/// in the segment of the step before (a 1 s trace at dt 0.1 s: 9 in 10).
+#[derive(Debug, Clone, Copy)]
+struct SpeedSegment {
+    index: usize,
+    t0_s: f64,
+    t1_s: f64,
+    /// `t1_s − t0_s`, as the lookup subtracts it.
+    span_s: f64,
+    v0_ms: f64,
+    /// `v1 − v0`, as the lookup subtracts it.
+    dv_ms: f64,
+}
+
+impl SpeedSegment {
+    /// An empty segment (`t0 > t1`): no query falls in it.
+    const NONE: SpeedSegment = SpeedSegment { index: usize::MAX, t0_s: f64::INFINITY, t1_s: f64::NEG_INFINITY, span_s: 0.0, v0_ms: 0.0, dv_ms: 0.0 };
 }
 
 impl Route {
     pub fn cycle(cycle: DriveCycle, base_grade_rad: f64) -> Self {
-        Route::Cycle(CycleRoute { cycle, base_grade_rad, cursor: 0 })
+        let duration_s = cycle.duration_s();
+        Route::Cycle(CycleRoute { cycle, base_grade_rad, cursor: 0, duration_s, segment: SpeedSegment::NONE })
+    }
+
+    /// The grade, when it is the same at every time (a constant route, or
+    /// a cycle without a grade column): what [`Route::grade_rad`] returns
+    /// for any time, so the loop can skip the query.
+    pub fn constant_grade_rad(&self) -> Option<f64> {
+        match self {
+            Route::Constant { grade_rad, .. } => Some(*grade_rad),
+            Route::Cycle(c) if c.cycle.grade == GradeProfile::None => Some(c.base_grade_rad),
+            Route::Cycle(_) => None,
+        }
     }
 
     /// Speed at time `t_s`, m/s.
@@ -53,7 +91,7 @@ impl CycleRoute {
     /// last point, not the next pass's first.
     #[inline]
     fn local(&self, t_s: f64) -> f64 {
-        let d = self.cycle.duration_s();
+        let d = self.duration_s;
         if t_s <= d {
             return t_s;
         }
@@ -86,10 +124,17 @@ impl CycleRoute {
     #[inline]
     fn speed(&mut self, t_s: f64) -> f64 {
         let t = self.local(t_s);
-        let i = self.seek(t);
-        let (ts, vs) = (&self.cycle.time_s, &self.cycle.speed_ms);
-        let f = ((t - ts[i]) / (ts[i + 1] - ts[i])).clamp(0.0, 1.0);
-        vs[i] + (vs[i + 1] - vs[i]) * f
+        let g = &self.segment;
+        // Inside the segment the cursor stands on, [`CycleRoute::seek`]
+        // would move nowhere (ts[i] <= t < ts[i + 1]) and return i.
+        if !(g.index == self.cursor && t >= g.t0_s && t < g.t1_s) {
+            let i = self.seek(t);
+            let (ts, vs) = (&self.cycle.time_s, &self.cycle.speed_ms);
+            self.segment = SpeedSegment { index: i, t0_s: ts[i], t1_s: ts[i + 1], span_s: ts[i + 1] - ts[i], v0_ms: vs[i], dv_ms: vs[i + 1] - vs[i] };
+        }
+        let g = &self.segment;
+        let f = ((t - g.t0_s) / g.span_s).clamp(0.0, 1.0);
+        g.v0_ms + g.dv_ms * f
     }
 
     #[inline]

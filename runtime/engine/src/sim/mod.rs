@@ -117,6 +117,8 @@ pub struct Simulation {
     n_hvac_extra: usize,
     /// Last grade with its cosine and sine.
     trig: (f64, f64, f64),
+    /// The route's grade when it never changes (no per-step query).
+    constant_grade_rad: Option<f64>,
     /// The limits bounding the current battery window.
     limits: Limits,
     /// The pack heat stated with the last battery output, if any.
@@ -158,6 +160,7 @@ impl Simulation {
             p_batt_conditioning_w,
             ..Bus::default()
         };
+        let constant_grade_rad = plan.route.constant_grade_rad();
         Ok(Self {
             plan,
             battery,
@@ -175,6 +178,7 @@ impl Simulation {
             n_bat_extra,
             n_hvac_extra,
             trig: (0.0, 1.0, 0.0),
+            constant_grade_rad,
             limits: Limits::of(&b0),
             battery_heat_w: b0.heat_w,
             conditioning_heat_w,
@@ -210,7 +214,7 @@ impl Simulation {
         let phase = self.phases;
         self.phases.advance();
         let v_prev = self.bus.v_ms;
-        let leg = stages::route(&mut self.plan, &mut self.trig, v_prev, k);
+        let leg = stages::route(&mut self.plan, &mut self.trig, self.constant_grade_rad, v_prev, k);
         let r = stages::demand(&self.plan, &leg, &mut self.bus);
         let input = stages::motor_input(&self.plan, &r, &self.bus);
         let m = self.motor_step(k, &input)?;
@@ -286,7 +290,7 @@ impl Simulation {
         if aux_opens {
             b.p_aux_w = p.aux_w;
         }
-        let t0 = k as f64 * p.dt_s;
+        let t0 = stages::tick_f64(k) * p.dt_s;
         if let Some(c) = &mut p.charger {
             let o = c.step(t0, b.soc, b.v_batt_v, b.i_batt_a, b.t_batt_k);
             let mode = if c.params.supply.is_dc() { ChargerMode::Dc } else { ChargerMode::Ac };

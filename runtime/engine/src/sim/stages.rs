@@ -18,18 +18,34 @@ pub(super) struct Leg {
 }
 
 /// Route: speed at the step's end, grade at its middle. `trig` caches
-/// the last grade with its cosine and sine (a cycle's grade rarely moves).
+/// the last grade with its cosine and sine (a cycle's grade rarely moves);
+/// `constant_grade_rad` is the route's grade when no time changes it
+/// ([`crate::route::Route::constant_grade_rad`]).
 #[inline]
-pub(super) fn route(plan: &mut Plan, trig: &mut (f64, f64, f64), v_prev_ms: f64, k: u64) -> Leg {
+pub(super) fn route(plan: &mut Plan, trig: &mut (f64, f64, f64), constant_grade_rad: Option<f64>, v_prev_ms: f64, k: u64) -> Leg {
     let dt = plan.dt_s;
-    let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+    let t1 = tick_f64(k + 1) * dt;
     let v_next_ms = plan.route.speed_ms(t1).max(0.0);
-    let grade_rad = plan.route.grade_rad(0.5 * (t0 + t1));
+    let grade_rad = match constant_grade_rad {
+        Some(g) => g,
+        None => plan.route.grade_rad(0.5 * (tick_f64(k) * dt + t1)),
+    };
     if grade_rad != trig.0 {
         let (sin, cos) = grade_rad.sin_cos();
         *trig = (grade_rad, cos, sin);
     }
     Leg { v_prev_ms, v_next_ms, grade_rad, cos: trig.1, sin: trig.2 }
+}
+
+/// A tick as a float: the value `k as f64` gives. Below 2^63 the signed
+/// conversion gives the same value in one instruction, where the unsigned
+/// one takes several on x86-64.
+#[inline]
+pub(super) fn tick_f64(k: u64) -> f64 {
+    match i64::try_from(k) {
+        Ok(k) => k as f64,
+        Err(_) => k as f64,
+    }
 }
 
 /// Demand: the road load at the wheel for the prescribed speed change.

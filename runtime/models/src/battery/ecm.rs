@@ -126,7 +126,7 @@ impl Ecm2Rc {
         let (a1, a2) = self.alphas(dt_s, &q);
         let (e, r) = self.thevenin(ocv, &q, a1, a2);
         let lim = self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc);
-        stated_limits(e, r, self.soc, &lim, &self.tables, self.limit_temp_k)
+        stated_limits(e, r, self.soc, &lim, self.tables.power_ceilings_w(self.limit_temp_k, self.soc))
     }
 }
 

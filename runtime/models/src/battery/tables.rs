@@ -98,6 +98,15 @@ impl PackTables {
         self.r1_ohm.is_some() || self.c1_f.is_some() || self.r2_ohm.is_some() || self.c2_f.is_some()
     }
 
+    /// What [`PackTables::power_ceilings_w`] returns without either table.
+    pub const NO_CEILINGS_W: (f64, f64) = (f64::INFINITY, f64::INFINITY);
+
+    /// No table is set: every lookup returns its scalar (or no bound).
+    pub fn is_empty(&self) -> bool {
+        let Self { ocv_v, r0_ohm, r1_ohm, c1_f, r2_ohm, c2_f, max_charge_power_w, max_discharge_power_w, max_charge_current_a, max_discharge_current_a } = self;
+        [ocv_v, r0_ohm, r1_ohm, c1_f, r2_ohm, c2_f, max_charge_power_w, max_discharge_power_w, max_charge_current_a, max_discharge_current_a].iter().all(|t| t.is_none())
+    }
+
     /// Terminal power ceilings (discharge, charge) at a point, W.
     #[inline]
     pub fn power_ceilings_w(&self, temp_k: f64, soc: f64) -> (f64, f64) {

@@ -26,6 +26,7 @@
 mod battery;
 mod modules;
 mod run;
+mod schedule;
 mod stages;
 
 pub(crate) use modules::{builtin_modules, model_label, native_info};
@@ -73,28 +74,6 @@ pub(crate) struct Calls {
     pub motor: u64,
 }
 
-/// Where the loop stands in each slow module's windows (see [`Phase`]).
-#[derive(Clone, Copy)]
-struct Phases {
-    battery: Phase,
-    hvac: Phase,
-    aux: Phase,
-    thermal: Phase,
-    coolant: Phase,
-}
-
-impl Phases {
-    fn new(r: &crate::plan::Rates) -> Self {
-        Self { battery: Phase::new(r.battery), hvac: Phase::new(r.hvac), aux: Phase::new(r.aux), thermal: Phase::new(r.thermal), coolant: Phase::new(r.coolant) }
-    }
-
-    fn advance(&mut self) {
-        for p in [&mut self.battery, &mut self.hvac, &mut self.aux, &mut self.thermal, &mut self.coolant] {
-            p.advance();
-        }
-    }
-}
-
 /// One run's mutable state.
 pub struct Simulation {
     plan: Plan,
@@ -102,9 +81,9 @@ pub struct Simulation {
     hvac: Box<dyn HvacModel>,
     motor: modules::MotorSlot,
     calls: Calls,
-    /// The windows at the step about to run: [`Simulation::step`] is
-    /// called for ticks 0, 1, 2, ... in order.
-    phases: Phases,
+    /// Which slow modules act on the step about to run:
+    /// [`Simulation::step`] is called for ticks 0, 1, 2, ... in order.
+    schedule: schedule::Schedule,
     bus: Bus,
     ledger: EnergyLedger,
     hvac_win: Window<HvacSample>,
@@ -140,7 +119,7 @@ impl Simulation {
         let n_hvac_extra = hvac.info().channels.len();
         let n_extra = n_bat_extra + n_hvac_extra + motor.info().channels.len();
         let b0 = battery.initial();
-        let phases = Phases::new(&plan.rates);
+        let schedule = schedule::Schedule::new(&plan.rates);
         let v0 = plan.route.speed_ms(0.0);
         let (conditioning_heat_w, p_batt_conditioning_w) = plan.pack_conditioning.map_or((0.0, 0.0), |c| c.at(plan.ambient_k));
         let bus = Bus {
@@ -167,7 +146,7 @@ impl Simulation {
             hvac,
             motor,
             calls: Calls::default(),
-            phases,
+            schedule,
             bus,
             ledger: EnergyLedger::default(),
             hvac_win: Window::default(),
@@ -211,33 +190,32 @@ impl Simulation {
     /// them only for a recorded row.
     fn step(&mut self, k: u64) -> Result<(), RunError> {
         let dt = self.plan.dt_s;
-        let phase = self.phases;
-        self.phases.advance();
+        let acts = self.schedule.next();
         let v_prev = self.bus.v_ms;
         let leg = stages::route(&mut self.plan, &mut self.trig, self.constant_grade_rad, v_prev, k);
         let r = stages::demand(&self.plan, &leg, &mut self.bus);
         let input = stages::motor_input(&self.plan, &r, &self.bus);
         let m = self.motor_step(k, &input)?;
         let (mut traction, mut regen) = stages::powertrain(&self.plan, &r, &input, &m, &mut self.bus);
-        if phase.hvac.opens() {
+        if acts.hvac_opens {
             self.hvac_stage(k, v_prev)?;
         }
         self.hvac_win.push(&HvacSample { speed_ms: r.v_avg_ms });
-        self.aux_and_charger(k, phase.aux.opens());
+        self.aux_and_charger(k, acts.aux_opens);
         let cuts = stages::limit(self.limits, &mut traction, &mut regen, &mut self.bus);
         stages::books(&mut self.ledger, &r, &traction, &regen, &cuts, &self.bus, dt);
         let b = &self.bus;
         self.bat_win.push(&BatterySample { demand_w: b.net_battery_demand_w(), regen_w: b.p_regen_w, charge_w: b.p_external_charge_w });
-        if phase.battery.closes() {
+        if acts.battery_closes {
             self.battery_step(k)?;
         }
         let heat = HeatSample::of(&self.bus, self.battery_heat_w);
         self.heat_win.push(&heat);
         self.cool_win.push(&heat);
-        if phase.thermal.closes() {
+        if acts.thermal_closes {
             self.thermal_step();
         }
-        if phase.coolant.closes() {
+        if acts.coolant_closes {
             self.coolant_step();
         }
         self.check_finite(k, false)

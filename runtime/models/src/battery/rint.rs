@@ -30,7 +30,8 @@ impl Rint {
             kind: "native".into(),
             ..ModelInfo::default()
         };
-        let pack = Self { info, ocv_v: s.nominal_voltage_v, r_ohm: s.internal_resistance_ohm, lim: limits(s), soc: s.soc_init, tables: PackTables::default(), limit_temp_k: s.ambient_temp_k, untabled: None };
+        let pack =
+            Self { info, ocv_v: s.nominal_voltage_v, r_ohm: s.internal_resistance_ohm, lim: limits(s), soc: s.soc_init, tables: PackTables::default(), limit_temp_k: s.ambient_temp_k, untabled: None };
         pack.refresh()
     }
 
@@ -119,7 +120,9 @@ impl BatteryModel for Rint {
         let (p_w, lim, (ocv, r)) = match self.untabled {
             // Clamping to (−∞, ∞) returns the demand itself, bit for bit.
             Some(lim) => (input.power_demand_w, lim, (self.ocv_v, self.r_ohm)),
-            None => (within_power_tables(input.power_demand_w, &self.tables, self.limit_temp_k, self.soc), self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc), self.source(input.pack_temp_k)),
+            None => {
+                (within_power_tables(input.power_demand_w, &self.tables, self.limit_temp_k, self.soc), self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc), self.source(input.pack_temp_k))
+            }
         };
         let i = current_for_power(p_w, ocv, r, self.soc, input.dt_s, &lim);
         self.soc = (self.soc - i * input.dt_s / self.lim.capacity_as).clamp(self.lim.soc_min, self.lim.soc_max);

@@ -102,17 +102,23 @@ impl Simulation {
         }
     }
 
-    /// Stops the run before a NaN or infinity reaches an output.
-    #[inline]
+    /// Stops the run before a NaN or infinity reaches an output. The
+    /// sum is tested in line, every step; the search is out of line.
+    #[inline(always)]
     pub(super) fn check_finite(&self, k: u64, books: bool) -> Result<(), RunError> {
-        use crate::finite::*;
-        match sum_is_finite(&self.bus, &self.ledger, &self.extra, books) {
+        match crate::finite::sum_is_finite(&self.bus, &self.ledger, &self.extra, books) {
             true => Ok(()),
-            false => {
-                let infos = [self.battery.info(), self.hvac.info(), self.motor.info()];
-                culprit(&self.bus, &self.ledger, &self.extra, infos).map_or(Ok(()), |bad| Err(run_error(bad, k, &self.plan, infos, self.calls)))
-            }
+            false => self.find_non_finite(k),
         }
+    }
+
+    /// The sum was not finite: the value that is not, if any.
+    #[cold]
+    #[inline(never)]
+    fn find_non_finite(&self, k: u64) -> Result<(), RunError> {
+        use crate::finite::*;
+        let infos = [self.battery.info(), self.hvac.info(), self.motor.info()];
+        culprit(&self.bus, &self.ledger, &self.extra, infos).map_or(Ok(()), |bad| Err(run_error(bad, k, &self.plan, infos, self.calls)))
     }
 
     /// Integrates the partial windows of trailing modules at the end.

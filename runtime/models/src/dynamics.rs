@@ -70,14 +70,35 @@ impl RoadLoadParams {
     /// on a constant grade does not recompute them every step.
     #[inline]
     pub fn step_trig(&self, v_prev_ms: f64, v_next_ms: f64, cos_grade: f64, sin_grade: f64, dt_s: f64) -> RoadLoad {
+        self.step_with(&self.terms(), v_prev_ms, v_next_ms, cos_grade, sin_grade, dt_s)
+    }
+
+    /// The products every step multiplies by, for [`Self::step_with`].
+    pub fn terms(&self) -> RoadLoadTerms {
+        // Each formed as the step's own expression forms it, left to
+        // right (`m * g * crr * cos` is `((m * g) * crr) * cos`).
+        RoadLoadTerms {
+            weight_n: self.mass_kg * G_MS2,
+            rolling_n: self.mass_kg * G_MS2 * self.crr,
+            aero_n_per_ms2: 0.5 * self.air_density_kg_m3 * self.cd_a_m2,
+            inertia_kg: self.rotating_mass_factor * self.mass_kg,
+            full_drive_n: (self.f_drive_max_n * self.drivetrain_efficiency).max(1e-9),
+            full_brake_n: self.f_brake_max_n.max(1e-9),
+        }
+    }
+
+    /// As [`Self::step_trig`] with [`Self::terms`] formed once for the
+    /// run: the same operations on the same values, so the same bits.
+    #[inline]
+    pub fn step_with(&self, k: &RoadLoadTerms, v_prev_ms: f64, v_next_ms: f64, cos_grade: f64, sin_grade: f64, dt_s: f64) -> RoadLoad {
         let a = (v_next_ms - v_prev_ms) / dt_s;
         let v = 0.5 * (v_prev_ms + v_next_ms);
-        let (f_aero, f_roll) = self.aero_and_rolling(v, cos_grade);
-        let f_grade = self.mass_kg * G_MS2 * sin_grade;
-        let f_inertia = self.rotating_mass_factor * self.mass_kg * a;
+        let (f_aero, f_roll) = self.aero_and_rolling(k, v, cos_grade);
+        let f_grade = k.weight_n * sin_grade;
+        let f_inertia = k.inertia_kg * a;
         let f = f_inertia + f_aero + f_roll + f_grade;
-        let throttle = pedal(f.max(0.0), (self.f_drive_max_n * self.drivetrain_efficiency).max(1e-9));
-        let brake = pedal((-f).max(0.0), self.f_brake_max_n.max(1e-9));
+        let throttle = pedal(f.max(0.0), k.full_drive_n);
+        let brake = pedal((-f).max(0.0), k.full_brake_n);
         RoadLoad { a_ms2: a, v_avg_ms: v, f_aero_n: f_aero, f_roll_n: f_roll, f_grade_n: f_grade, f_inertia_n: f_inertia, f_wheel_n: f, throttle, brake }
     }
 
@@ -85,12 +106,12 @@ impl RoadLoadParams {
     /// rolling loss (VEHRON charges it at standstill), and neither has a
     /// coastdown curve's f0 + f1 v: it describes a rolling vehicle.
     #[inline]
-    fn aero_and_rolling(&self, v: f64, cos_grade: f64) -> (f64, f64) {
+    fn aero_and_rolling(&self, k: &RoadLoadTerms, v: f64, cos_grade: f64) -> (f64, f64) {
         let v_rel = v + self.headwind_ms;
         match self.coastdown {
             None => {
-                let f_aero = 0.5 * self.air_density_kg_m3 * self.cd_a_m2 * v_rel * v_rel.abs();
-                let f_roll = if v > 0.0 { self.mass_kg * G_MS2 * self.crr * cos_grade * (1.0 + self.rolling_speed_coeff_s_per_m * v) } else { 0.0 };
+                let f_aero = k.aero_n_per_ms2 * v_rel * v_rel.abs();
+                let f_roll = if v > 0.0 { k.rolling_n * cos_grade * (1.0 + self.rolling_speed_coeff_s_per_m * v) } else { 0.0 };
                 (f_aero, f_roll)
             }
             // The curve was measured on the flat, so f0 is not scaled by
@@ -102,6 +123,22 @@ impl RoadLoadParams {
             }
         }
     }
+}
+
+/// The constant products of a [`RoadLoadParams`] ([`RoadLoadParams::terms`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoadLoadTerms {
+    /// m·g, N.
+    pub weight_n: f64,
+    /// m·g·Crr, N.
+    pub rolling_n: f64,
+    /// ½·ρ·CdA, N/(m/s)².
+    pub aero_n_per_ms2: f64,
+    /// Equivalent mass of the inertia force, kg.
+    pub inertia_kg: f64,
+    /// Full-pedal forces, N (> 0).
+    pub full_drive_n: f64,
+    pub full_brake_n: f64,
 }
 
 /// `(force / full).clamp(0, 1)` for a force >= 0 (or a signed zero) and

@@ -98,6 +98,8 @@ pub struct Simulation {
     trig: (f64, f64, f64),
     /// The route's grade when it never changes (no per-step query).
     constant_grade_rad: Option<f64>,
+    /// The road load's constant products (`plan.road` is fixed for the run).
+    road_terms: vehron_models::dynamics::RoadLoadTerms,
     /// The limits bounding the current battery window.
     limits: Limits,
     /// The pack heat stated with the last battery output, if any.
@@ -140,6 +142,7 @@ impl Simulation {
             ..Bus::default()
         };
         let constant_grade_rad = plan.route.constant_grade_rad();
+        let road_terms = plan.road.terms();
         Ok(Self {
             plan,
             battery,
@@ -158,6 +161,7 @@ impl Simulation {
             n_hvac_extra,
             trig: (0.0, 1.0, 0.0),
             constant_grade_rad,
+            road_terms,
             limits: Limits::of(&b0),
             battery_heat_w: b0.heat_w,
             conditioning_heat_w,
@@ -193,7 +197,7 @@ impl Simulation {
         let acts = self.schedule.next();
         let v_prev = self.bus.v_ms;
         let leg = stages::route(&mut self.plan, &mut self.trig, self.constant_grade_rad, v_prev, k);
-        let r = stages::demand(&self.plan, &leg, &mut self.bus);
+        let r = stages::demand(&self.plan, &self.road_terms, &leg, &mut self.bus);
         let input = stages::motor_input(&self.plan, &r, &self.bus);
         let m = self.motor_step(k, &input)?;
         let (mut traction, mut regen) = stages::powertrain(&self.plan, &r, &input, &m, &mut self.bus);

@@ -4,7 +4,7 @@
 
 use crate::plan::Plan;
 use vehron_core::*;
-use vehron_models::dynamics::RoadLoad;
+use vehron_models::dynamics::{RoadLoad, RoadLoadTerms};
 use vehron_models::regen::{Generating, RegenOut, Routing};
 
 /// Where the vehicle is over one master step.
@@ -48,10 +48,11 @@ pub(super) fn tick_f64(k: u64) -> f64 {
     }
 }
 
-/// Demand: the road load at the wheel for the prescribed speed change.
+/// Demand: the road load at the wheel for the prescribed speed change;
+/// `terms` are the road's constant products, formed once for the run.
 #[inline]
-pub(super) fn demand(plan: &Plan, leg: &Leg, b: &mut Bus) -> RoadLoad {
-    let r = plan.road.step_trig(leg.v_prev_ms, leg.v_next_ms, leg.cos, leg.sin, plan.dt_s);
+pub(super) fn demand(plan: &Plan, terms: &RoadLoadTerms, leg: &Leg, b: &mut Bus) -> RoadLoad {
+    let r = plan.road.step_with(terms, leg.v_prev_ms, leg.v_next_ms, leg.cos, leg.sin, plan.dt_s);
     b.v_ms = leg.v_next_ms;
     b.target_v_ms = leg.v_next_ms;
     b.a_ms2 = r.a_ms2;

@@ -32,6 +32,16 @@ pub(super) struct HeatSample {
 
 vehron_core::impl_mean!(HeatSample { abs_current_a, model_heat_w, pack_heat_w, motor_loss_w, t_batt_k, t_motor_k });
 
+/// Per-step coolant-loop inputs: the two temperatures it relaxes toward
+/// (its window need not sum the heat terms it never reads).
+#[derive(Clone, Copy, Default)]
+pub(super) struct CoolSample {
+    pub t_batt_k: f64,
+    pub t_motor_k: f64,
+}
+
+vehron_core::impl_mean!(CoolSample { t_batt_k, t_motor_k });
+
 impl HeatSample {
     pub fn of(b: &Bus, model_heat_w: Option<f64>) -> Self {
         let pack_heat_w = model_heat_w.unwrap_or(b.p_batt_loss_w);

@@ -32,7 +32,7 @@ mod stages;
 pub(crate) use modules::{builtin_modules, model_label, native_info};
 
 use crate::plan::{Plan, SlotFactory};
-use battery::{BatterySample, HeatSample};
+use battery::{BatterySample, CoolSample, HeatSample};
 use stages::Limits;
 use vehron_config::{TestcaseConfig, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
@@ -89,7 +89,7 @@ pub struct Simulation {
     hvac_win: Window<HvacSample>,
     bat_win: Window<BatterySample>,
     heat_win: Window<HeatSample>,
-    cool_win: Window<HeatSample>,
+    cool_win: Window<CoolSample>,
     /// Model channels: battery's, then HVAC's, then the motor's.
     extra: Vec<f64>,
     n_bat_extra: usize,
@@ -98,6 +98,8 @@ pub struct Simulation {
     trig: (f64, f64, f64),
     /// The route's grade when it never changes (no per-step query).
     constant_grade_rad: Option<f64>,
+    /// Which accounts the run feeds ([`stages::Fed`]).
+    fed: stages::Fed,
     /// The road load's constant products (`plan.road` is fixed for the run).
     road_terms: vehron_models::dynamics::RoadLoadTerms,
     /// The limits bounding the current battery window.
@@ -143,6 +145,11 @@ impl Simulation {
         };
         let constant_grade_rad = plan.route.constant_grade_rad();
         let road_terms = plan.road.terms();
+        // Without these the bus's charging and conditioning powers stay at
+        // the +0 they start at: only the charger stages and the
+        // conditioning switch write them (the limits only lower a positive
+        // charge).
+        let fed = stages::Fed { charging: plan.charger.is_some() || plan.constant_charge.is_some(), conditioning: plan.pack_conditioning.is_some() };
         Ok(Self {
             plan,
             battery,
@@ -162,6 +169,7 @@ impl Simulation {
             trig: (0.0, 1.0, 0.0),
             constant_grade_rad,
             road_terms,
+            fed,
             limits: Limits::of(&b0),
             battery_heat_w: b0.heat_w,
             conditioning_heat_w,
@@ -207,7 +215,8 @@ impl Simulation {
         self.hvac_win.push(&HvacSample { speed_ms: r.v_avg_ms });
         self.aux_and_charger(k, acts.aux_opens);
         let cuts = stages::limit(self.limits, &mut traction, &mut regen, &mut self.bus);
-        stages::books(&mut self.ledger, &r, &traction, &regen, &cuts, &self.bus, dt);
+        stages::books(&mut self.ledger, &r, &traction, &regen, cuts, &self.bus, dt);
+        stages::supply_books(&mut self.ledger, &self.bus, self.fed, dt);
         let b = &self.bus;
         self.bat_win.push(&BatterySample { demand_w: b.net_battery_demand_w(), regen_w: b.p_regen_w, charge_w: b.p_external_charge_w });
         if acts.battery_closes {
@@ -215,7 +224,7 @@ impl Simulation {
         }
         let heat = HeatSample::of(&self.bus, self.battery_heat_w);
         self.heat_win.push(&heat);
-        self.cool_win.push(&heat);
+        self.cool_win.push(&CoolSample { t_batt_k: heat.t_batt_k, t_motor_k: heat.t_motor_k });
         if acts.thermal_closes {
             self.thermal_step();
         }

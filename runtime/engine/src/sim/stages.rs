@@ -207,7 +207,7 @@ impl Limits {
     }
 }
 
-/// What the limits took off the loads this step, W (DC side).
+/// What the charge limit took off the loads this step, W (DC side).
 #[derive(Clone, Copy, Default)]
 pub(super) struct Cuts {
     pub regen_w: f64,
@@ -220,9 +220,10 @@ pub(super) struct Cuts {
 /// shortfall; too much charge cuts regen first (that braking goes to the
 /// friction brakes) and then the charger. Where the limits do not bind,
 /// nothing is touched, so such runs are bit-identical to an engine
-/// without the stage.
+/// without the stage. The cuts are `None` where the charge limit did not
+/// bind (where they would be 0).
 #[inline]
-pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus) -> Cuts {
+pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus) -> Option<Cuts> {
     let demand_w = b.net_battery_demand_w();
     let mut cuts = Cuts::default();
     if demand_w > lim.discharge_w && t.drive_w > 0.0 {
@@ -236,6 +237,7 @@ pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus
         b.p_drive_w = t.drive_w;
         b.motor_torque_nm *= keep;
         b.motor_loss_w = t.motor_loss_w;
+        None
     } else if demand_w < -lim.charge_w {
         let excess_w = -lim.charge_w - demand_w;
         if g.regen_w > 0.0 {
@@ -261,13 +263,28 @@ pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus
             b.p_external_charge_w -= cuts.charge_w;
             b.charger_input_power_w *= keep;
         }
+        Some(cuts)
+    } else {
+        None
     }
-    cuts
+}
+
+/// Which accounts of the books a run feeds. An account fed only by a
+/// power that is +0 for the whole run (no charger; no pack heater or
+/// cooler) would only have +0 added every step, which leaves any value it
+/// can hold as it was (it starts at +0 and never holds −0), so the add is
+/// skipped.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Fed {
+    /// A charger or a constant-power charging window exists.
+    pub charging: bool,
+    /// The pack has a heater or cooler.
+    pub conditioning: bool,
 }
 
 /// Books of one master step (the battery closes its own per window).
 #[inline]
-pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenOut, cuts: &Cuts, b: &Bus, dt: f64) {
+pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenOut, cuts: Option<Cuts>, b: &Bus, dt: f64) {
     l.aero_j += r.f_aero_n * r.v_avg_ms * dt;
     l.rolling_j += r.f_roll_n * r.v_avg_ms * dt;
     l.grade_j += r.f_grade_n * r.v_avg_ms * dt;
@@ -301,13 +318,25 @@ pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenO
         l.overspeed_short_j += t.overspeed_short_w * dt;
         l.overspeed_short_s += dt;
     }
-    l.regen_limited_j += cuts.regen_w * dt;
-    l.charge_limited_j += cuts.charge_w * dt;
+    if let Some(cuts) = cuts {
+        l.regen_limited_j += cuts.regen_w * dt;
+        l.charge_limited_j += cuts.charge_w * dt;
+    }
     l.drive_j += b.p_drive_w * dt;
     l.regen_j += b.p_regen_w * dt;
     l.aux_j += b.p_aux_w * dt;
     l.hvac_j += b.p_hvac_w * dt;
-    l.charge_j += b.p_external_charge_w * dt;
-    l.charger_input_j += b.charger_input_power_w * dt;
-    l.battery_conditioning_j += b.p_batt_conditioning_w * dt;
+}
+
+/// Books of the charger and the pack's heater or cooler, after [`books`]
+/// (in the order the accounts were always added), for the ones `fed`.
+#[inline]
+pub(super) fn supply_books(l: &mut EnergyLedger, b: &Bus, fed: Fed, dt: f64) {
+    if fed.charging {
+        l.charge_j += b.p_external_charge_w * dt;
+        l.charger_input_j += b.charger_input_power_w * dt;
+    }
+    if fed.conditioning {
+        l.battery_conditioning_j += b.p_batt_conditioning_w * dt;
+    }
 }

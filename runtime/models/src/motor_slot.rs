@@ -57,6 +57,15 @@ impl MotorModel for NativeMotor {
 
     #[inline]
     fn step(&mut self, input: &MotorInput, channels: &mut [f64]) -> Result<MotorOutput, SlotError> {
+        Ok(self.output(input, channels))
+    }
+}
+
+impl NativeMotor {
+    /// What [`MotorModel::step`] returns; a native motor never fails, so
+    /// the engine can take the output without a `Result` around it.
+    #[inline]
+    pub fn output(&self, input: &MotorInput, channels: &mut [f64]) -> MotorOutput {
         let p = &self.params;
         let mut request_nm = input.torque_request_nm;
         let mut motoring_limit_nm = None;
@@ -76,7 +85,7 @@ impl MotorModel for NativeMotor {
             let fed_back_w = -m.mech_power_w * m.efficiency * p.inverter_efficiency;
             (-fed_back_w, fed_back_w * (1.0 - p.inverter_efficiency) / p.inverter_efficiency)
         };
-        Ok(MotorOutput {
+        MotorOutput {
             torque_nm: m.torque_nm,
             efficiency: m.efficiency,
             dc_power_w,
@@ -84,7 +93,7 @@ impl MotorModel for NativeMotor {
             inverter_loss_w,
             max_motoring_torque_nm: motoring_limit_nm.unwrap_or_else(|| p.torque_limit_nm(m.speed_rads, false)),
             max_generating_torque_nm: p.torque_limit_nm(m.speed_rads, true),
-        })
+        }
     }
 }
 

@@ -240,8 +240,18 @@ impl Simulation {
     fn motor_step(&mut self, k: u64, input: &MotorInput) -> Result<MotorOutput, RunError> {
         self.calls.motor += 1;
         let n = self.n_bat_extra + self.n_hvac_extra;
-        match self.motor.step(input, &mut self.extra[n..]).and_then(|o| slots::check_motor_output(&o, input.torque_request_nm).map(|_| o)) {
-            Ok(o) => Ok(o),
+        let channels = &mut self.extra[n..];
+        // The native twin is asked for its output directly: it never
+        // fails, so no Result is built and unpacked around it every step.
+        let o = match &mut self.motor {
+            modules::MotorSlot::Native(m) => m.output(input, channels),
+            modules::MotorSlot::Model(m) => match m.step(input, channels) {
+                Ok(o) => o,
+                Err(e) => return Err(self.err("motor", k, e)),
+            },
+        };
+        match slots::check_motor_output(&o, input.torque_request_nm) {
+            Ok(()) => Ok(o),
             Err(e) => Err(self.err("motor", k, e)),
         }
     }

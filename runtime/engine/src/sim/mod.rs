@@ -99,7 +99,7 @@ pub struct Simulation {
     /// The route's grade when it never changes (no per-step query).
     constant_grade_rad: Option<f64>,
     /// Which accounts the run feeds ([`stages::Fed`]).
-    fed: stages::Fed,
+    pub(super) fed: stages::Fed,
     /// The road load's constant products (`plan.road` is fixed for the run).
     road_terms: vehron_models::dynamics::RoadLoadTerms,
     /// The limits bounding the current battery window.
@@ -214,11 +214,11 @@ impl Simulation {
         }
         self.hvac_win.push(&HvacSample { speed_ms: r.v_avg_ms });
         self.aux_and_charger(k, acts.aux_opens);
-        let cuts = stages::limit(self.limits, &mut traction, &mut regen, &mut self.bus);
+        let (cuts, demand_w) = stages::limit(self.limits, self.bus.net_battery_demand_w(), &mut traction, &mut regen, &mut self.bus);
         stages::books(&mut self.ledger, &r, &traction, &regen, cuts, &self.bus, dt);
         stages::supply_books(&mut self.ledger, &self.bus, self.fed, dt);
         let b = &self.bus;
-        self.bat_win.push(&BatterySample { demand_w: b.net_battery_demand_w(), regen_w: b.p_regen_w, charge_w: b.p_external_charge_w });
+        self.bat_win.push(&BatterySample { demand_w, regen_w: b.p_regen_w, charge_w: b.p_external_charge_w });
         if acts.battery_closes {
             self.battery_step(k)?;
         }

@@ -34,13 +34,18 @@ impl Simulation {
         let mut row = Every::new(stride);
         let mut report = Every::new((expected / 200).max(1));
         let (mut charge_steps, mut idle_steps) = (0u64, 0u64);
+        let charging = self.fed.charging;
+        let stops = Stops::of(&self.plan, expected);
         let mut tick = 0u64;
         let stop = loop {
             self.step(tick)?;
             tick += 1;
-            charge_steps += u64::from(self.bus.p_external_charge_w > 0.0);
+            // Without charging the charge power stays +0 (see `Fed`).
+            if charging {
+                charge_steps += u64::from(self.bus.p_external_charge_w > 0.0);
+            }
             idle_steps += u64::from(self.bus.v_ms.abs() < IDLE_SPEED_MS);
-            let stop = self.stop_reason(tick);
+            let stop = if stops.none_yet(tick, &self.bus) { None } else { self.stop_reason(tick) };
             let row_due = row.due();
             if stop.is_some() {
                 self.flush(tick)?;
@@ -87,6 +92,8 @@ impl Simulation {
         })
     }
 
+    /// Why the run stops after `tick` steps, if it does; in the order
+    /// the reasons are tried, so the first that holds is named.
     fn stop_reason(&self, tick: u64) -> Option<StopReason> {
         let p = &self.plan;
         if p.distance_m.is_some_and(|d| self.bus.distance_m >= d) {
@@ -127,6 +134,31 @@ impl Simulation {
         self.thermal_step();
         self.coolant_step();
         self.check_finite(tick.saturating_sub(1), true)
+    }
+}
+
+/// The stop conditions folded into three comparisons, to clear the
+/// steps where none holds without trying them one by one.
+struct Stops {
+    /// Every tick condition (cycle complete, max duration) holds from here.
+    first_tick: u64,
+    /// The distance stop, or +∞ without one.
+    distance_m: f64,
+    /// The SoC stop, or −∞ when the run does not stop on SoC.
+    soc_min: f64,
+}
+
+impl Stops {
+    fn of(p: &crate::plan::Plan, max_steps: u64) -> Self {
+        Self { first_tick: max_steps, distance_m: p.distance_m.unwrap_or(f64::INFINITY), soc_min: if p.stop_on_soc_min { p.soc_min } else { f64::NEG_INFINITY } }
+    }
+
+    /// Whether no stop condition holds after `tick` steps. False when one
+    /// may: [`Simulation::stop_reason`] then decides which (a distance of
+    /// +∞ or a SoC at −∞ is only ever looked at again there).
+    #[inline]
+    fn none_yet(&self, tick: u64, b: &Bus) -> bool {
+        tick < self.first_tick && b.distance_m < self.distance_m && b.soc > self.soc_min
     }
 }
 

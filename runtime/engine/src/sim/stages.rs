@@ -220,11 +220,12 @@ pub(super) struct Cuts {
 /// shortfall; too much charge cuts regen first (that braking goes to the
 /// friction brakes) and then the charger. Where the limits do not bind,
 /// nothing is touched, so such runs are bit-identical to an engine
-/// without the stage. The cuts are `None` where the charge limit did not
-/// bind (where they would be 0).
+/// without the stage. `demand_w` is the bus's net battery demand as it
+/// stands; returned are the cuts, `None` where the charge limit did not
+/// bind (where they would be 0), and the demand after the stage (the same
+/// value where nothing was cut, so it is not summed again).
 #[inline]
-pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus) -> Option<Cuts> {
-    let demand_w = b.net_battery_demand_w();
+pub(super) fn limit(lim: Limits, demand_w: f64, t: &mut Traction, g: &mut RegenOut, b: &mut Bus) -> (Option<Cuts>, f64) {
     let mut cuts = Cuts::default();
     if demand_w > lim.discharge_w && t.drive_w > 0.0 {
         let cut_w = (demand_w - lim.discharge_w).min(t.drive_w);
@@ -237,7 +238,7 @@ pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus
         b.p_drive_w = t.drive_w;
         b.motor_torque_nm *= keep;
         b.motor_loss_w = t.motor_loss_w;
-        None
+        (None, b.net_battery_demand_w())
     } else if demand_w < -lim.charge_w {
         let excess_w = -lim.charge_w - demand_w;
         if g.regen_w > 0.0 {
@@ -263,9 +264,9 @@ pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus
             b.p_external_charge_w -= cuts.charge_w;
             b.charger_input_power_w *= keep;
         }
-        Some(cuts)
+        (Some(cuts), b.net_battery_demand_w())
     } else {
-        None
+        (None, demand_w)
     }
 }
 

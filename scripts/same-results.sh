@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Do two builds give the same results, byte for byte? Every packaged
-# vehicle × testcase is run with OLD_BIN and with NEW_BIN and their
-# summary.json and timeseries.csv compared with `cmp`; then each sweep
+# vehicle × testcase, then every vehicle × testcase in
+# scripts/same-results/ (paths the packaged pairs do not take: charging,
+# a conditioned lumped pack, a derated motor on the components regen path,
+# a full pack, odd rate divisors, grade, distance and SoC stops), is run
+# with OLD_BIN and with NEW_BIN and their summary.json and timeseries.csv
+# compared with `cmp`; then each sweep
 # file given (default: the sweep fixtures that run) is swept with both and
 # the results.csv compared. For a change that must not move any result
 # (an engine speed-up, a refactor): any difference fails.
@@ -29,31 +33,44 @@ mapfile -t testcases < <(section testcases:)
 [ "${#vehicles[@]}" -gt 0 ] && [ "${#testcases[@]}" -gt 0 ] || { echo "same-results: no examples listed by $old" >&2; exit 2; }
 same=0
 differ=()
+# compare NAME CMD...: runs CMD (with BIN for the binary, OUT for the
+# output folder) with both builds and compares what they wrote.
+compare() {
+  local name=$1; shift
+  for side in old new; do
+    bin=$old; [ "$side" = new ] && bin=$new
+    # A run that fails must fail the same way: its exit code and
+    # message are compared like the files.
+    (cd "$work" && BIN=$bin OUT="$work/$side" eval "$*" >"$work/$side.out" 2>"$work/$side.err"; echo "exit $?" >>"$work/$side.err") || true
+  done
+  pair_ok=1
+  for f in summary.json timeseries.csv; do
+    a=$(find "$work/old" -name "$f" | head -1)
+    b=$(find "$work/new" -name "$f" | head -1)
+    if [ -z "$a" ] || [ -z "$b" ] || ! cmp -s "$a" "$b"; then pair_ok=0; fi
+  done
+  cmp -s "$work/old.err" "$work/new.err" || pair_ok=0
+  if [ "$pair_ok" = 1 ]; then
+    echo "same     $name"; same=$((same + 1))
+  else
+    echo "DIFFERS  $name"; differ+=("$name")
+  fi
+  rm -rf "$work/old" "$work/new"
+}
 for v in "${vehicles[@]}"; do
   for t in "${testcases[@]}"; do
-    for side in old new; do
-      bin=$old; [ "$side" = new ] && bin=$new
-      # A run that fails must fail the same way: its exit code and
-      # message are compared like the files.
-      (cd "$work" && "$bin" run-example "$v" "$t" --quiet --output "$work/$side" >"$work/$side.out" 2>"$work/$side.err"; echo "exit $?" >>"$work/$side.err") || true
-    done
-    pair_ok=1
-    for f in summary.json timeseries.csv; do
-      a=$(find "$work/old" -name "$f" | head -1)
-      b=$(find "$work/new" -name "$f" | head -1)
-      if [ -z "$a" ] || [ -z "$b" ] || ! cmp -s "$a" "$b"; then pair_ok=0; fi
-    done
-    cmp -s "$work/old.err" "$work/new.err" || pair_ok=0
-    if [ "$pair_ok" = 1 ]; then
-      echo "same     $v × $t"; same=$((same + 1))
-    else
-      echo "DIFFERS  $v × $t"; differ+=("$v × $t")
-    fi
-    rm -rf "$work/old" "$work/new"
+    compare "$v × $t" '"$BIN" run-example "'"$v"'" "'"$t"'" --quiet --output "$OUT"'
   done
 done
-pairs=$(( ${#vehicles[@]} * ${#testcases[@]} ))
-echo "same-results: $same of $pairs pairs identical (summary.json, timeseries.csv)"
+extra=0
+for v in "$here"/scripts/same-results/vehicles/*.yaml; do
+  for t in "$here"/scripts/same-results/testcases/*.yaml; do
+    compare "$(basename "$v" .yaml) × $(basename "$t" .yaml)" '"$BIN" run --root "'"$here"'" "'"$v"'" "'"$t"'" --quiet --output "$OUT"'
+    extra=$((extra + 1))
+  done
+done
+pairs=$(( ${#vehicles[@]} * ${#testcases[@]} + extra ))
+echo "same-results: $same of $pairs pairs identical (summary.json, timeseries.csv; $extra of them from scripts/same-results/)"
 for spec in "$@"; do
   for side in old new; do
     bin=$old; [ "$side" = new ] && bin=$new

@@ -42,13 +42,30 @@ pub(super) struct CoolSample {
 
 vehron_core::impl_mean!(CoolSample { t_batt_k, t_motor_k });
 
-impl HeatSample {
+/// The pack's part of a [`HeatSample`]: it changes only where the
+/// battery steps, so it is formed there rather than every step.
+#[derive(Clone, Copy)]
+pub(super) struct PackHeat {
+    abs_current_a: f64,
+    model_heat_w: f64,
+    pack_heat_w: f64,
+}
+
+impl PackHeat {
+    /// From the battery's outputs on the bus and the heat it stated.
     pub fn of(b: &Bus, model_heat_w: Option<f64>) -> Self {
         let pack_heat_w = model_heat_w.unwrap_or(b.p_batt_loss_w);
         let (abs_current_a, model_heat_w) = match model_heat_w {
             Some(q) => (0.0, q),
             None => (b.i_batt_a.abs(), 0.0),
         };
+        Self { abs_current_a, model_heat_w, pack_heat_w }
+    }
+}
+
+impl HeatSample {
+    pub fn of(b: &Bus, pack: &PackHeat) -> Self {
+        let PackHeat { abs_current_a, model_heat_w, pack_heat_w } = *pack;
         Self { abs_current_a, model_heat_w, pack_heat_w, motor_loss_w: b.motor_loss_w, t_batt_k: b.t_batt_k, t_motor_k: b.t_motor_k }
     }
 

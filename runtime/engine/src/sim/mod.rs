@@ -104,8 +104,9 @@ pub struct Simulation {
     road_terms: vehron_models::dynamics::RoadLoadTerms,
     /// The limits bounding the current battery window.
     limits: Limits,
-    /// The pack heat stated with the last battery output, if any.
-    battery_heat_w: Option<f64>,
+    /// The pack's heat terms from the last battery output (the heat it
+    /// stated, if any, else its current and loss on the bus).
+    pack_heat: battery::PackHeat,
     /// Heat the pack's heater (+) or cooler (−) puts in over the current
     /// thermal window, W.
     conditioning_heat_w: f64,
@@ -171,7 +172,7 @@ impl Simulation {
             road_terms,
             fed,
             limits: Limits::of(&b0),
-            battery_heat_w: b0.heat_w,
+            pack_heat: battery::PackHeat::of(&bus, b0.heat_w),
             conditioning_heat_w,
         })
     }
@@ -222,7 +223,7 @@ impl Simulation {
         if acts.battery_closes {
             self.battery_step(k)?;
         }
-        let heat = HeatSample::of(&self.bus, self.battery_heat_w);
+        let heat = HeatSample::of(&self.bus, &self.pack_heat);
         self.heat_win.push(&heat);
         self.cool_win.push(&CoolSample { t_batt_k: heat.t_batt_k, t_motor_k: heat.t_motor_k });
         if acts.thermal_closes {
@@ -329,7 +330,6 @@ impl Simulation {
             return Err(self.err("battery", k, SlotError::BadOutput(why)));
         }
         self.limits = stated;
-        self.battery_heat_w = out.heat_w;
         battery::book_window(&mut self.ledger, &mean, &out, dtw);
         let b = &mut self.bus;
         b.soc = out.soc;
@@ -338,6 +338,7 @@ impl Simulation {
         b.v_ocv_v = out.ocv_v;
         b.p_batt_w = delivered_w;
         b.p_batt_loss_w = out.loss_power_w;
+        self.pack_heat = battery::PackHeat::of(b, out.heat_w);
         Ok(())
     }
 

@@ -99,7 +99,7 @@ pub struct Simulation {
     /// The route's grade when it never changes (no per-step query).
     constant_grade_rad: Option<f64>,
     /// Which accounts the run feeds ([`stages::Fed`]).
-    pub(super) fed: stages::Fed,
+    fed: stages::Fed,
     /// The road load's constant products (`plan.road` is fixed for the run).
     road_terms: vehron_models::dynamics::RoadLoadTerms,
     /// The limits bounding the current battery window.

@@ -53,13 +53,13 @@ impl Schedule {
     #[inline]
     fn act(&mut self) -> Acts {
         let mut acts = [false; 5];
-        let mut gap = u32::MAX;
-        for i in 0..5 {
-            // No module's act lies inside the gap, so `left` >= `gap`.
-            let left = self.left[i] - self.gap;
-            acts[i] = left == 0;
-            self.left[i] = if left == 0 { self.divisor[i] } else { left };
-            gap = gap.min(self.left[i]);
+        let (skipped, mut gap) = (self.gap, u32::MAX);
+        for ((act, left), divisor) in acts.iter_mut().zip(&mut self.left).zip(self.divisor) {
+            // No module's act lies inside the gap, so `left` >= `skipped`.
+            let to_act = *left - skipped;
+            *act = to_act == 0;
+            *left = if to_act == 0 { divisor } else { to_act };
+            gap = gap.min(*left);
         }
         (self.gap, self.quiet) = (gap, gap - 1);
         let [hvac_opens, aux_opens, battery_closes, thermal_closes, coolant_closes] = acts;

@@ -26,12 +26,13 @@
 mod battery;
 mod modules;
 mod run;
+mod schedule;
 mod stages;
 
 pub(crate) use modules::{builtin_modules, model_label, native_info};
 
 use crate::plan::{Plan, SlotFactory};
-use battery::{BatterySample, HeatSample};
+use battery::{BatterySample, CoolSample, HeatSample};
 use stages::Limits;
 use vehron_config::{TestcaseConfig, VehicleConfig};
 use vehron_core::slots::SlotLoadError;
@@ -73,28 +74,6 @@ pub(crate) struct Calls {
     pub motor: u64,
 }
 
-/// Where the loop stands in each slow module's windows (see [`Phase`]).
-#[derive(Clone, Copy)]
-struct Phases {
-    battery: Phase,
-    hvac: Phase,
-    aux: Phase,
-    thermal: Phase,
-    coolant: Phase,
-}
-
-impl Phases {
-    fn new(r: &crate::plan::Rates) -> Self {
-        Self { battery: Phase::new(r.battery), hvac: Phase::new(r.hvac), aux: Phase::new(r.aux), thermal: Phase::new(r.thermal), coolant: Phase::new(r.coolant) }
-    }
-
-    fn advance(&mut self) {
-        for p in [&mut self.battery, &mut self.hvac, &mut self.aux, &mut self.thermal, &mut self.coolant] {
-            p.advance();
-        }
-    }
-}
-
 /// One run's mutable state.
 pub struct Simulation {
     plan: Plan,
@@ -102,25 +81,32 @@ pub struct Simulation {
     hvac: Box<dyn HvacModel>,
     motor: modules::MotorSlot,
     calls: Calls,
-    /// The windows at the step about to run: [`Simulation::step`] is
-    /// called for ticks 0, 1, 2, ... in order.
-    phases: Phases,
+    /// Which slow modules act on the step about to run:
+    /// [`Simulation::step`] is called for ticks 0, 1, 2, ... in order.
+    schedule: schedule::Schedule,
     bus: Bus,
     ledger: EnergyLedger,
     hvac_win: Window<HvacSample>,
     bat_win: Window<BatterySample>,
     heat_win: Window<HeatSample>,
-    cool_win: Window<HeatSample>,
+    cool_win: Window<CoolSample>,
     /// Model channels: battery's, then HVAC's, then the motor's.
     extra: Vec<f64>,
     n_bat_extra: usize,
     n_hvac_extra: usize,
     /// Last grade with its cosine and sine.
     trig: (f64, f64, f64),
+    /// The route's grade when it never changes (no per-step query).
+    constant_grade_rad: Option<f64>,
+    /// Which accounts the run feeds ([`stages::Fed`]).
+    fed: stages::Fed,
+    /// The road load's constant products (`plan.road` is fixed for the run).
+    road_terms: vehron_models::dynamics::RoadLoadTerms,
     /// The limits bounding the current battery window.
     limits: Limits,
-    /// The pack heat stated with the last battery output, if any.
-    battery_heat_w: Option<f64>,
+    /// The pack's heat terms from the last battery output (the heat it
+    /// stated, if any, else its current and loss on the bus).
+    pack_heat: battery::PackHeat,
     /// Heat the pack's heater (+) or cooler (−) puts in over the current
     /// thermal window, W.
     conditioning_heat_w: f64,
@@ -138,7 +124,7 @@ impl Simulation {
         let n_hvac_extra = hvac.info().channels.len();
         let n_extra = n_bat_extra + n_hvac_extra + motor.info().channels.len();
         let b0 = battery.initial();
-        let phases = Phases::new(&plan.rates);
+        let schedule = schedule::Schedule::new(&plan.rates);
         let v0 = plan.route.speed_ms(0.0);
         let (conditioning_heat_w, p_batt_conditioning_w) = plan.pack_conditioning.map_or((0.0, 0.0), |c| c.at(plan.ambient_k));
         let bus = Bus {
@@ -158,13 +144,20 @@ impl Simulation {
             p_batt_conditioning_w,
             ..Bus::default()
         };
+        let constant_grade_rad = plan.route.constant_grade_rad();
+        let road_terms = plan.road.terms();
+        // Without these the bus's charging and conditioning powers stay at
+        // the +0 they start at: only the charger stages and the
+        // conditioning switch write them (the limits only lower a positive
+        // charge).
+        let fed = stages::Fed { charging: plan.charger.is_some() || plan.constant_charge.is_some(), conditioning: plan.pack_conditioning.is_some() };
         Ok(Self {
             plan,
             battery,
             hvac,
             motor,
             calls: Calls::default(),
-            phases,
+            schedule,
             bus,
             ledger: EnergyLedger::default(),
             hvac_win: Window::default(),
@@ -175,8 +168,11 @@ impl Simulation {
             n_bat_extra,
             n_hvac_extra,
             trig: (0.0, 1.0, 0.0),
+            constant_grade_rad,
+            road_terms,
+            fed,
             limits: Limits::of(&b0),
-            battery_heat_w: b0.heat_w,
+            pack_heat: battery::PackHeat::of(&bus, b0.heat_w),
             conditioning_heat_w,
         })
     }
@@ -207,33 +203,33 @@ impl Simulation {
     /// them only for a recorded row.
     fn step(&mut self, k: u64) -> Result<(), RunError> {
         let dt = self.plan.dt_s;
-        let phase = self.phases;
-        self.phases.advance();
+        let acts = self.schedule.next();
         let v_prev = self.bus.v_ms;
-        let leg = stages::route(&mut self.plan, &mut self.trig, v_prev, k);
-        let r = stages::demand(&self.plan, &leg, &mut self.bus);
+        let leg = stages::route(&mut self.plan, &mut self.trig, self.constant_grade_rad, v_prev, k);
+        let r = stages::demand(&self.plan, &self.road_terms, &leg, &mut self.bus);
         let input = stages::motor_input(&self.plan, &r, &self.bus);
         let m = self.motor_step(k, &input)?;
         let (mut traction, mut regen) = stages::powertrain(&self.plan, &r, &input, &m, &mut self.bus);
-        if phase.hvac.opens() {
+        if acts.hvac_opens {
             self.hvac_stage(k, v_prev)?;
         }
         self.hvac_win.push(&HvacSample { speed_ms: r.v_avg_ms });
-        self.aux_and_charger(k, phase.aux.opens());
-        let cuts = stages::limit(self.limits, &mut traction, &mut regen, &mut self.bus);
-        stages::books(&mut self.ledger, &r, &traction, &regen, &cuts, &self.bus, dt);
+        self.aux_and_charger(k, acts.aux_opens);
+        let (cuts, demand_w) = stages::limit(self.limits, self.bus.net_battery_demand_w(), &mut traction, &mut regen, &mut self.bus);
+        stages::books(&mut self.ledger, &r, &traction, &regen, cuts, &self.bus, dt);
+        stages::supply_books(&mut self.ledger, &self.bus, self.fed, dt);
         let b = &self.bus;
-        self.bat_win.push(&BatterySample { demand_w: b.net_battery_demand_w(), regen_w: b.p_regen_w, charge_w: b.p_external_charge_w });
-        if phase.battery.closes() {
+        self.bat_win.push(&BatterySample { demand_w, regen_w: b.p_regen_w, charge_w: b.p_external_charge_w });
+        if acts.battery_closes {
             self.battery_step(k)?;
         }
-        let heat = HeatSample::of(&self.bus, self.battery_heat_w);
+        let heat = HeatSample::of(&self.bus, &self.pack_heat);
         self.heat_win.push(&heat);
-        self.cool_win.push(&heat);
-        if phase.thermal.closes() {
+        self.cool_win.push(&CoolSample { t_batt_k: heat.t_batt_k, t_motor_k: heat.t_motor_k });
+        if acts.thermal_closes {
             self.thermal_step();
         }
-        if phase.coolant.closes() {
+        if acts.coolant_closes {
             self.coolant_step();
         }
         self.check_finite(k, false)
@@ -245,8 +241,18 @@ impl Simulation {
     fn motor_step(&mut self, k: u64, input: &MotorInput) -> Result<MotorOutput, RunError> {
         self.calls.motor += 1;
         let n = self.n_bat_extra + self.n_hvac_extra;
-        match self.motor.step(input, &mut self.extra[n..]).and_then(|o| slots::check_motor_output(&o, input.torque_request_nm).map(|_| o)) {
-            Ok(o) => Ok(o),
+        let channels = &mut self.extra[n..];
+        // The native twin is asked for its output directly: it never
+        // fails, so no Result is built and unpacked around it every step.
+        let o = match &mut self.motor {
+            modules::MotorSlot::Native(m) => m.output(input, channels),
+            modules::MotorSlot::Model(m) => match m.step(input, channels) {
+                Ok(o) => o,
+                Err(e) => return Err(self.err("motor", k, e)),
+            },
+        };
+        match slots::check_motor_output(&o, input.torque_request_nm) {
+            Ok(()) => Ok(o),
             Err(e) => Err(self.err("motor", k, e)),
         }
     }
@@ -286,7 +292,7 @@ impl Simulation {
         if aux_opens {
             b.p_aux_w = p.aux_w;
         }
-        let t0 = k as f64 * p.dt_s;
+        let t0 = stages::tick_f64(k) * p.dt_s;
         if let Some(c) = &mut p.charger {
             let o = c.step(t0, b.soc, b.v_batt_v, b.i_batt_a, b.t_batt_k);
             let mode = if c.params.supply.is_dc() { ChargerMode::Dc } else { ChargerMode::Ac };
@@ -324,7 +330,6 @@ impl Simulation {
             return Err(self.err("battery", k, SlotError::BadOutput(why)));
         }
         self.limits = stated;
-        self.battery_heat_w = out.heat_w;
         battery::book_window(&mut self.ledger, &mean, &out, dtw);
         let b = &mut self.bus;
         b.soc = out.soc;
@@ -333,6 +338,7 @@ impl Simulation {
         b.v_ocv_v = out.ocv_v;
         b.p_batt_w = delivered_w;
         b.p_batt_loss_w = out.loss_power_w;
+        self.pack_heat = battery::PackHeat::of(b, out.heat_w);
         Ok(())
     }
 

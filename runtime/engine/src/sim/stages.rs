@@ -4,7 +4,7 @@
 
 use crate::plan::Plan;
 use vehron_core::*;
-use vehron_models::dynamics::RoadLoad;
+use vehron_models::dynamics::{RoadLoad, RoadLoadTerms};
 use vehron_models::regen::{Generating, RegenOut, Routing};
 
 /// Where the vehicle is over one master step.
@@ -18,13 +18,18 @@ pub(super) struct Leg {
 }
 
 /// Route: speed at the step's end, grade at its middle. `trig` caches
-/// the last grade with its cosine and sine (a cycle's grade rarely moves).
+/// the last grade with its cosine and sine (a cycle's grade rarely moves);
+/// `constant_grade_rad` is the route's grade when no time changes it
+/// ([`crate::route::Route::constant_grade_rad`]).
 #[inline]
-pub(super) fn route(plan: &mut Plan, trig: &mut (f64, f64, f64), v_prev_ms: f64, k: u64) -> Leg {
+pub(super) fn route(plan: &mut Plan, trig: &mut (f64, f64, f64), constant_grade_rad: Option<f64>, v_prev_ms: f64, k: u64) -> Leg {
     let dt = plan.dt_s;
-    let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+    let t1 = tick_f64(k + 1) * dt;
     let v_next_ms = plan.route.speed_ms(t1).max(0.0);
-    let grade_rad = plan.route.grade_rad(0.5 * (t0 + t1));
+    let grade_rad = match constant_grade_rad {
+        Some(g) => g,
+        None => plan.route.grade_rad(0.5 * (tick_f64(k) * dt + t1)),
+    };
     if grade_rad != trig.0 {
         let (sin, cos) = grade_rad.sin_cos();
         *trig = (grade_rad, cos, sin);
@@ -32,10 +37,22 @@ pub(super) fn route(plan: &mut Plan, trig: &mut (f64, f64, f64), v_prev_ms: f64,
     Leg { v_prev_ms, v_next_ms, grade_rad, cos: trig.1, sin: trig.2 }
 }
 
-/// Demand: the road load at the wheel for the prescribed speed change.
+/// A tick as a float: the value `k as f64` gives. Below 2^63 the signed
+/// conversion gives the same value in one instruction, where the unsigned
+/// one takes several on x86-64.
 #[inline]
-pub(super) fn demand(plan: &Plan, leg: &Leg, b: &mut Bus) -> RoadLoad {
-    let r = plan.road.step_trig(leg.v_prev_ms, leg.v_next_ms, leg.cos, leg.sin, plan.dt_s);
+pub(super) fn tick_f64(k: u64) -> f64 {
+    match i64::try_from(k) {
+        Ok(k) => k as f64,
+        Err(_) => k as f64,
+    }
+}
+
+/// Demand: the road load at the wheel for the prescribed speed change;
+/// `terms` are the road's constant products, formed once for the run.
+#[inline]
+pub(super) fn demand(plan: &Plan, terms: &RoadLoadTerms, leg: &Leg, b: &mut Bus) -> RoadLoad {
+    let r = plan.road.step_with(terms, leg.v_prev_ms, leg.v_next_ms, leg.cos, leg.sin, plan.dt_s);
     b.v_ms = leg.v_next_ms;
     b.target_v_ms = leg.v_next_ms;
     b.a_ms2 = r.a_ms2;
@@ -190,7 +207,7 @@ impl Limits {
     }
 }
 
-/// What the limits took off the loads this step, W (DC side).
+/// What the charge limit took off the loads this step, W (DC side).
 #[derive(Clone, Copy, Default)]
 pub(super) struct Cuts {
     pub regen_w: f64,
@@ -203,10 +220,12 @@ pub(super) struct Cuts {
 /// shortfall; too much charge cuts regen first (that braking goes to the
 /// friction brakes) and then the charger. Where the limits do not bind,
 /// nothing is touched, so such runs are bit-identical to an engine
-/// without the stage.
+/// without the stage. `demand_w` is the bus's net battery demand as it
+/// stands; returned are the cuts, `None` where the charge limit did not
+/// bind (where they would be 0), and the demand after the stage (the same
+/// value where nothing was cut, so it is not summed again).
 #[inline]
-pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus) -> Cuts {
-    let demand_w = b.net_battery_demand_w();
+pub(super) fn limit(lim: Limits, demand_w: f64, t: &mut Traction, g: &mut RegenOut, b: &mut Bus) -> (Option<Cuts>, f64) {
     let mut cuts = Cuts::default();
     if demand_w > lim.discharge_w && t.drive_w > 0.0 {
         let cut_w = (demand_w - lim.discharge_w).min(t.drive_w);
@@ -219,6 +238,7 @@ pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus
         b.p_drive_w = t.drive_w;
         b.motor_torque_nm *= keep;
         b.motor_loss_w = t.motor_loss_w;
+        (None, b.net_battery_demand_w())
     } else if demand_w < -lim.charge_w {
         let excess_w = -lim.charge_w - demand_w;
         if g.regen_w > 0.0 {
@@ -244,13 +264,28 @@ pub(super) fn limit(lim: Limits, t: &mut Traction, g: &mut RegenOut, b: &mut Bus
             b.p_external_charge_w -= cuts.charge_w;
             b.charger_input_power_w *= keep;
         }
+        (Some(cuts), b.net_battery_demand_w())
+    } else {
+        (None, demand_w)
     }
-    cuts
+}
+
+/// Which accounts of the books a run feeds. An account fed only by a
+/// power that is +0 for the whole run (no charger; no pack heater or
+/// cooler) would only have +0 added every step, which leaves any value it
+/// can hold as it was (it starts at +0 and never holds −0), so the add is
+/// skipped.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Fed {
+    /// A charger or a constant-power charging window exists.
+    pub charging: bool,
+    /// The pack has a heater or cooler.
+    pub conditioning: bool,
 }
 
 /// Books of one master step (the battery closes its own per window).
 #[inline]
-pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenOut, cuts: &Cuts, b: &Bus, dt: f64) {
+pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenOut, cuts: Option<Cuts>, b: &Bus, dt: f64) {
     l.aero_j += r.f_aero_n * r.v_avg_ms * dt;
     l.rolling_j += r.f_roll_n * r.v_avg_ms * dt;
     l.grade_j += r.f_grade_n * r.v_avg_ms * dt;
@@ -284,13 +319,25 @@ pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenO
         l.overspeed_short_j += t.overspeed_short_w * dt;
         l.overspeed_short_s += dt;
     }
-    l.regen_limited_j += cuts.regen_w * dt;
-    l.charge_limited_j += cuts.charge_w * dt;
+    if let Some(cuts) = cuts {
+        l.regen_limited_j += cuts.regen_w * dt;
+        l.charge_limited_j += cuts.charge_w * dt;
+    }
     l.drive_j += b.p_drive_w * dt;
     l.regen_j += b.p_regen_w * dt;
     l.aux_j += b.p_aux_w * dt;
     l.hvac_j += b.p_hvac_w * dt;
-    l.charge_j += b.p_external_charge_w * dt;
-    l.charger_input_j += b.charger_input_power_w * dt;
-    l.battery_conditioning_j += b.p_batt_conditioning_w * dt;
+}
+
+/// Books of the charger and the pack's heater or cooler, after [`books`]
+/// (in the order the accounts were always added), for the ones `fed`.
+#[inline]
+pub(super) fn supply_books(l: &mut EnergyLedger, b: &Bus, fed: Fed, dt: f64) {
+    if fed.charging {
+        l.charge_j += b.p_external_charge_w * dt;
+        l.charger_input_j += b.charger_input_power_w * dt;
+    }
+    if fed.conditioning {
+        l.battery_conditioning_j += b.p_batt_conditioning_w * dt;
+    }
 }

@@ -25,11 +25,9 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export XDG_CACHE_HOME="$work/cache"
-# `list-examples` prints sections; the names are the indented lines of
-# the first two (vehicles, then testcases), as in verify-all.sh.
-section() { "$old" list-examples | awk -v want="$1" '/^Packaged /{s=$2} /^  / && s==want {print $1}'; }
-mapfile -t vehicles < <(section vehicles:)
-mapfile -t testcases < <(section testcases:)
+source "$(dirname "$0")/examples.sh"
+mapfile -t vehicles < <(packaged_names "$old" vehicles)
+mapfile -t testcases < <(packaged_names "$old" testcases)
 [ "${#vehicles[@]}" -gt 0 ] && [ "${#testcases[@]}" -gt 0 ] || { echo "same-results: no examples listed by $old" >&2; exit 2; }
 same=0
 differ=()

@@ -11,11 +11,9 @@ bin=$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export XDG_CACHE_HOME="$work/cache"
-# `list-examples` prints sections; the names are the indented lines of
-# the first two (vehicles, then testcases).
-section() { "$bin" list-examples | awk -v want="$1" '/^Packaged /{s=$2} /^  / && s==want {print $1}'; }
-mapfile -t vehicles < <(section vehicles:)
-mapfile -t testcases < <(section testcases:)
+source "$(dirname "$0")/examples.sh"
+mapfile -t vehicles < <(packaged_names "$bin" vehicles)
+mapfile -t testcases < <(packaged_names "$bin" testcases)
 [ "${#vehicles[@]}" -gt 0 ] && [ "${#testcases[@]}" -gt 0 ] || { echo "verify-all: no examples listed by $bin" >&2; exit 2; }
 ok=0
 failed=()

@@ -2,11 +2,11 @@
 //! same load and in-memory run `vehron.run` makes, timed in Rust with no
 //! Python object made, so the two are measured in one process.
 
-use crate::columns::ColumnSink;
 use crate::inputs::{self, Given, Kind};
+use crate::run::{self, Failure};
 use pyo3::prelude::*;
 use std::time::Instant;
-use vehron_engine::{Recorder, Simulation, IN_MEMORY_ROW_CAP};
+use vehron_engine::Recorder;
 
 /// Seconds of each of `repeats` load + run: with its rows kept in memory
 /// (`Recorder::in_memory`), or with `columns` into the Arrow columns
@@ -20,22 +20,23 @@ pub fn _time_rust_run(py: Python<'_>, vehicle: &Bound<'_, PyAny>, testcase: &Bou
         (0..repeats)
             .map(|_| {
                 let start = Instant::now();
-                let loaded = inputs::load(&vehicle, &testcase, root.as_deref())?;
-                let slots = vehron_cli::slots::Slots::new();
-                let sim = Simulation::new(&loaded.vehicle, &loaded.testcase, &slots).map_err(|e| inputs::LoadError::Cli(vehron_cli::CliError::slot_load(e)))?;
-                let failed = |e: String| inputs::LoadError::Cli(vehron_cli::CliError::run(e));
+                let loaded = inputs::load(&vehicle, &testcase, root.as_deref()).map_err(Failure::Load)?;
+                // Each result is dropped after the clock is read, as a
+                // `Run` outlives the call that made it.
+                let (kept_columns, kept_rows);
                 if columns {
-                    let mut sink = ColumnSink::new(sim.plan().dt_s, sim.extra_columns().len(), sim.max_rows(), IN_MEMORY_ROW_CAP);
-                    let run = sim.run(Recorder::streamed(&mut sink), &mut |_, _| {}).map_err(|e| failed(e.to_string()))?;
-                    let batch = sink.finish(&run).map_err(|e| failed(e.to_string()))?;
-                    std::hint::black_box(&batch);
+                    kept_columns = Some(run::run_with_columns(&loaded.vehicle, &loaded.testcase)?);
+                    kept_rows = None;
                 } else {
-                    let run = sim.run(Recorder::in_memory(), &mut |_, _| {}).map_err(|e| failed(e.to_string()))?;
-                    std::hint::black_box(&run);
+                    let sim = run::simulation(&loaded.vehicle, &loaded.testcase)?;
+                    kept_rows = Some(sim.run(Recorder::in_memory(), &mut |_, _| {}).map_err(|e| Failure::Model(e.to_string()))?);
+                    kept_columns = None;
                 }
-                Ok(start.elapsed().as_secs_f64())
+                let took = start.elapsed().as_secs_f64();
+                std::hint::black_box((&kept_columns, &kept_rows));
+                Ok(took)
             })
-            .collect::<Result<Vec<f64>, inputs::LoadError>>()
+            .collect::<Result<Vec<f64>, Failure>>()
     })
     .map_err(|e| e.into_py(py))
 }

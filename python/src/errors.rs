@@ -52,12 +52,13 @@ fn raise<E: pyo3::PyTypeInfo>(py: Python<'_>, message: String, at: Location<'_>,
 fn diagnostic_dict<'py>(py: Python<'py>, d: &Diagnostic) -> PyResult<Bound<'py, PyDict>> {
     let out = PyDict::new(py);
     out.set_item("severity", if d.severity == Severity::Error { "error" } else { "warning" })?;
-    out.set_item("file", &d.file)?;
-    out.set_item("line", d.pos.map(|p| p.line))?;
-    out.set_item("column", d.pos.map(|p| p.col))?;
-    out.set_item("yaml_path", Some(d.yaml_path.as_str()).filter(|p| !p.is_empty()))?;
+    let at = Location::of(d);
+    out.set_item("file", at.file)?;
+    out.set_item("line", at.line)?;
+    out.set_item("column", at.column)?;
+    out.set_item("yaml_path", at.yaml_path)?;
     out.set_item("message", &d.message)?;
-    out.set_item("hint", d.hint.as_deref())?;
+    out.set_item("hint", at.hint)?;
     Ok(out)
 }
 

@@ -28,13 +28,13 @@ pub struct RunCore {
 }
 
 /// Why a run did not finish, before it becomes an exception.
-enum Failure {
+pub(crate) enum Failure {
     Load(LoadError),
     Model(String),
 }
 
 impl Failure {
-    fn into_py(self, py: Python<'_>) -> PyErr {
+    pub(crate) fn into_py(self, py: Python<'_>) -> PyErr {
         match self {
             Failure::Load(e) => e.into_py(py),
             Failure::Model(m) => errors::model_error(py, m),
@@ -52,19 +52,30 @@ impl RunCore {
 fn execute(vehicle: &Given, testcase: &Given, root: Option<&Path>, output: Option<&Path>) -> Result<RunCore, Failure> {
     let loaded = inputs::load(vehicle, testcase, root).map_err(Failure::Load)?;
     let (v, t) = (loaded.vehicle, loaded.testcase);
+    let (run, batch) = run_with_columns(&v, &t)?;
+    let mut core = RunCore { vehicle: v, testcase: t, run, batch, package: None };
+    if let Some(dir) = output {
+        core.package = Some(write(&core, dir)?);
+    }
+    Ok(core)
+}
+
+/// The engine for a loaded pair, its slots filled as the command fills them.
+pub(crate) fn simulation(v: &VehicleConfig, t: &TestcaseConfig) -> Result<Simulation, Failure> {
     let slots = vehron_cli::slots::Slots::new();
-    let sim = Simulation::new(&v, &t, &slots).map_err(|e| Failure::Load(LoadError::Cli(vehron_cli::CliError::slot_load(e))))?;
+    Simulation::new(v, t, &slots).map_err(|e| Failure::Load(LoadError::Cli(vehron_cli::CliError::slot_load(e))))
+}
+
+/// Runs a loaded pair with its time series gathered into Arrow columns.
+pub(crate) fn run_with_columns(v: &VehicleConfig, t: &TestcaseConfig) -> Result<(RunResult, RecordBatch), Failure> {
+    let sim = simulation(v, t)?;
     let mut sink = ColumnSink::new(sim.plan().dt_s, sim.extra_columns().len(), sim.max_rows(), IN_MEMORY_ROW_CAP);
     let mut run = sim.run(Recorder::streamed(&mut sink), &mut |_, _| {}).map_err(|e| Failure::Model(e.to_string()))?;
     if sink.truncated() {
         run.warnings.push(format!("the time series in memory holds the first {IN_MEMORY_ROW_CAP} rows only (the summary covers the whole run; write_package writes every row)"));
     }
     let batch = sink.finish(&run).map_err(|e| Failure::Model(format!("cannot build the time-series table: {e}")))?;
-    let mut core = RunCore { vehicle: v, testcase: t, run, batch, package: None };
-    if let Some(dir) = output {
-        core.package = Some(write(&core, dir)?);
-    }
-    Ok(core)
+    Ok((run, batch))
 }
 
 /// The case package, written as `vehron run` writes it: the pair is run

@@ -59,13 +59,11 @@ class Run:
 
     def to_pandas(self):
         """The time series as a ``pandas.DataFrame`` (needs pandas)."""
-        _require("pandas", "pandas")
-        return self.timeseries.to_pandas()
+        return _to_pandas(self.timeseries)
 
     def to_polars(self):
         """The time series as a ``polars.DataFrame`` (needs polars)."""
-        pl = _require("polars", "polars")
-        return pl.from_arrow(self.timeseries)
+        return _to_polars(self.timeseries)
 
     def write_package(self, parent):
         """Writes the case package ``vehron run`` would write under
@@ -122,3 +120,14 @@ def _require(module, extra):
             "{} is needed for this; install it with `pip install {}` "
             "(or `pip install vehron[{}]`)".format(module, module, extra)
         ) from e
+
+
+def _to_pandas(table):
+    """A pyarrow Table as pandas, saying how to install pandas if missing."""
+    _require("pandas", "pandas")
+    return table.to_pandas()
+
+
+def _to_polars(table):
+    """A pyarrow Table as polars (no copy for most columns)."""
+    return _require("polars", "polars").from_arrow(table)

@@ -5,7 +5,7 @@ import shutil
 import tempfile
 
 from . import _vehron
-from ._run import _require
+from ._run import _require, _to_pandas, _to_polars
 
 
 class Sweep:
@@ -29,13 +29,11 @@ class Sweep:
 
     def to_pandas(self):
         """The results as a ``pandas.DataFrame``."""
-        _require("pandas", "pandas")
-        return self.results.to_pandas()
+        return _to_pandas(self.results)
 
     def to_polars(self):
         """The results as a ``polars.DataFrame``."""
-        pl = _require("polars", "polars")
-        return pl.from_arrow(self.results)
+        return _to_polars(self.results)
 
     def __repr__(self):
         return "<vehron.Sweep {} cases: {} ok, {} failed>".format(self.total, self.ok, self.failed)

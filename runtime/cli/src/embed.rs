@@ -5,7 +5,6 @@
 
 use crate::error::CliError;
 use std::path::Path;
-use vehron_config::{FileSource, RootedFilesystem};
 use vehron_sweep::Sweep;
 
 pub use crate::packaged::{find as find_packaged, lookup as packaged_lookup, stems as packaged_stems, PackagedOnly};
@@ -23,11 +22,7 @@ pub fn load_sweep(spec_path: &Path, root: Option<&Path>) -> Result<Sweep, CliErr
 /// A sweep file's text that is not on disk: its bases resolve against
 /// `root` (which they must lie under), as a file in that folder would.
 pub fn parse_sweep(bytes: &[u8], display: &str, root: &Path) -> Result<Sweep, CliError> {
-    let root = crate::root::for_files(Some(root), &[])?;
-    let folder = root.dir().to_path_buf();
-    let fs = RootedFilesystem { root, packaged: Some(&crate::packaged::lookup) };
-    let src: &dyn FileSource = &fs;
-    Ok(Sweep::parse_checked(bytes, display, display, &folder, src, &|v, t| vehron_engine::Plan::new(v, t).map(|_| ()))?)
+    crate::commands::sweep::parse(bytes, display, root)
 }
 
 /// A sweep runner's failure as the command reports it.
@@ -38,9 +33,7 @@ pub fn sweep_error(e: vehron_sweep::SweepError) -> CliError {
 /// What `vehron model inspect --json` prints for a component file (or a
 /// packaged model by name).
 pub fn inspect_model(file: &Path) -> Result<serde_json::Value, CliError> {
-    let (bytes, display) = crate::commands::model::read(file)?;
-    let host = crate::slots::new_host().map_err(CliError::run)?;
-    let i = host.inspect(&bytes, &display).map_err(|e| CliError::input(e.to_string(), None))?;
+    let i = crate::commands::model::inspect::inspection(file)?;
     Ok(crate::commands::model::inspect::as_json(&i))
 }
 

@@ -59,7 +59,22 @@ fn run(spec_path: &Path, output: &Path, root: Option<&Path>, jobs: usize, shard:
 pub(crate) fn load(spec_path: &Path, root: Option<&Path>) -> Result<Sweep, CliError> {
     let root = crate::root::for_files(root, &[spec_path])?;
     let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
-    Ok(Sweep::load_checked(spec_path, &fs, &|v, t| vehron_engine::Plan::new(v, t).map(|_| ()))?)
+    Ok(Sweep::load_checked(spec_path, &fs, &plans)?)
+}
+
+/// [`load`] of a sweep file's text that is not on disk (the Python
+/// package's dict): its bases resolve against `root`, which they must
+/// lie under, as for a file in that folder.
+pub(crate) fn parse(bytes: &[u8], display: &str, root: &Path) -> Result<Sweep, CliError> {
+    let root = crate::root::for_files(Some(root), &[])?;
+    let folder = root.dir().to_path_buf();
+    let fs = RootedFilesystem { root, packaged: Some(&packaged::lookup) };
+    Ok(Sweep::parse_checked(bytes, display, display, &folder, &fs, &plans)?)
+}
+
+/// The check that needs both files of a case: the engine can plan it.
+fn plans(v: &vehron_config::VehicleConfig, t: &vehron_config::TestcaseConfig) -> Result<(), String> {
+    vehron_engine::Plan::new(v, t).map(|_| ())
 }
 
 fn failed_cases(failed: u64, of: u64) -> Result<(), CliError> {

@@ -9,10 +9,15 @@ use std::path::Path;
 use vehron_core::slots::ModelInfo;
 use vehron_core::ParamShape;
 
-pub(super) fn inspect(file: &Path, json: bool) -> Result<(), CliError> {
+/// A component file (or a packaged model by name), read and inspected.
+pub(crate) fn inspection(file: &Path) -> Result<vehron_wasm_host::Inspection, CliError> {
     let (bytes, display) = read(file)?;
     let host = slots::new_host().map_err(CliError::run)?;
-    let i = host.inspect(&bytes, &display).map_err(|e| CliError::input(e.to_string(), None))?;
+    host.inspect(&bytes, &display).map_err(|e| CliError::input(e.to_string(), None))
+}
+
+pub(super) fn inspect(file: &Path, json: bool) -> Result<(), CliError> {
+    let i = inspection(file)?;
     if json {
         let text = serde_json::to_string_pretty(&as_json(&i)).map_err(|e| CliError::run(format!("cannot write JSON: {e}")))?;
         println!("{text}");

@@ -41,7 +41,7 @@ fn slot_of(i: &vehron_wasm_host::Inspection, asked: Option<&str>) -> String {
 /// (read bounded: a device, FIFO or sparse giant is refused before it is
 /// read), else a packaged model named by its file name (`ecm_2rc_battery`,
 /// with or without `.wasm`, or the repository path `resources/models/NAME`).
-pub(crate) fn read(file: &Path) -> Result<(Vec<u8>, String), CliError> {
+pub(super) fn read(file: &Path) -> Result<(Vec<u8>, String), CliError> {
     let display = file.display().to_string();
     if std::fs::symlink_metadata(file).is_err() {
         return packaged_model(file).ok_or_else(|| {

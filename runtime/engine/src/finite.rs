@@ -116,7 +116,7 @@ fn find(bus: &Bus, ledger: &EnergyLedger, extra: &[f64], extra_names: &dyn Fn(us
 /// account follows a bad channel in the same step; only an account
 /// overflowing from finite inputs would not, and `books`, set when the
 /// run ends, catches that before the summary is written.
-#[inline]
+#[inline(always)]
 pub(crate) fn sum_is_finite(bus: &Bus, ledger: &EnergyLedger, extra: &[f64], books: bool) -> bool {
     let l = ledger;
     // Added as they are read, so nothing waits in a register (or spills).

@@ -60,7 +60,7 @@ impl Route {
     }
 
     /// Speed at time `t_s`, m/s.
-    #[inline]
+    #[inline(always)]
     pub fn speed_ms(&mut self, t_s: f64) -> f64 {
         match self {
             Route::Constant { speed_ms, .. } => *speed_ms,
@@ -121,7 +121,7 @@ impl CycleRoute {
         self.cursor
     }
 
-    #[inline]
+    #[inline(always)]
     fn speed(&mut self, t_s: f64) -> f64 {
         let t = self.local(t_s);
         let g = &self.segment;

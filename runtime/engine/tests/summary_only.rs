@@ -4,7 +4,8 @@
 //! initial state, the counts, the stop and the warnings. Checked on every
 //! packaged vehicle (native models) × packaged testcase (a range test
 //! among them, whose rows are decimated to one a second) and on charging
-//! runs (AC and DC, which step the charger every master step).
+//! runs (AC and DC, which step the charger every master step). The same
+//! holds between the loop's two compiled copies (AVX2 and baseline).
 
 use std::path::{Path, PathBuf};
 use vehron_config::*;
@@ -39,6 +40,11 @@ fn same_figures(label: &str, v: &VehicleConfig, t: &TestcaseConfig) -> u64 {
     let summary = Simulation::new(v, t, &NativeSlots).unwrap().run(Recorder::none(), &mut |_, _| {}).unwrap_or_else(|e| panic!("{label}: {e}"));
     assert!(!recorded.rows.is_empty() && summary.rows.is_empty() && summary.extra.is_empty(), "{label}");
     assert_eq!(summary_figures(&summary), summary_figures(&recorded), "{label}");
+    // The loop compiled for the baseline CPU (`run` takes an AVX2 copy
+    // where the CPU has it) makes the same rows and figures.
+    let baseline = Simulation::new(v, t, &NativeSlots).unwrap().run_baseline(Recorder::in_memory(), &mut |_, _| {}).unwrap_or_else(|e| panic!("{label}: {e}"));
+    assert!(baseline.rows == recorded.rows && baseline.extra == recorded.extra, "{label}: rows of the baseline loop");
+    assert_eq!(summary_figures(&baseline), summary_figures(&recorded), "{label}: baseline loop");
     summary.steps
 }
 

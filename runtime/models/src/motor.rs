@@ -76,7 +76,7 @@ impl MotorParams {
         (self.base_efficiency - 0.06 * (1.0 - lt) - 0.03 * lw).clamp(self.min_efficiency, self.max_efficiency)
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn step(&self, torque_req_nm: f64, speed_rads: f64) -> MotorOut {
         let w = speed_rads.clamp(0.0, self.max_speed_rads);
         let generating = torque_req_nm < 0.0;

@@ -64,7 +64,7 @@ impl MotorModel for NativeMotor {
 impl NativeMotor {
     /// What [`MotorModel::step`] returns; a native motor never fails, so
     /// the engine can take the output without a `Result` around it.
-    #[inline]
+    #[inline(always)]
     pub fn output(&self, input: &MotorInput, channels: &mut [f64]) -> MotorOutput {
         let p = &self.params;
         let mut request_nm = input.torque_request_nm;

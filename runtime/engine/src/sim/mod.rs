@@ -200,7 +200,9 @@ impl Simulation {
 
     /// Master step `k`; the running totals of a row
     /// ([`crate::record::Cumulative`]) are left to the caller, which needs
-    /// them only for a recorded row.
+    /// them only for a recorded row. Always inlined, so the AVX2 copy of
+    /// the loop ([`Simulation::run`]) compiles the step for AVX2 too.
+    #[inline(always)]
     fn step(&mut self, k: u64) -> Result<(), RunError> {
         let dt = self.plan.dt_s;
         let acts = self.schedule.next();
@@ -237,7 +239,7 @@ impl Simulation {
 
     /// The motor slot, once per master step; its output is checked before
     /// anything reads it.
-    #[inline]
+    #[inline(always)]
     fn motor_step(&mut self, k: u64, input: &MotorInput) -> Result<MotorOutput, RunError> {
         self.calls.motor += 1;
         let n = self.n_bat_extra + self.n_hvac_extra;
@@ -286,6 +288,7 @@ impl Simulation {
     }
 
     /// Aux (leading; constant loads) and the charger (every step).
+    #[inline(always)]
     fn aux_and_charger(&mut self, k: u64, aux_opens: bool) {
         let p = &mut self.plan;
         let b = &mut self.bus;

@@ -21,7 +21,37 @@ impl Simulation {
 
     /// Runs to a stop condition, handing each recorded row to `recorder`.
     /// `progress` is called about 200 times.
-    pub fn run(mut self, mut recorder: Recorder<'_>, progress: &mut dyn FnMut(f64, &Bus)) -> Result<RunResult, RunError> {
+    ///
+    /// On an x86-64 CPU with AVX2 the loop runs as a copy compiled for it:
+    /// its three-operand forms save the register moves of the baseline
+    /// (about 9% of the instructions of a step). The results are the same
+    /// bits: Rust never fuses a multiply and an add on its own, and every
+    /// other operation is IEEE-exact on both paths (`tests/summary_only.rs`; `scripts/same-results.sh` on release builds).
+    pub fn run(self, recorder: Recorder<'_>, progress: &mut dyn FnMut(f64, &Bus)) -> Result<RunResult, RunError> {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU was just seen to support AVX2.
+            return unsafe { self.run_avx2(recorder, progress) };
+        }
+        self.run_loop(recorder, progress)
+    }
+
+    /// [`Simulation::run`] on the loop compiled for the baseline CPU,
+    /// whatever this one supports: for tests that hold the two copies to
+    /// the same bits.
+    #[doc(hidden)]
+    pub fn run_baseline(self, recorder: Recorder<'_>, progress: &mut dyn FnMut(f64, &Bus)) -> Result<RunResult, RunError> {
+        self.run_loop(recorder, progress)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn run_avx2(self, recorder: Recorder<'_>, progress: &mut dyn FnMut(f64, &Bus)) -> Result<RunResult, RunError> {
+        self.run_loop(recorder, progress)
+    }
+
+    #[inline(always)]
+    fn run_loop(mut self, mut recorder: Recorder<'_>, progress: &mut dyn FnMut(f64, &Bus)) -> Result<RunResult, RunError> {
         let dt = self.plan.dt_s;
         let initial = self.bus;
         let soc_initial = self.bus.soc;

@@ -21,7 +21,7 @@ pub(super) struct Leg {
 /// the last grade with its cosine and sine (a cycle's grade rarely moves);
 /// `constant_grade_rad` is the route's grade when no time changes it
 /// ([`crate::route::Route::constant_grade_rad`]).
-#[inline]
+#[inline(always)]
 pub(super) fn route(plan: &mut Plan, trig: &mut (f64, f64, f64), constant_grade_rad: Option<f64>, v_prev_ms: f64, k: u64) -> Leg {
     let dt = plan.dt_s;
     let t1 = tick_f64(k + 1) * dt;
@@ -40,7 +40,7 @@ pub(super) fn route(plan: &mut Plan, trig: &mut (f64, f64, f64), constant_grade_
 /// A tick as a float: the value `k as f64` gives. Below 2^63 the signed
 /// conversion gives the same value in one instruction, where the unsigned
 /// one takes several on x86-64.
-#[inline]
+#[inline(always)]
 pub(super) fn tick_f64(k: u64) -> f64 {
     match i64::try_from(k) {
         Ok(k) => k as f64,
@@ -50,7 +50,7 @@ pub(super) fn tick_f64(k: u64) -> f64 {
 
 /// Demand: the road load at the wheel for the prescribed speed change;
 /// `terms` are the road's constant products, formed once for the run.
-#[inline]
+#[inline(always)]
 pub(super) fn demand(plan: &Plan, terms: &RoadLoadTerms, leg: &Leg, b: &mut Bus) -> RoadLoad {
     let r = plan.road.step_with(terms, leg.v_prev_ms, leg.v_next_ms, leg.cos, leg.sin, plan.dt_s);
     b.v_ms = leg.v_next_ms;
@@ -73,7 +73,7 @@ pub(super) fn demand(plan: &Plan, terms: &RoadLoadTerms, leg: &Leg, b: &mut Bus)
 /// step. A fixed reducer cannot follow such a trace: the motor's
 /// controller cuts torque at overspeed, so the motor neither drives nor
 /// brakes, and the wheel traction asked is booked as not delivered.
-#[inline]
+#[inline(always)]
 pub(super) fn overspeed(plan: &Plan, r: &RoadLoad) -> bool {
     plan.reducer.motor_speed_rads(r.v_avg_ms) > plan.motor_setup.max_speed_rads
 }
@@ -82,7 +82,7 @@ pub(super) fn overspeed(plan: &Plan, r: &RoadLoad) -> bool {
 /// motor's range (as the native motor always did), the torque the wheel
 /// asks through the reducer (none above top speed, see [`overspeed`]),
 /// and the bus state.
-#[inline]
+#[inline(always)]
 pub(super) fn motor_input(plan: &Plan, r: &RoadLoad, b: &Bus) -> MotorInput {
     let s = &plan.motor_setup;
     MotorInput {
@@ -101,7 +101,7 @@ pub(super) fn motor_input(plan: &Plan, r: &RoadLoad, b: &Bus) -> MotorInput {
 /// is asked only its blended share (β) of braking, and nothing where
 /// regen is suppressed (low speed, full pack), since its generating
 /// output is then what the battery gets.
-#[inline]
+#[inline(always)]
 fn torque_request_nm(plan: &Plan, r: &RoadLoad, b: &Bus) -> f64 {
     if overspeed(plan, r) {
         return 0.0;
@@ -119,7 +119,7 @@ fn torque_request_nm(plan: &Plan, r: &RoadLoad, b: &Bus) -> f64 {
 }
 
 /// What the motor slot stated while generating, for the components path.
-#[inline]
+#[inline(always)]
 fn generating(m: &MotorOutput, speed_rads: f64) -> Generating {
     if m.torque_nm >= 0.0 {
         return Generating::default();
@@ -153,7 +153,7 @@ pub(super) struct Traction {
 /// recorded in its channels only and braking energy flows through the
 /// regen blend; on the components path the motor's generating output is
 /// the regen (see [`vehron_models::regen::RegenParams::step_components`]).
-#[inline]
+#[inline(always)]
 pub(super) fn powertrain(plan: &Plan, r: &RoadLoad, input: &MotorInput, m: &MotorOutput, b: &mut Bus) -> (Traction, RegenOut) {
     let w = input.speed_rads;
     let req = input.torque_request_nm;
@@ -224,7 +224,7 @@ pub(super) struct Cuts {
 /// stands; returned are the cuts, `None` where the charge limit did not
 /// bind (where they would be 0), and the demand after the stage (the same
 /// value where nothing was cut, so it is not summed again).
-#[inline]
+#[inline(always)]
 pub(super) fn limit(lim: Limits, demand_w: f64, t: &mut Traction, g: &mut RegenOut, b: &mut Bus) -> (Option<Cuts>, f64) {
     let mut cuts = Cuts::default();
     if demand_w > lim.discharge_w && t.drive_w > 0.0 {
@@ -284,7 +284,7 @@ pub(super) struct Fed {
 }
 
 /// Books of one master step (the battery closes its own per window).
-#[inline]
+#[inline(always)]
 pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenOut, cuts: Option<Cuts>, b: &Bus, dt: f64) {
     l.aero_j += r.f_aero_n * r.v_avg_ms * dt;
     l.rolling_j += r.f_roll_n * r.v_avg_ms * dt;
@@ -331,7 +331,7 @@ pub(super) fn books(l: &mut EnergyLedger, r: &RoadLoad, t: &Traction, g: &RegenO
 
 /// Books of the charger and the pack's heater or cooler, after [`books`]
 /// (in the order the accounts were always added), for the ones `fed`.
-#[inline]
+#[inline(always)]
 pub(super) fn supply_books(l: &mut EnergyLedger, b: &Bus, fed: Fed, dt: f64) {
     if fed.charging {
         l.charge_j += b.p_external_charge_w * dt;

@@ -11,50 +11,46 @@
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use vehron_config::{parse_testcase, parse_vehicle, Filesystem, TestcaseConfig};
-use vehron_sweep::{CaseSource, PreparedCase, RunOptions, Shard, SweepIdentity, SweptValue, SyncPolicy};
+use vehron_config::Filesystem;
+use vehron_sweep::{CaseSource, RunOptions, Shard, Sweep, SyncPolicy};
 
 const FS: Filesystem<'static> = Filesystem { packaged: None };
 
 fn resources() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../resources")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../resources").canonicalize().expect("the resources folder")
 }
 
-struct Grid {
-    vehicle: String,
-    testcase: TestcaseConfig,
-    n: u64,
-    names: Vec<String>,
+/// The bench grid as a sweep file, loaded as `vehron sweep` loads one, so
+/// every case is prepared by the sweep's own path (the two values set on
+/// the base file's parsed tree, then the loader): 100 masses × n/100 aux
+/// loads from 0 to under 1 kW against `testcase`.
+fn grid(dir: &Path, name: &str, testcase: &Path, n: u64) -> Sweep {
+    let vehicle = resources().join("vehicles/case_a_compact_fastback_84kwh.yaml");
+    let loads = n / 100;
+    let step_w = 1000.0 / loads as f64;
+    // to one decimal, as a user would write it (0.1 × 9999 is not 999.9 in binary)
+    let top_w = format!("{:.1}", step_w * (loads - 1) as f64);
+    let spec = format!(
+        "sweep:\n  name: {name}\n  vehicles: [\"{}\"]\n  testcases: [\"{}\"]\n  parameters:\n    vehicle.mass_kg: {{from: 1500, to: 2490, step: 10}}\n    aux_loads.other_w: {{from: 0, to: {top_w}, step: {step_w}}}\n",
+        vehicle.display(),
+        testcase.display()
+    );
+    std::fs::create_dir_all(dir).unwrap();
+    let path = dir.join(format!("{name}.yaml"));
+    std::fs::write(&path, spec).unwrap();
+    let sweep = Sweep::load(&path, &FS).expect("the bench sweep loads");
+    assert_eq!(sweep.len(), n);
+    sweep
 }
 
-impl Grid {
-    fn values(&self, index: u64) -> (f64, f64) {
-        let side = 100;
-        (1500.0 + 10.0 * (index / side % side) as f64, 10.0 * (index % side) as f64)
-    }
-}
-
-impl CaseSource for Grid {
-    fn len(&self) -> u64 {
-        self.n
-    }
-    fn parameter_names(&self) -> &[String] {
-        &self.names
-    }
-    fn prepare(&self, index: u64) -> Result<PreparedCase, String> {
-        let (m, a) = self.values(index);
-        let text = self.vehicle.replace("mass_kg: 1925.0", &format!("mass_kg: {m:?}")).replace("other_w: 0.0", &format!("other_w: {a:?}"));
-        let vehicle = parse_vehicle(text.as_bytes(), "case_a.yaml", &resources().join("vehicles"), &FS).map_err(|e| e.to_string())?;
-        Ok(PreparedCase {
-            index,
-            id: format!("case-{index:05}"),
-            vehicle_label: "case_a".into(),
-            testcase_label: "wltc_class3b".into(),
-            values: vec![SweptValue::Number(m), SweptValue::Number(a)],
-            vehicle,
-            testcase: self.testcase.clone(),
-        })
-    }
+/// Runs `sweep` on 2 threads into `dir`, summary only; every case must run.
+fn run(sweep: &Sweep, dir: &Path) -> vehron_sweep::RunReport {
+    let id = sweep.identity(env!("CARGO_PKG_VERSION"));
+    let opts = RunOptions { output: dir, jobs: 2, shard: Shard::ALL, identity: &id, sync: SyncPolicy::default(), packages: vehron_sweep::Packages::None, timeseries: false };
+    let report = vehron_sweep::run(sweep, &opts, &native, &mut |_, _| {}).unwrap();
+    assert_eq!(report.counts.ok, sweep.len(), "every bench case runs");
+    let _ = std::fs::remove_dir_all(dir);
+    report
 }
 
 fn peak_rss_mb() -> f64 {
@@ -82,50 +78,41 @@ fn native() -> Box<dyn vehron_engine::SlotFactory> {
 }
 
 fn main() {
-    let vehicle = std::fs::read_to_string(resources().join("vehicles/case_a_compact_fastback_84kwh.yaml")).unwrap();
-    let tc = std::fs::read(resources().join("testcases/wltc_class3b.yaml")).unwrap();
-    let testcase = parse_testcase(&tc, "wltc_class3b.yaml", &resources().join("testcases"), &FS).unwrap();
-    let id = SweepIdentity { spec: serde_json::json!({"bench": "wltc 100x100"}), inputs: vec![], program_version: env!("CARGO_PKG_VERSION").into() };
+    let wltc = resources().join("testcases/wltc_class3b.yaml");
     let tmp = std::env::temp_dir().join(format!("vehron-sweep-bench-{}", std::process::id()));
     let mut md = String::from(
         "| sweep (WLTC class 3b, dt 0.1 s, summary only, 2 threads) | cases | wall s | cases/s | M steps/s | CPU s | cases per CPU s | peak RSS MB |\n|---|---|---|---|---|---|---|---|\n",
     );
     let mut last = None;
     for n in [1_000u64, 10_000] {
-        let grid = Grid { vehicle: vehicle.clone(), testcase: testcase.clone(), n, names: vec!["vehicle.mass_kg".into(), "aux_loads.other_w".into()] };
-        let dir = tmp.join(n.to_string());
-        let opts = RunOptions { output: &dir, jobs: 2, shard: Shard::ALL, identity: &id, sync: SyncPolicy::default(), packages: vehron_sweep::Packages::None, timeseries: false };
+        let sweep = grid(&tmp, &format!("wltc-{n}"), &wltc, n);
         let (t, cpu0) = (Instant::now(), cpu_s());
-        let report = vehron_sweep::run(&grid, &opts, &native, &mut |_, _| {}).unwrap();
+        let report = run(&sweep, &tmp.join(n.to_string()));
         let wall = t.elapsed().as_secs_f64();
-        assert_eq!(report.counts.ok, n, "every bench case runs");
         let (rss, cpu) = (peak_rss_mb(), cpu_s() - cpu0);
         md.push_str(&format!("| {n} cases, 100-step grid | {n} | {wall:.2} | {:.0} | {:.1} | {cpu:.1} | {:.0} | {rss:.0} |\n", n as f64 / wall, n as f64 * 18_000.0 / wall / 1e6, n as f64 / cpu));
         last = Some((report, wall));
-        let _ = std::fs::remove_dir_all(&dir);
     }
     // Memory against the case count: the tables stream through bounded
-    // Parquet row groups, so 20 times the cases must not need 20 times
+    // Parquet row groups, so 100 times the cases must not need 100 times
     // the memory. Short cases, so the count is large and the run quick.
     let hw = std::fs::read_to_string(resources().join("testcases/flat_highway_100kmh_25km.yaml")).unwrap();
     let hw = hw.replace("distance_km: 25.0", "distance_km: 0.2").replace("dt_s: 0.1", "dt_s: 1.0");
-    let short = parse_testcase(hw.as_bytes(), "flat_highway.yaml", &resources().join("testcases"), &FS).unwrap();
+    let short = tmp.join("short_highway.yaml");
+    std::fs::create_dir_all(&tmp).unwrap();
+    std::fs::write(&short, hw).unwrap();
     md.push_str("\n| memory against the case count (0.2 km of flat highway at dt 1 s, 2 threads) | cases | wall s | peak RSS MB so far |\n|---|---|---|---|\n");
     for n in [10_000u64, 1_000_000] {
-        let grid = Grid { vehicle: vehicle.clone(), testcase: short.clone(), n, names: vec!["vehicle.mass_kg".into(), "aux_loads.other_w".into()] };
-        let dir = tmp.join(format!("short-{n}"));
-        let opts = RunOptions { output: &dir, jobs: 2, shard: Shard::ALL, identity: &id, sync: SyncPolicy::default(), packages: vehron_sweep::Packages::None, timeseries: false };
+        let sweep = grid(&tmp, &format!("short-{n}"), &short, n);
         let t = Instant::now();
-        let report = vehron_sweep::run(&grid, &opts, &native, &mut |_, _| {}).unwrap();
-        assert_eq!(report.counts.ok, n, "every bench case runs");
+        run(&sweep, &tmp.join(format!("short-{n}")));
         md.push_str(&format!("| {n} short cases | {n} | {:.2} | {:.0} |\n", t.elapsed().as_secs_f64(), peak_rss_mb()));
-        let _ = std::fs::remove_dir_all(&dir);
     }
     let (r, wall) = last.unwrap();
     let t = r.timings;
     md.push_str("\nWhere the 10 000-case sweep's time went (per-case stages summed over both threads, so halve them for their share of the wall time):\n\n| stage | s |\n|---|---|\n");
     for (name, s) in [
-        ("prepare (YAML load of the varied vehicle, testcase clone)", t.prepare_s),
+        ("prepare (the sweep's overrides set on the parsed vehicle, then the loader; testcase clone)", t.prepare_s),
         ("engine (model setup and 18 000 steps)", t.engine_s),
         ("summary_json and flattening into a row", t.summary_s),
         ("journal (calling thread: encode, write, sync in batches)", t.journal_s),

@@ -20,25 +20,42 @@ pub(crate) struct NonFinite {
     pub value: f64,
 }
 
-/// Declares the checked fields once: their names for the message and a
-/// plain array of their values for the fast path. Fields come in groups
-/// (`;` between them): each group is summed on its own, then the group
-/// sums are added, so the adds run in several chains side by side rather
-/// than one after another (a 40-add chain was the longest latency of a
-/// step). A NaN or infinity anywhere still makes the sum non-finite,
-/// whatever the grouping.
+/// Declares the checked fields once: their names for the message, a
+/// plain array of their values, and its sum for the fast path
+/// ([`lanes_sum`]: four chains side by side, not one 40-add chain, which
+/// was the longest latency of a step). The `;` groups only break up the
+/// list for a reader.
 macro_rules! channels {
     ($names:ident, $values:ident, $sum:ident, $T:ty, [$($($field:ident => $slot:expr),+);+ $(;)?]) => {
         const $names: &[(&str, &str)] = &[$($((stringify!($field), $slot)),+),+];
+        #[inline(always)]
         fn $values(x: &$T) -> [f64; $names.len()] {
             [$($(x.$field),+),+]
         }
-        /// Read straight from the fields: no copy into an array.
-        #[inline]
+        /// Summed four lanes wide: neighbouring fields lie side by
+        /// side in memory, so each group of four is one vector load and
+        /// add where the CPU has them (the array is never built).
+        #[inline(always)]
         fn $sum(x: &$T) -> f64 {
-            0.0 $(+ (0.0 $(+ x.$field)+))+
+            lanes_sum(&$values(x))
         }
     };
+}
+
+/// The sum of `v` in four interleaved lanes. Only whether the sum is
+/// finite is ever asked, and that holds in any order of adding: a NaN or
+/// an infinity reaches the sum whichever lane carries it.
+#[inline(always)]
+fn lanes_sum<const N: usize>(v: &[f64; N]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let chunks = v.chunks_exact(4);
+    let rest: f64 = chunks.remainder().iter().sum();
+    for c in chunks {
+        for (a, x) in acc.iter_mut().zip(c) {
+            *a += x;
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest
 }
 
 // Every numeric bus channel with the slot that writes it.

@@ -8,9 +8,12 @@
 //!   where native models and WebAssembly components plug in.
 //! - [`params`]: model parameters, numbers or tables over named axes.
 //! - [`ledger`]: [`EnergyLedger`], the run's energy books.
+//! - [`lanes`]: `f64` and four-lane [`lanes::F64x4`] numbers, so one
+//!   model step can run one case or four in lock-step.
 //! - [`text`]: escaping of input text for terminals, Markdown and labels.
 
 pub mod bus;
+pub mod lanes;
 pub mod ledger;
 pub mod params;
 pub mod rate;

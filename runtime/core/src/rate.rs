@@ -115,6 +115,13 @@ impl<T: Mean> Window<T> {
         self.count
     }
 
+    /// A window whose samples summed to `sum` (added in push order from
+    /// `T::default()`, as [`Window::push`] adds them) over `count` pushes:
+    /// for a runner that sums several windows side by side.
+    pub fn from_sum(sum: T, count: u32) -> Self {
+        Self { sum, count }
+    }
+
     /// The mean of the samples and their number, emptying the window;
     /// `None` when no sample arrived since the last take.
     #[inline]

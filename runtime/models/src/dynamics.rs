@@ -12,6 +12,7 @@
 //! VEHRON's; each factor multiplies in the same order as before, so a
 //! file that leaves them out gets the same bits.
 
+use vehron_core::lanes::Real;
 use vehron_core::G_MS2;
 
 /// A target road-load curve `F = f0 + f1 v + f2 v²` in SI (v in m/s).
@@ -45,19 +46,19 @@ pub struct RoadLoadParams {
     pub coastdown: Option<Coastdown>,
 }
 
-/// Forces and pedal values of one step.
+/// Forces and pedal values of one step (of one case, or lanes of cases).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct RoadLoad {
-    pub a_ms2: f64,
-    pub v_avg_ms: f64,
-    pub f_aero_n: f64,
-    pub f_roll_n: f64,
-    pub f_grade_n: f64,
-    pub f_inertia_n: f64,
+pub struct RoadLoad<T = f64> {
+    pub a_ms2: T,
+    pub v_avg_ms: T,
+    pub f_aero_n: T,
+    pub f_roll_n: T,
+    pub f_grade_n: T,
+    pub f_inertia_n: T,
     /// Sum of the four: the force the wheels must transmit.
-    pub f_wheel_n: f64,
-    pub throttle: f64,
-    pub brake: f64,
+    pub f_wheel_n: T,
+    pub throttle: T,
+    pub brake: T,
 }
 
 impl RoadLoadParams {
@@ -89,69 +90,76 @@ impl RoadLoadParams {
 
     /// As [`Self::step_trig`] with [`Self::terms`] formed once for the
     /// run: the same operations on the same values, so the same bits.
+    /// The Crr road load is [`road_load`] (generic, so a lane runner
+    /// shares it); a coastdown curve replaces its aero and rolling terms.
     #[inline]
     pub fn step_with(&self, k: &RoadLoadTerms, v_prev_ms: f64, v_next_ms: f64, cos_grade: f64, sin_grade: f64, dt_s: f64) -> RoadLoad {
+        let Some(c) = self.coastdown else {
+            return road_load(k, self.headwind_ms, self.rolling_speed_coeff_s_per_m, v_prev_ms, v_next_ms, cos_grade, sin_grade, dt_s);
+        };
         let a = (v_next_ms - v_prev_ms) / dt_s;
         let v = 0.5 * (v_prev_ms + v_next_ms);
-        let (f_aero, f_roll) = self.aero_and_rolling(k, v, cos_grade);
-        let f_grade = k.weight_n * sin_grade;
-        let f_inertia = k.inertia_kg * a;
-        let f = f_inertia + f_aero + f_roll + f_grade;
-        let throttle = pedal(f.max(0.0), k.full_drive_n);
-        let brake = pedal((-f).max(0.0), k.full_brake_n);
-        RoadLoad { a_ms2: a, v_avg_ms: v, f_aero_n: f_aero, f_roll_n: f_roll, f_grade_n: f_grade, f_inertia_n: f_inertia, f_wheel_n: f, throttle, brake }
-    }
-
-    /// Aero and rolling forces at mean speed `v`. A tyre at rest has no
-    /// rolling loss (VEHRON charges it at standstill), and neither has a
-    /// coastdown curve's f0 + f1 v: it describes a rolling vehicle.
-    #[inline]
-    fn aero_and_rolling(&self, k: &RoadLoadTerms, v: f64, cos_grade: f64) -> (f64, f64) {
+        // The curve was measured on the flat, so f0 is not scaled by the
+        // grade's cosine; wind changes the airspeed of f2 only. A
+        // coastdown curve's f0 + f1 v describes a rolling vehicle: none at rest.
         let v_rel = v + self.headwind_ms;
-        match self.coastdown {
-            None => {
-                let f_aero = k.aero_n_per_ms2 * v_rel * v_rel.abs();
-                let f_roll = if v > 0.0 { k.rolling_n * cos_grade * (1.0 + self.rolling_speed_coeff_s_per_m * v) } else { 0.0 };
-                (f_aero, f_roll)
-            }
-            // The curve was measured on the flat, so f0 is not scaled by
-            // the grade's cosine; wind changes the airspeed of f2 only.
-            Some(c) => {
-                let f_aero = c.f2_n_per_ms2 * v_rel * v_rel.abs();
-                let f_roll = if v > 0.0 { c.f0_n + c.f1_n_per_ms * v } else { 0.0 };
-                (f_aero, f_roll)
-            }
-        }
+        let f_aero = c.f2_n_per_ms2 * v_rel * v_rel.abs();
+        let f_roll = if v > 0.0 { c.f0_n + c.f1_n_per_ms * v } else { 0.0 };
+        finish(k, a, v, f_aero, f_roll, sin_grade)
     }
+}
+
+/// The Crr road load of one step, for one case (`f64`) or lanes of cases:
+/// the step's acceleration and mean speed `v`, aero on the airspeed
+/// `v + headwind`, and rolling `m g Crr cosθ (1 + k v)` — none at rest (a
+/// tyre at rest has no rolling loss; VEHRON charges it at standstill).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn road_load<T: Real>(k: &RoadLoadTerms<T>, headwind_ms: T, rolling_speed_coeff_s_per_m: T, v_prev_ms: T, v_next_ms: T, cos_grade: T, sin_grade: T, dt_s: T) -> RoadLoad<T> {
+    let a = (v_next_ms - v_prev_ms) / dt_s;
+    let v = T::splat(0.5) * (v_prev_ms + v_next_ms);
+    let v_rel = v + headwind_ms;
+    let f_aero = k.aero_n_per_ms2 * v_rel * v_rel.abs();
+    let zero = T::splat(0.0);
+    let f_roll = T::select(v.gt(zero), k.rolling_n * cos_grade * (T::splat(1.0) + rolling_speed_coeff_s_per_m * v), zero);
+    finish(k, a, v, f_aero, f_roll, sin_grade)
+}
+
+/// Grade and inertia forces, their sum and the pedals.
+#[inline(always)]
+fn finish<T: Real>(k: &RoadLoadTerms<T>, a: T, v: T, f_aero: T, f_roll: T, sin_grade: T) -> RoadLoad<T> {
+    let f_grade = k.weight_n * sin_grade;
+    let f_inertia = k.inertia_kg * a;
+    let f = f_inertia + f_aero + f_roll + f_grade;
+    let zero = T::splat(0.0);
+    let throttle = pedal(f.max(zero), k.full_drive_n);
+    let brake = pedal((-f).max(zero), k.full_brake_n);
+    RoadLoad { a_ms2: a, v_avg_ms: v, f_aero_n: f_aero, f_roll_n: f_roll, f_grade_n: f_grade, f_inertia_n: f_inertia, f_wheel_n: f, throttle, brake }
 }
 
 /// The constant products of a [`RoadLoadParams`] ([`RoadLoadParams::terms`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RoadLoadTerms {
+pub struct RoadLoadTerms<T = f64> {
     /// m·g, N.
-    pub weight_n: f64,
+    pub weight_n: T,
     /// m·g·Crr, N.
-    pub rolling_n: f64,
+    pub rolling_n: T,
     /// ½·ρ·CdA, N/(m/s)².
-    pub aero_n_per_ms2: f64,
+    pub aero_n_per_ms2: T,
     /// Equivalent mass of the inertia force, kg.
-    pub inertia_kg: f64,
+    pub inertia_kg: T,
     /// Full-pedal forces, N (> 0).
-    pub full_drive_n: f64,
-    pub full_brake_n: f64,
+    pub full_drive_n: T,
+    pub full_brake_n: T,
 }
 
 /// `(force / full).clamp(0, 1)` for a force >= 0 (or a signed zero) and
 /// a full-pedal force > 0. One of the two pedals is at zero every step,
 /// and zero over a positive number is that zero, sign and all, so its
 /// division is skipped: same bits, one division fewer per step.
-#[inline]
-fn pedal(force_n: f64, full_n: f64) -> f64 {
-    if force_n == 0.0 {
-        force_n
-    } else {
-        (force_n / full_n).clamp(0.0, 1.0)
-    }
+#[inline(always)]
+fn pedal<T: Real>(force_n: T, full_n: T) -> T {
+    T::select(force_n.eq(T::splat(0.0)), force_n, (force_n / full_n).clamp(T::splat(0.0), T::splat(1.0)))
 }
 
 #[cfg(test)]

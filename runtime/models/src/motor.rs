@@ -2,6 +2,7 @@
 //! speed, constant power above it; separate generating limits), a scalar
 //! efficiency model or a bilinear efficiency map, and the inverter.
 
+use vehron_core::lanes::Real;
 use vehron_core::params::{bracket, grid_at};
 
 /// Envelope and efficiency parameters, SI.
@@ -32,20 +33,20 @@ pub struct EfficiencyMap {
 
 /// What the motor and inverter do in one step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct MotorOut {
+pub struct MotorOut<T = f64> {
     /// Delivered torque after the envelope clamp (+ motoring).
-    pub torque_nm: f64,
-    pub speed_rads: f64,
-    pub torque_limit_nm: f64,
-    pub efficiency: f64,
+    pub torque_nm: T,
+    pub speed_rads: T,
+    pub torque_limit_nm: T,
+    pub efficiency: T,
     /// Shaft power, W (negative when generating).
-    pub mech_power_w: f64,
+    pub mech_power_w: T,
     /// DC power drawn through the inverter while motoring, W (>= 0).
-    pub dc_power_w: f64,
-    pub motor_loss_w: f64,
-    pub inverter_loss_w: f64,
+    pub dc_power_w: T,
+    pub motor_loss_w: T,
+    pub inverter_loss_w: T,
     /// Shaft power asked for but beyond the envelope, W (>= 0).
-    pub short_mech_power_w: f64,
+    pub short_mech_power_w: T,
 }
 
 impl MotorParams {
@@ -57,68 +58,111 @@ impl MotorParams {
         }
     }
 
+    /// The analytical motor's numbers (no map), for [`MotorCore`]'s
+    /// generic step: copied field by field, so free once inlined.
+    #[inline(always)]
+    pub fn core(&self) -> MotorCore {
+        MotorCore {
+            peak_power_w: self.peak_power_w,
+            peak_torque_nm: self.peak_torque_nm,
+            max_speed_rads: self.max_speed_rads,
+            base_speed_rads: self.base_speed_rads,
+            regen_power_w: self.regen_power_w,
+            regen_torque_nm: self.regen_torque_nm,
+            base_efficiency: self.base_efficiency,
+            min_efficiency: self.min_efficiency,
+            max_efficiency: self.max_efficiency,
+            regen_efficiency: self.regen_efficiency.unwrap_or(0.0),
+            regen_efficiency_set: self.regen_efficiency.is_some(),
+            inverter_efficiency: self.inverter_efficiency,
+        }
+    }
+
     /// Torque limit at speed `w` for motoring or generating.
     #[inline]
     pub fn torque_limit_nm(&self, w: f64, generating: bool) -> f64 {
-        let (t, p) = if generating { (self.regen_torque_nm, self.regen_power_w) } else { (self.peak_torque_nm, self.peak_power_w) };
-        if w <= self.base_speed_rads {
-            t
-        } else {
-            t.min(p / w)
-        }
+        self.core().torque_limit_nm(w, generating)
     }
 
     /// Analytical efficiency: η_base − 0.06 (1 − λ_T) − 0.03 λ_ω, clipped.
     #[inline]
     pub fn analytical_efficiency(&self, torque_nm: f64, w: f64) -> f64 {
-        let lt = (torque_nm.abs() / self.peak_torque_nm).min(1.0);
-        let lw = (w / self.max_speed_rads).min(1.0);
-        (self.base_efficiency - 0.06 * (1.0 - lt) - 0.03 * lw).clamp(self.min_efficiency, self.max_efficiency)
+        self.core().analytical_efficiency(torque_nm, w)
     }
 
     #[inline(always)]
     pub fn step(&self, torque_req_nm: f64, speed_rads: f64) -> MotorOut {
-        let w = speed_rads.clamp(0.0, self.max_speed_rads);
-        let generating = torque_req_nm < 0.0;
-        let limit = self.torque_limit_nm(w, generating);
-        let t = if generating { torque_req_nm.max(-limit) } else { torque_req_nm.min(limit) };
-        let p_mech = t * w;
-        let mut eta = match &self.map {
-            Some(m) => m.lookup(w, t).clamp(self.min_efficiency, self.max_efficiency),
-            None => self.analytical_efficiency(t, w),
-        };
-        if generating {
-            if let Some(e) = self.regen_efficiency {
-                eta = e;
-            }
+        let core = self.core();
+        match &self.map {
+            Some(m) => core.step_with(torque_req_nm, speed_rads, |t, w| m.lookup(w, t).clamp(self.min_efficiency, self.max_efficiency)),
+            None => core.step_with(torque_req_nm, speed_rads, |t, w| core.analytical_efficiency(t, w)),
         }
-        let short = if generating { 0.0 } else { (torque_req_nm - t) * w };
-        if p_mech > 0.0 {
-            let p_elec = p_mech / eta;
-            let p_dc = p_elec / self.inverter_efficiency;
-            MotorOut {
-                torque_nm: t,
-                speed_rads: w,
-                torque_limit_nm: limit,
-                efficiency: eta,
-                mech_power_w: p_mech,
-                dc_power_w: p_dc,
-                motor_loss_w: p_elec - p_mech,
-                inverter_loss_w: p_dc - p_elec,
-                short_mech_power_w: short,
-            }
-        } else {
-            MotorOut {
-                torque_nm: t,
-                speed_rads: w,
-                torque_limit_nm: limit,
-                efficiency: eta,
-                mech_power_w: p_mech,
-                dc_power_w: 0.0,
-                motor_loss_w: -p_mech * (1.0 - eta),
-                inverter_loss_w: 0.0,
-                short_mech_power_w: short,
-            }
+    }
+}
+
+/// The motor's numbers without its efficiency map, for one case (`f64`)
+/// or lanes of cases ([`Real`]): the envelope, the analytical efficiency
+/// and the inverter, each branch a per-lane select.
+#[derive(Clone, Copy)]
+pub struct MotorCore<T: Real = f64> {
+    pub peak_power_w: T,
+    pub peak_torque_nm: T,
+    pub max_speed_rads: T,
+    pub base_speed_rads: T,
+    pub regen_power_w: T,
+    pub regen_torque_nm: T,
+    pub base_efficiency: T,
+    pub min_efficiency: T,
+    pub max_efficiency: T,
+    /// Replaces the efficiency while generating where `regen_efficiency_set`.
+    pub regen_efficiency: T,
+    pub regen_efficiency_set: T::Mask,
+    pub inverter_efficiency: T,
+}
+
+impl<T: Real> MotorCore<T> {
+    /// Torque limit at speed `w` for motoring or generating.
+    #[inline(always)]
+    pub fn torque_limit_nm(&self, w: T, generating: T::Mask) -> T {
+        let t = T::select(generating, self.regen_torque_nm, self.peak_torque_nm);
+        let p = T::select(generating, self.regen_power_w, self.peak_power_w);
+        T::select(w.le(self.base_speed_rads), t, t.min(p / w))
+    }
+
+    /// Analytical efficiency: η_base − 0.06 (1 − λ_T) − 0.03 λ_ω, clipped.
+    #[inline(always)]
+    pub fn analytical_efficiency(&self, torque_nm: T, w: T) -> T {
+        let one = T::splat(1.0);
+        let lt = (torque_nm.abs() / self.peak_torque_nm).min(one);
+        let lw = (w / self.max_speed_rads).min(one);
+        (self.base_efficiency - T::splat(0.06) * (one - lt) - T::splat(0.03) * lw).clamp(self.min_efficiency, self.max_efficiency)
+    }
+
+    /// One step with the efficiency `eta_at(torque, speed)` of the
+    /// delivered operating point (the analytical one, or a map's).
+    #[inline(always)]
+    pub fn step_with(&self, torque_req_nm: T, speed_rads: T, eta_at: impl FnOnce(T, T) -> T) -> MotorOut<T> {
+        let zero = T::splat(0.0);
+        let w = speed_rads.clamp(zero, self.max_speed_rads);
+        let generating = torque_req_nm.lt(zero);
+        let limit = self.torque_limit_nm(w, generating);
+        let t = T::select(generating, torque_req_nm.max(-limit), torque_req_nm.min(limit));
+        let p_mech = t * w;
+        let eta = T::select(generating & self.regen_efficiency_set, self.regen_efficiency, eta_at(t, w));
+        let short = T::select(generating, zero, (torque_req_nm - t) * w);
+        let motoring = p_mech.gt(zero);
+        let p_elec = p_mech / eta;
+        let p_dc = p_elec / self.inverter_efficiency;
+        MotorOut {
+            torque_nm: t,
+            speed_rads: w,
+            torque_limit_nm: limit,
+            efficiency: eta,
+            mech_power_w: p_mech,
+            dc_power_w: T::select(motoring, p_dc, zero),
+            motor_loss_w: T::select(motoring, p_elec - p_mech, -p_mech * (T::splat(1.0) - eta)),
+            inverter_loss_w: T::select(motoring, p_dc - p_elec, zero),
+            short_mech_power_w: short,
         }
     }
 }

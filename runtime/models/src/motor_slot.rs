@@ -15,8 +15,9 @@
 //! stated motoring limit is the derated one. The twin then also reports
 //! two channels, the derate fraction and the derated limit.
 
-use crate::motor::MotorParams;
+use crate::motor::{MotorCore, MotorOut, MotorParams};
 use crate::motor_derate::MotorDerate;
+use vehron_core::lanes::Real;
 use vehron_core::{ChannelSpec, ModelInfo, MotorInput, MotorModel, MotorOutput, SlotError};
 
 /// A native motor and inverter in the motor slot.
@@ -79,21 +80,54 @@ impl NativeMotor {
             motoring_limit_nm = Some(limit_nm);
         }
         let m = p.step(request_nm, input.speed_rads);
-        let (dc_power_w, inverter_loss_w) = if m.mech_power_w > 0.0 {
-            (m.dc_power_w, m.inverter_loss_w)
-        } else {
-            let fed_back_w = -m.mech_power_w * m.efficiency * p.inverter_efficiency;
-            (-fed_back_w, fed_back_w * (1.0 - p.inverter_efficiency) / p.inverter_efficiency)
-        };
+        let o = twin_output(&p.core(), &m, motoring_limit_nm);
         MotorOutput {
-            torque_nm: m.torque_nm,
-            efficiency: m.efficiency,
-            dc_power_w,
-            motor_loss_w: m.motor_loss_w,
-            inverter_loss_w,
-            max_motoring_torque_nm: motoring_limit_nm.unwrap_or_else(|| p.torque_limit_nm(m.speed_rads, false)),
-            max_generating_torque_nm: p.torque_limit_nm(m.speed_rads, true),
+            torque_nm: o.torque_nm,
+            efficiency: o.efficiency,
+            dc_power_w: o.dc_power_w,
+            motor_loss_w: o.motor_loss_w,
+            inverter_loss_w: o.inverter_loss_w,
+            max_motoring_torque_nm: o.max_motoring_torque_nm,
+            max_generating_torque_nm: o.max_generating_torque_nm,
         }
+    }
+
+    /// The thermal derating of the motoring envelope, if any.
+    pub fn derate(&self) -> Option<&MotorDerate> {
+        self.derate.as_ref()
+    }
+}
+
+/// What the twin states for a motor step: [`MotorOutput`]'s fields, for
+/// one case (`f64`) or lanes of cases.
+#[derive(Clone, Copy)]
+pub struct TwinOutput<T> {
+    pub torque_nm: T,
+    pub efficiency: T,
+    pub dc_power_w: T,
+    pub motor_loss_w: T,
+    pub inverter_loss_w: T,
+    pub max_motoring_torque_nm: T,
+    pub max_generating_torque_nm: T,
+}
+
+/// The twin's output for the motor step `m` of `core`: while generating
+/// the DC power fed back (`mech · η · η_inv`, negative) and the
+/// inverter's share of the loss; the stated motoring limit is
+/// `motoring_limit_nm` where derated, else the envelope's.
+#[inline(always)]
+pub fn twin_output<T: Real>(core: &MotorCore<T>, m: &MotorOut<T>, motoring_limit_nm: Option<T>) -> TwinOutput<T> {
+    let inv = core.inverter_efficiency;
+    let fed_back_w = -m.mech_power_w * m.efficiency * inv;
+    let motoring = m.mech_power_w.gt(T::splat(0.0));
+    TwinOutput {
+        torque_nm: m.torque_nm,
+        efficiency: m.efficiency,
+        dc_power_w: T::select(motoring, m.dc_power_w, -fed_back_w),
+        motor_loss_w: m.motor_loss_w,
+        inverter_loss_w: T::select(motoring, m.inverter_loss_w, fed_back_w * (T::splat(1.0) - inv) / inv),
+        max_motoring_torque_nm: motoring_limit_nm.unwrap_or_else(|| core.torque_limit_nm(m.speed_rads, T::splat_mask(false))),
+        max_generating_torque_nm: core.torque_limit_nm(m.speed_rads, T::splat_mask(true)),
     }
 }
 

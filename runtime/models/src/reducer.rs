@@ -1,29 +1,28 @@
 //! Fixed-ratio reducer. Speeds use the step's mean vehicle speed, the same
 //! one the wheel power uses, so shaft power and wheel power agree.
+//! Generic over [`Real`], so one case (`f64`) or lanes of cases use it.
+
+use vehron_core::lanes::Real;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Reducer {
-    pub ratio: f64,
-    pub efficiency: f64,
-    pub wheel_radius_m: f64,
+pub struct Reducer<T = f64> {
+    pub ratio: T,
+    pub efficiency: T,
+    pub wheel_radius_m: T,
 }
 
-impl Reducer {
-    #[inline]
-    pub fn motor_speed_rads(&self, v_ms: f64) -> f64 {
+impl<T: Real> Reducer<T> {
+    #[inline(always)]
+    pub fn motor_speed_rads(&self, v_ms: T) -> T {
         v_ms / self.wheel_radius_m * self.ratio
     }
 
     /// Motor torque for a wheel force: losses add to traction and reduce
     /// what braking returns to the shaft.
-    #[inline]
-    pub fn motor_torque_nm(&self, wheel_force_n: f64) -> f64 {
+    #[inline(always)]
+    pub fn motor_torque_nm(&self, wheel_force_n: T) -> T {
         let wheel_torque = wheel_force_n * self.wheel_radius_m;
-        if wheel_torque >= 0.0 {
-            wheel_torque / (self.ratio * self.efficiency)
-        } else {
-            wheel_torque * self.efficiency / self.ratio
-        }
+        T::select(wheel_torque.ge(T::splat(0.0)), wheel_torque / (self.ratio * self.efficiency), wheel_torque * self.efficiency / self.ratio)
     }
 }
 

@@ -4,15 +4,19 @@
 //! friction. Suppressed at low speed and when the engine blocks it (a
 //! full pack, a motor above its top speed).
 
+use vehron_core::lanes::Real;
+
+/// Generic over [`Real`] for the single-factor step, so one case (`f64`)
+/// or lanes of cases run the same code.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RegenParams {
-    pub blend_factor: f64,
+pub struct RegenParams<T = f64> {
+    pub blend_factor: T,
     /// The single factor's path efficiency (unused by the components path).
-    pub efficiency: f64,
+    pub efficiency: T,
     /// Policy ceiling: on the motor's share of braking (single factor), on
     /// the DC regen power (components).
-    pub max_power_w: f64,
-    pub min_speed_ms: f64,
+    pub max_power_w: T,
+    pub min_speed_ms: T,
     pub routing: Routing,
 }
 
@@ -29,29 +33,29 @@ pub enum Routing {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct RegenOut {
+pub struct RegenOut<T = f64> {
     /// DC power offered to the battery, W (>= 0).
-    pub regen_w: f64,
-    pub friction_w: f64,
+    pub regen_w: T,
+    pub friction_w: T,
     /// The single factor's loss (0 on the components path).
-    pub path_loss_w: f64,
+    pub path_loss_w: T,
     /// Components path: loss in the reducer, the motor and the inverter.
-    pub reducer_loss_w: f64,
-    pub motor_loss_w: f64,
-    pub inverter_loss_w: f64,
+    pub reducer_loss_w: T,
+    pub motor_loss_w: T,
+    pub inverter_loss_w: T,
 }
 
-impl RegenOut {
+impl<T: Real> RegenOut<T> {
     /// The braking loss that heats the motor: the single factor's whole
     /// path loss (as VEHRON), or the motor's own loss on the components
     /// path. The other is 0, so this is exactly the one that applies.
-    #[inline]
-    pub fn motor_heat_w(&self) -> f64 {
+    #[inline(always)]
+    pub fn motor_heat_w(&self) -> T {
         self.path_loss_w + self.motor_loss_w
     }
 
     /// Every loss between the wheels and the DC bus.
-    pub fn losses_w(&self) -> f64 {
+    pub fn losses_w(&self) -> T {
         self.path_loss_w + self.reducer_loss_w + self.motor_loss_w + self.inverter_loss_w
     }
 }
@@ -67,23 +71,32 @@ pub struct Generating {
     pub inverter_loss_w: f64,
 }
 
-impl RegenParams {
+impl<T: Real> RegenParams<T> {
     /// `blocked`: the motor cannot take braking this step (the pack is
     /// full, or the shaft is above the motor's top speed); the friction
-    /// brakes take it all.
-    #[inline]
-    pub fn step(&self, wheel_power_w: f64, v_ms: f64, blocked: bool) -> RegenOut {
-        let kinetic = (-wheel_power_w).max(0.0);
-        if kinetic == 0.0 {
-            return RegenOut::default();
-        }
-        if v_ms < self.min_speed_ms || blocked {
-            return RegenOut { regen_w: 0.0, friction_w: kinetic, path_loss_w: 0.0, ..RegenOut::default() };
-        }
+    /// brakes take it all. The three outcomes (no braking: all +0;
+    /// suppressed: friction only; blended) are selected per lane.
+    #[inline(always)]
+    pub fn step(&self, wheel_power_w: T, v_ms: T, blocked: T::Mask) -> RegenOut<T> {
+        let zero = T::splat(0.0);
+        let kinetic = (-wheel_power_w).max(zero);
+        let none = kinetic.eq(zero);
+        let suppressed = v_ms.lt(self.min_speed_ms) | blocked;
         let hw = (self.blend_factor * kinetic).min(self.max_power_w);
         let regen = self.efficiency * hw;
-        RegenOut { regen_w: regen, friction_w: kinetic - hw, path_loss_w: hw - regen, ..RegenOut::default() }
+        let off = none | suppressed;
+        RegenOut {
+            regen_w: T::select(off, zero, regen),
+            friction_w: T::select(none, zero, T::select(suppressed, kinetic, kinetic - hw)),
+            path_loss_w: T::select(off, zero, hw - regen),
+            reducer_loss_w: zero,
+            motor_loss_w: zero,
+            inverter_loss_w: zero,
+        }
     }
+}
+
+impl RegenParams {
 
     /// The components path: the motor was asked β × the braking torque
     /// through the reducer and stated what it generated (`gen`, within its

@@ -24,6 +24,7 @@
 //! 10. row (to the [`Recorder`]), stop checks ([`run`]).
 
 mod battery;
+pub mod lanes;
 mod modules;
 mod run;
 mod schedule;

@@ -52,7 +52,6 @@ impl Simulation {
 
     #[inline(always)]
     fn run_loop(mut self, mut recorder: Recorder<'_>, progress: &mut dyn FnMut(f64, &Bus)) -> Result<RunResult, RunError> {
-        let dt = self.plan.dt_s;
         let initial = self.bus;
         let soc_initial = self.bus.soc;
         let expected = self.max_steps();
@@ -90,6 +89,14 @@ impl Simulation {
                 break s;
             }
         };
+        Ok(self.result(recorder, Ended { stop, initial, soc_initial, steps: tick, charge_steps, idle_steps }))
+    }
+
+    /// The result of a run that ended as `end` says (after its flush).
+    pub(super) fn result(self, recorder: Recorder<'_>, end: Ended) -> RunResult {
+        let Ended { stop, initial, soc_initial, steps: tick, charge_steps, idle_steps } = end;
+        let dt = self.plan.dt_s;
+        let stride = self.plan.record_stride;
         let mut modules = vec![
             ModuleRecord { slot: "battery", info: self.battery.info().clone(), rate_divisor: self.plan.rates.battery.get(), output: self.battery.captured_output() },
             ModuleRecord { slot: "hvac", info: self.hvac.info().clone(), rate_divisor: self.plan.rates.hvac.get(), output: self.hvac.captured_output() },
@@ -101,7 +108,7 @@ impl Simulation {
         if rows_truncated {
             warnings.push(format!("only the first {} rows of the time series were kept in memory", rows.len()));
         }
-        Ok(RunResult {
+        RunResult {
             dt_s: dt,
             rows,
             rows_truncated,
@@ -119,12 +126,12 @@ impl Simulation {
             idle_steps,
             cycle_passes: self.plan.route.pass_s().map(|p| tick as f64 * dt / p),
             record_stride: stride,
-        })
+        }
     }
 
     /// Why the run stops after `tick` steps, if it does; in the order
     /// the reasons are tried, so the first that holds is named.
-    fn stop_reason(&self, tick: u64) -> Option<StopReason> {
+    pub(super) fn stop_reason(&self, tick: u64) -> Option<StopReason> {
         let p = &self.plan;
         if p.distance_m.is_some_and(|d| self.bus.distance_m >= d) {
             Some(StopReason::DistanceReached)
@@ -159,7 +166,7 @@ impl Simulation {
     }
 
     /// Integrates the partial windows of trailing modules at the end.
-    fn flush(&mut self, tick: u64) -> Result<(), RunError> {
+    pub(super) fn flush(&mut self, tick: u64) -> Result<(), RunError> {
         self.battery_step(tick.saturating_sub(1))?;
         self.thermal_step();
         self.coolant_step();
@@ -167,19 +174,29 @@ impl Simulation {
     }
 }
 
+/// How a run ended: what its result records besides the state.
+pub(super) struct Ended {
+    pub stop: StopReason,
+    pub initial: Bus,
+    pub soc_initial: f64,
+    pub steps: u64,
+    pub charge_steps: u64,
+    pub idle_steps: u64,
+}
+
 /// The stop conditions folded into three comparisons, to clear the
 /// steps where none holds without trying them one by one.
-struct Stops {
+pub(super) struct Stops {
     /// Every tick condition (cycle complete, max duration) holds from here.
-    first_tick: u64,
+    pub first_tick: u64,
     /// The distance stop, or +∞ without one.
-    distance_m: f64,
+    pub distance_m: f64,
     /// The SoC stop, or −∞ when the run does not stop on SoC.
     soc_min: f64,
 }
 
 impl Stops {
-    fn of(p: &crate::plan::Plan, max_steps: u64) -> Self {
+    pub fn of(p: &crate::plan::Plan, max_steps: u64) -> Self {
         Self { first_tick: max_steps, distance_m: p.distance_m.unwrap_or(f64::INFINITY), soc_min: if p.stop_on_soc_min { p.soc_min } else { f64::NEG_INFINITY } }
     }
 

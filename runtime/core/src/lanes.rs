@@ -53,8 +53,21 @@ pub trait Real:
     fn eq(self, o: Self) -> Self::Mask;
     /// Per lane: `a` where `m` holds, else `b`.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+    /// [`Real::select`] of two computations: one case branches and
+    /// computes only the side it takes (as scalar code written with `if`
+    /// does), lanes compute both and select.
+    #[inline(always)]
+    fn pick(m: Self::Mask, a: impl FnOnce() -> Self, b: impl FnOnce() -> Self) -> Self {
+        Self::select(m, a(), b())
+    }
     /// Per lane: finite (no NaN, no infinity).
     fn is_finite(self) -> Self::Mask;
+    /// The truth of a one-lane mask, for code that branches where it runs
+    /// one case (`None` for lanes).
+    #[inline(always)]
+    fn one_truth(_m: Self::Mask) -> Option<bool> {
+        None
+    }
 }
 
 impl Real for f64 {
@@ -116,8 +129,20 @@ impl Real for f64 {
         }
     }
     #[inline(always)]
+    fn pick(m: bool, a: impl FnOnce() -> Self, b: impl FnOnce() -> Self) -> Self {
+        if m {
+            a()
+        } else {
+            b()
+        }
+    }
+    #[inline(always)]
     fn is_finite(self) -> bool {
         f64::is_finite(self)
+    }
+    #[inline(always)]
+    fn one_truth(m: bool) -> Option<bool> {
+        Some(m)
     }
 }
 

@@ -48,6 +48,33 @@ fn main() {
         println!("{steps} steps");
         return;
     }
+    // `-- lanes N` / `-- scalar4 N`: N groups of four case-A variants
+    // (mass 1700..2300 kg) through the lane engine, or one by one through
+    // the scalar engine, summary-only: the two sides of a lane comparison.
+    for mode in ["lanes", "scalar4"] {
+        if let Some(n) = std::env::args().skip_while(|a| a != mode).nth(1).and_then(|n| n.parse::<usize>().ok()) {
+            let a = load_vehicle(&root.join("resources/vehicles/case_a_compact_fastback_84kwh.yaml"), &fs).unwrap();
+            let wltc = load_testcase(&root.join("resources/testcases/wltc_class3b.yaml"), &fs).unwrap();
+            let cases: Vec<VehicleConfig> = (0..4).map(|i| {
+                let mut v = a.clone();
+                v.body.mass_kg = 1700.0 + 200.0 * f64::from(i);
+                v
+            }).collect();
+            let refs: Vec<&VehicleConfig> = cases.iter().collect();
+            let start = Instant::now();
+            let mut steps = 0;
+            for _ in 0..n {
+                if mode == "lanes" {
+                    steps += vehron_engine::sim::lanes::run_cases(&refs, &wltc, &NativeSlots).into_iter().map(|r| r.unwrap().unwrap().steps).sum::<u64>();
+                } else {
+                    steps += refs.iter().map(|v| Simulation::new(v, &wltc, &NativeSlots).unwrap().run(Recorder::none(), &mut |_, _| {}).unwrap().steps).sum::<u64>();
+                }
+            }
+            let s = start.elapsed().as_secs_f64();
+            println!("{mode}: {steps} case-steps, {:.2} M case-steps/s (wall)", steps as f64 / s / 1e6);
+            return;
+        }
+    }
     let v = load_vehicle(&root.join("tests/fixtures/bench_sedan.yaml"), &fs).unwrap();
     let t = load_testcase(&root.join("tests/fixtures/bench_wltc.yaml"), &fs).unwrap();
     let (m, steps) = time_run(&v, &t, 51, true);

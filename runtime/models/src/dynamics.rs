@@ -92,7 +92,8 @@ impl RoadLoadParams {
     /// run: the same operations on the same values, so the same bits.
     /// The Crr road load is [`road_load`] (generic, so a lane runner
     /// shares it); a coastdown curve replaces its aero and rolling terms.
-    #[inline]
+    /// Always inlined, so the engine's AVX2 loop compiles it too.
+    #[inline(always)]
     pub fn step_with(&self, k: &RoadLoadTerms, v_prev_ms: f64, v_next_ms: f64, cos_grade: f64, sin_grade: f64, dt_s: f64) -> RoadLoad {
         let Some(c) = self.coastdown else {
             return road_load(k, self.headwind_ms, self.rolling_speed_coeff_s_per_m, v_prev_ms, v_next_ms, cos_grade, sin_grade, dt_s);
@@ -121,7 +122,7 @@ pub fn road_load<T: Real>(k: &RoadLoadTerms<T>, headwind_ms: T, rolling_speed_co
     let v_rel = v + headwind_ms;
     let f_aero = k.aero_n_per_ms2 * v_rel * v_rel.abs();
     let zero = T::splat(0.0);
-    let f_roll = T::select(v.gt(zero), k.rolling_n * cos_grade * (T::splat(1.0) + rolling_speed_coeff_s_per_m * v), zero);
+    let f_roll = T::pick(v.gt(zero), || k.rolling_n * cos_grade * (T::splat(1.0) + rolling_speed_coeff_s_per_m * v), || zero);
     finish(k, a, v, f_aero, f_roll, sin_grade)
 }
 
@@ -159,7 +160,7 @@ pub struct RoadLoadTerms<T = f64> {
 /// division is skipped: same bits, one division fewer per step.
 #[inline(always)]
 fn pedal<T: Real>(force_n: T, full_n: T) -> T {
-    T::select(force_n.eq(T::splat(0.0)), force_n, (force_n / full_n).clamp(T::splat(0.0), T::splat(1.0)))
+    T::pick(force_n.eq(T::splat(0.0)), || force_n, || (force_n / full_n).clamp(T::splat(0.0), T::splat(1.0)))
 }
 
 #[cfg(test)]

@@ -126,7 +126,7 @@ impl<T: Real> MotorCore<T> {
     pub fn torque_limit_nm(&self, w: T, generating: T::Mask) -> T {
         let t = T::select(generating, self.regen_torque_nm, self.peak_torque_nm);
         let p = T::select(generating, self.regen_power_w, self.peak_power_w);
-        T::select(w.le(self.base_speed_rads), t, t.min(p / w))
+        T::pick(w.le(self.base_speed_rads), || t, || t.min(p / w))
     }
 
     /// Analytical efficiency: η_base − 0.06 (1 − λ_T) − 0.03 λ_ω, clipped.
@@ -151,19 +151,30 @@ impl<T: Real> MotorCore<T> {
         let eta = T::select(generating & self.regen_efficiency_set, self.regen_efficiency, eta_at(t, w));
         let short = T::select(generating, zero, (torque_req_nm - t) * w);
         let motoring = p_mech.gt(zero);
-        let p_elec = p_mech / eta;
-        let p_dc = p_elec / self.inverter_efficiency;
-        MotorOut {
+        let out = |dc_power_w, motor_loss_w, inverter_loss_w| MotorOut {
             torque_nm: t,
             speed_rads: w,
             torque_limit_nm: limit,
             efficiency: eta,
             mech_power_w: p_mech,
-            dc_power_w: T::select(motoring, p_dc, zero),
-            motor_loss_w: T::select(motoring, p_elec - p_mech, -p_mech * (T::splat(1.0) - eta)),
-            inverter_loss_w: T::select(motoring, p_dc - p_elec, zero),
+            dc_power_w,
+            motor_loss_w,
+            inverter_loss_w,
             short_mech_power_w: short,
+        };
+        if let Some(motoring) = T::one_truth(motoring) {
+            // One case: only the branch taken is computed, as it always was.
+            return if motoring {
+                let p_elec = p_mech / eta;
+                let p_dc = p_elec / self.inverter_efficiency;
+                out(p_dc, p_elec - p_mech, p_dc - p_elec)
+            } else {
+                out(zero, -p_mech * (T::splat(1.0) - eta), zero)
+            };
         }
+        let p_elec = p_mech / eta;
+        let p_dc = p_elec / self.inverter_efficiency;
+        out(T::select(motoring, p_dc, zero), T::select(motoring, p_elec - p_mech, -p_mech * (T::splat(1.0) - eta)), T::select(motoring, p_dc - p_elec, zero))
     }
 }
 

@@ -22,7 +22,7 @@ impl<T: Real> Reducer<T> {
     #[inline(always)]
     pub fn motor_torque_nm(&self, wheel_force_n: T) -> T {
         let wheel_torque = wheel_force_n * self.wheel_radius_m;
-        T::select(wheel_torque.ge(T::splat(0.0)), wheel_torque / (self.ratio * self.efficiency), wheel_torque * self.efficiency / self.ratio)
+        T::pick(wheel_torque.ge(T::splat(0.0)), || wheel_torque / (self.ratio * self.efficiency), || wheel_torque * self.efficiency / self.ratio)
     }
 }
 

@@ -82,6 +82,17 @@ impl<T: Real> RegenParams<T> {
         let kinetic = (-wheel_power_w).max(zero);
         let none = kinetic.eq(zero);
         let suppressed = v_ms.lt(self.min_speed_ms) | blocked;
+        let only = |regen_w, friction_w, path_loss_w| RegenOut { regen_w, friction_w, path_loss_w, reducer_loss_w: zero, motor_loss_w: zero, inverter_loss_w: zero };
+        // One case returns early, as it always did (the selects below then
+        // fold to the blended branch).
+        if let (Some(none), Some(suppressed)) = (T::one_truth(none), T::one_truth(suppressed)) {
+            if none {
+                return only(zero, zero, zero);
+            }
+            if suppressed {
+                return only(zero, kinetic, zero);
+            }
+        }
         let hw = (self.blend_factor * kinetic).min(self.max_power_w);
         let regen = self.efficiency * hw;
         let off = none | suppressed;

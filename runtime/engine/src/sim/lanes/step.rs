@@ -39,8 +39,10 @@ impl Live {
         }
     }
 
-    fn lanes(&self) -> impl Iterator<Item = usize> + '_ {
-        (0..LANES).filter(|&i| self.0[i])
+    /// The live lanes, as a mask copied out so the loop may drop lanes.
+    fn lanes(&self) -> impl Iterator<Item = usize> {
+        let live = self.0;
+        (0..LANES).filter(move |&i| live[i])
     }
 }
 
@@ -117,10 +119,12 @@ fn run(mut sims: Vec<Simulation>) -> Vec<Option<RunResult>> {
         bus.motor_loss_w = F64x4::select(braking, g.motor_heat_w(), o.motor_loss_w);
         // loads
         if acts.hvac_opens {
-            for i in live.lanes().collect::<Vec<_>>() {
+            for i in live.lanes() {
                 let s = &mut sims[i];
                 s.hvac_win = hvac_win;
-                if s.hvac_stage(k, v_prev).is_err() || !lane_finite(s) {
+                // Its output passed the HVAC check (finite), and the
+                // electrical power is in the per-step sum below.
+                if s.hvac_stage(k, v_prev).is_err() {
                     live.0[i] = false;
                 }
                 bus.p_hvac_w = with_lane(bus.p_hvac_w, i, s.bus.p_hvac_w);
@@ -166,11 +170,11 @@ fn run(mut sims: Vec<Simulation>) -> Vec<Option<RunResult>> {
         bat.regen_w += bus.p_regen_w;
         bat.count += 1;
         if acts.battery_closes {
-            for i in live.lanes().collect::<Vec<_>>() {
+            for i in live.lanes() {
                 let s = &mut sims[i];
                 s.ledger.regen_j = books.regen_j.0[i];
                 s.bat_win = Window::from_sum(BatterySample { demand_w: bat.demand_w.0[i], regen_w: bat.regen_w.0[i], charge_w: 0.0 }, bat.count);
-                if s.battery_step(k).is_err() || !lane_finite(s) {
+                if s.battery_step(k).is_err() || !battery_finite(s) {
                     live.0[i] = false;
                 }
                 books.regen_j = with_lane(books.regen_j, i, s.ledger.regen_j);
@@ -196,24 +200,22 @@ fn run(mut sims: Vec<Simulation>) -> Vec<Option<RunResult>> {
         cool.t_motor_k += bus.t_motor_k;
         cool.count += 1;
         if acts.thermal_closes {
-            for i in live.lanes().collect::<Vec<_>>() {
+            for i in live.lanes() {
                 let s = &mut sims[i];
                 s.heat_win = Window::from_sum(heat_lane(&heat, i), heat.count);
+                // Both temperatures are in the per-step sum below.
                 s.thermal_step();
-                if !lane_finite(s) {
-                    live.0[i] = false;
-                }
                 bus.t_batt_k = with_lane(bus.t_batt_k, i, s.bus.t_batt_k);
                 bus.t_motor_k = with_lane(bus.t_motor_k, i, s.bus.t_motor_k);
             }
             heat = HeatSums::default();
         }
         if acts.coolant_closes {
-            for i in live.lanes().collect::<Vec<_>>() {
+            for i in live.lanes() {
                 let s = &mut sims[i];
                 s.cool_win = Window::from_sum(CoolSample { t_batt_k: cool.t_batt_k.0[i], t_motor_k: cool.t_motor_k.0[i] }, cool.count);
                 s.coolant_step();
-                if !lane_finite(s) {
+                if !s.bus.t_coolant_k.is_finite() {
                     live.0[i] = false;
                 }
             }
@@ -269,9 +271,10 @@ fn heat_lane(h: &HeatSums, i: usize) -> HeatSample {
     }
 }
 
-/// After a slow module acted on a lane: the scalar step's finiteness
-/// check on what that lane's simulation holds (its per-step channels
-/// there are stale but were finite when they were written).
-fn lane_finite(s: &Simulation) -> bool {
-    crate::finite::sum_is_finite(&s.bus, &s.ledger, &s.extra, false)
+/// After a battery step on a lane: what the scalar step's finiteness
+/// check reads that the step wrote and no other check covers (the output
+/// itself passed the battery check, `soc` is in the per-step sum, and
+/// `regen_j` too; the other accounts are checked by the flush).
+fn battery_finite(s: &Simulation) -> bool {
+    (s.bus.p_batt_w + s.ledger.unserved_j + s.ledger.charge_j).is_finite()
 }

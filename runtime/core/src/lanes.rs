@@ -29,9 +29,7 @@ impl Mask for bool {
 }
 
 /// A number of one or more lanes with `f64` semantics in each.
-pub trait Real:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> + AddAssign + SubAssign + MulAssign
-{
+pub trait Real: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> + AddAssign + SubAssign + MulAssign {
     type Mask: Mask;
     fn splat(x: f64) -> Self;
     /// The same truth in every lane.
@@ -186,6 +184,7 @@ impl Mask for M64x4 {
 
 macro_rules! mask_op {
     ($tr:ident, $f:ident, $op:tt) => {
+        #[allow(clippy::assign_op_pattern)] // one macro for both operators
         impl $tr for M64x4 {
             type Output = Self;
             #[inline(always)]
@@ -354,6 +353,9 @@ mod tests {
 
     const ODD: [f64; 8] = [0.0, -0.0, 1.5, -2.25, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e-310];
 
+    /// An operation's name, its lanes result and its scalar form.
+    type Case = (&'static str, F64x4, fn(f64, f64) -> f64);
+
     fn lanes_of(a: f64, b: f64, c: f64, d: f64) -> F64x4 {
         F64x4([a, b, c, d])
     }
@@ -365,7 +367,7 @@ mod tests {
         for &a in &ODD {
             for &b in &ODD {
                 let (x, y) = (lanes_of(a, b, -a, a * 0.5), lanes_of(b, a, b, -b));
-                let ops: [(&str, F64x4, fn(f64, f64) -> f64); 7] = [
+                let ops: [Case; 7] = [
                     ("add", x + y, |a, b| a + b),
                     ("sub", x - y, |a, b| a - b),
                     ("mul", x * y, |a, b| a * b),

@@ -55,11 +55,13 @@ fn main() {
         if let Some(n) = std::env::args().skip_while(|a| a != mode).nth(1).and_then(|n| n.parse::<usize>().ok()) {
             let a = load_vehicle(&root.join("resources/vehicles/case_a_compact_fastback_84kwh.yaml"), &fs).unwrap();
             let wltc = load_testcase(&root.join("resources/testcases/wltc_class3b.yaml"), &fs).unwrap();
-            let cases: Vec<VehicleConfig> = (0..4).map(|i| {
-                let mut v = a.clone();
-                v.body.mass_kg = 1700.0 + 200.0 * f64::from(i);
-                v
-            }).collect();
+            let cases: Vec<VehicleConfig> = (0..4)
+                .map(|i| {
+                    let mut v = a.clone();
+                    v.body.mass_kg = 1700.0 + 200.0 * f64::from(i);
+                    v
+                })
+                .collect();
             let refs: Vec<&VehicleConfig> = cases.iter().collect();
             let start = Instant::now();
             let mut steps = 0;

@@ -108,7 +108,6 @@ impl<T: Real> RegenParams<T> {
 }
 
 impl RegenParams {
-
     /// The components path: the motor was asked β × the braking torque
     /// through the reducer and stated what it generated (`gen`, within its
     /// own generating envelope). The DC ceiling scales the whole chain

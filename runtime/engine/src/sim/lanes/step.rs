@@ -10,7 +10,7 @@ use crate::record::{Recorder, RunResult, IDLE_SPEED_MS};
 use crate::sim::battery::{BatterySample, CoolSample, HeatSample};
 use crate::sim::run::{Ended, Stops};
 use crate::sim::{stages, HvacSample, Simulation};
-use vehron_core::lanes::{F64x4, Real, M64x4, LANES};
+use vehron_core::lanes::{F64x4, M64x4, Real, LANES};
 use vehron_core::{Bus, Window};
 use vehron_models::dynamics::road_load;
 use vehron_models::motor_slot::twin_output;
@@ -58,11 +58,8 @@ fn run(mut sims: Vec<Simulation>) -> Vec<Option<RunResult>> {
     let mut lim_dis = lanes(&sims, |s| s.limits.discharge_w);
     let mut lim_chg = lanes(&sims, |s| s.limits.charge_w);
     let heat_of = |s: &Simulation| HeatSample::of(&s.bus, &s.pack_heat);
-    let mut pack = PackHeatLanes {
-        abs_current_a: lanes(&sims, |s| heat_of(s).abs_current_a),
-        model_heat_w: lanes(&sims, |s| heat_of(s).model_heat_w),
-        pack_heat_w: lanes(&sims, |s| heat_of(s).pack_heat_w),
-    };
+    let mut pack =
+        PackHeatLanes { abs_current_a: lanes(&sims, |s| heat_of(s).abs_current_a), model_heat_w: lanes(&sims, |s| heat_of(s).model_heat_w), pack_heat_w: lanes(&sims, |s| heat_of(s).pack_heat_w) };
     let initial: Vec<Bus> = sims.iter().map(|s| s.bus).collect();
     // What every case shares: the route and its clock, the schedule, the
     // motion channels of the bus and the HVAC window (of the mean speed).

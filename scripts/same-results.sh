@@ -20,7 +20,7 @@ for b in "$old" "$new"; do
 done
 here=$(cd "$(dirname "$0")/.." && pwd)
 if [ "$#" -eq 0 ]; then
-  set -- "$here"/tests/fixtures/sweep/{grid,two_of_each,lhs,zip,cycles}.yaml
+  set -- "$here"/tests/fixtures/sweep/{grid,two_of_each,lhs,zip,cycles,lanes}.yaml
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

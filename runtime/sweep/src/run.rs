@@ -2,14 +2,15 @@
 //! only, into the journal, then the tables in case order.
 //!
 //! Each worker has its own slot factory (a WebAssembly host need not be
-//! shared between threads) and takes the next case from a shared
-//! counter. Finished rows go over a bounded channel to the calling
+//! shared between threads) and takes the next few cases from a shared
+//! counter; those of one testcase run together on the lane engine, which
+//! gives each the figures of its own summary-only run. Finished rows go over a bounded channel to the calling
 //! thread, which alone writes the journal and reports progress. A row is
 //! a function of its case only, and the tables are written from the
 //! journal sorted by case index, so nothing depends on the thread count
 //! or the order in which cases finish.
 
-use crate::case::CaseSource;
+use crate::case::{CaseSource, PreparedCase};
 use crate::columns::Layout;
 use crate::error::SweepError;
 use crate::journal::{self, Header, Journal, SyncPolicy, JOURNAL_FILE};
@@ -23,7 +24,9 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc;
 use std::time::Instant;
-use vehron_engine::{Recorder, Simulation, SlotFactory};
+use vehron_config::VehicleConfig;
+use vehron_engine::sim::lanes;
+use vehron_engine::{RunResult, SlotFactory};
 
 /// Makes one worker's slot factory.
 pub type FactoryFn<'a> = dyn Fn() -> Box<dyn SlotFactory> + Sync + 'a;
@@ -169,22 +172,21 @@ fn run_cases(
             s.spawn(move || {
                 let mut slots = factory();
                 while !stop.load(Ordering::Relaxed) {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    if k >= shard_len {
+                    // a few neighbours at a time: cases of one testcase run in lock-step
+                    let k0 = next.fetch_add(CLAIM, Ordering::Relaxed);
+                    if k0 >= shard_len {
                         break;
                     }
-                    let index = u64::from(shard.index) + k * u64::from(shard.count);
-                    if done.binary_search(&index).is_ok() {
-                        continue;
-                    }
-                    let mut stages_s = [0.0; 3];
-                    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_case(source, layout, index, &*slots, version, package, &mut stages_s)));
-                    let row = outcome.unwrap_or_else(|panic| {
-                        // the models may be left in any state: start afresh
+                    let indices: Vec<u64> = (k0..(k0 + CLAIM).min(shard_len)).map(|k| u64::from(shard.index) + k * u64::from(shard.count)).filter(|i| done.binary_search(i).is_err()).collect();
+                    let job = Job { source, layout, version, package };
+                    let batch = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job.run_batch(&indices, &*slots)));
+                    let finished = batch.unwrap_or_else(|_| {
+                        // the models may be left in any state: start afresh, and
+                        // run the cases one by one so a panic is its own case's
                         slots = factory();
-                        row::failed_row(layout, index, None, format!("internal error: the run panicked: {}", panic_text(&panic)))
+                        indices.iter().map(|&index| job.run_alone(index, &mut slots, factory)).collect()
                     });
-                    if tx.send(Done { row, stages_s }).is_err() {
+                    if finished.into_iter().any(|d| tx.send(d).is_err()) {
                         break;
                     }
                 }
@@ -224,64 +226,128 @@ fn panic_text(p: &Box<dyn std::any::Any + Send>) -> String {
     p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "(no message)".into())
 }
 
-/// One case, start to row. Stage times go into `stages_s`.
-fn run_case(source: &dyn CaseSource, layout: &Layout, index: u64, slots: &dyn SlotFactory, version: &str, package: Option<PackageOpts>, stages_s: &mut [f64; 3]) -> Row {
-    let t = Instant::now();
-    let prepared = source.prepare(index);
-    stages_s[0] = t.elapsed().as_secs_f64();
-    let mut case = match prepared {
-        Ok(c) => c,
-        Err(e) => return row::failed_row(layout, index, None, e),
-    };
-    let mut row = match row::start(layout, &case) {
-        Ok(r) => r,
-        Err((mut r, why)) => {
-            row::fail(layout, &mut r, why);
-            return r;
+/// Shard positions a worker claims at once: neighbouring cases usually
+/// share their testcase, and up to four of those run in lock-step
+/// ([`vehron_engine::sim::lanes`]).
+const CLAIM: u64 = 4;
+
+/// What a worker needs to run cases.
+#[derive(Clone, Copy)]
+struct Job<'a> {
+    source: &'a dyn CaseSource,
+    layout: &'a Layout,
+    version: &'a str,
+    package: Option<PackageOpts<'a>>,
+}
+
+/// A case built and its row started, waiting for its run.
+struct Ready {
+    case: PreparedCase,
+    row: Row,
+    prepare_s: f64,
+}
+
+impl Job<'_> {
+    /// The cases `indices`, each to its row. Summary-only runs of one
+    /// testcase go to the engine together; a row is still a function of
+    /// its case alone (each lane gives the single run's figures).
+    fn run_batch(&self, indices: &[u64], slots: &dyn SlotFactory) -> Vec<Done> {
+        let mut finished = Vec::with_capacity(indices.len());
+        let mut ready: Vec<Ready> = Vec::with_capacity(indices.len());
+        for &index in indices {
+            match self.start(index) {
+                Ok(r) if self.package.is_some_and(|p| !p.failed_only) => finished.push(self.with_package(r, slots)),
+                Ok(r) => ready.push(r),
+                Err(done) => finished.push(done),
+            }
         }
-    };
-    if let Some(p) = package.filter(|p| !p.failed_only) {
-        // the package's own summary and inputs, then the row from the same run
+        while !ready.is_empty() {
+            // the leading run of cases with the first one's testcase
+            let n = ready.iter().take_while(|r| r.case.testcase == ready[0].case.testcase).count();
+            let group: Vec<Ready> = ready.drain(..n).collect();
+            let t = Instant::now();
+            let vehicles: Vec<&VehicleConfig> = group.iter().map(|r| &r.case.vehicle).collect();
+            let outcomes = lanes::run_cases(&vehicles, &group[0].case.testcase, slots);
+            let engine_s = t.elapsed().as_secs_f64() / n as f64;
+            for (r, outcome) in group.into_iter().zip(outcomes) {
+                let result = outcome.map_err(|e| format!("cannot load the models: {e}")).and_then(|run| run.map_err(|e| e.to_string()));
+                finished.push(self.finish(r, result, engine_s));
+            }
+        }
+        finished
+    }
+
+    /// One case on its own, after a batch panicked: a panic now is this
+    /// case's, and leaves fresh models for the next.
+    fn run_alone(&self, index: u64, slots: &mut Box<dyn SlotFactory>, factory: &FactoryFn) -> Done {
+        let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.run_batch(&[index], &**slots)));
+        outcome.map(|mut d| d.pop().expect("one case gives one row")).unwrap_or_else(|panic| {
+            *slots = factory();
+            let row = row::failed_row(self.layout, index, None, format!("internal error: the run panicked: {}", panic_text(&panic)));
+            Done { row, stages_s: [0.0; 3] }
+        })
+    }
+
+    /// Builds case `index` and starts its row; a case that cannot be
+    /// built is finished here, with its error.
+    fn start(&self, index: u64) -> Result<Ready, Done> {
         let t = Instant::now();
-        let result = package::run_and_write(&case, slots, version, p.parent, p.timeseries);
-        stages_s[1] = t.elapsed().as_secs_f64();
+        let prepared = self.source.prepare(index);
+        let prepare_s = t.elapsed().as_secs_f64();
+        let stages_s = [prepare_s, 0.0, 0.0];
+        let case = prepared.map_err(|e| Done { row: row::failed_row(self.layout, index, None, e), stages_s })?;
+        match row::start(self.layout, &case) {
+            Ok(row) => Ok(Ready { case, row, prepare_s }),
+            Err((mut row, why)) => {
+                row::fail(self.layout, &mut row, why);
+                Err(Done { row, stages_s })
+            }
+        }
+    }
+
+    /// A case that gets a package: its own summary and inputs, then the
+    /// row from the same run.
+    fn with_package(&self, r: Ready, slots: &dyn SlotFactory) -> Done {
+        let p = self.package.expect("only cases with a package");
+        let Ready { case, mut row, prepare_s } = r;
+        let t = Instant::now();
+        let result = package::run_and_write(&case, slots, self.version, p.parent, p.timeseries);
+        let engine_s = t.elapsed().as_secs_f64();
         let t = Instant::now();
         match result {
-            Ok(summary) => fill(layout, &mut row, &summary),
-            Err(e) => row::fail(layout, &mut row, e),
+            Ok(summary) => fill(self.layout, &mut row, &summary),
+            Err(e) => row::fail(self.layout, &mut row, e),
         }
-        stages_s[2] = t.elapsed().as_secs_f64();
-        return row;
+        Done { row, stages_s: [prepare_s, engine_s, t.elapsed().as_secs_f64()] }
     }
-    let t = Instant::now();
-    let result =
-        Simulation::new(&case.vehicle, &case.testcase, slots).map_err(|e| format!("cannot load the models: {e}")).and_then(|sim| sim.run(Recorder::none(), &mut |_, _| {}).map_err(|e| e.to_string()));
-    stages_s[1] = t.elapsed().as_secs_f64();
-    let run = match result {
-        Ok(r) => r,
-        Err(e) => {
-            let e = match package {
-                Some(p) => package::write_failed(&case, version, p.parent, e),
-                None => e,
-            };
-            row::fail(layout, &mut row, e);
-            return row;
-        }
-    };
-    let t = Instant::now();
-    // The summary's list of inputs is no figure of the case (sweep.json
-    // has the inputs), and hashing them for every case costs more than
-    // the rest of the summary.
-    case.vehicle.inputs.clear();
-    case.testcase.inputs.clear();
-    // likewise the models with every parameter and table they were given
-    // (the vehicle's own figures): the same for every case of a vehicle
-    let mut run = run;
-    run.modules.clear();
-    let inputs = vehron_case::CaseInputs { vehicle: &case.vehicle, testcase: &case.testcase, program_version: version };
-    fill(layout, &mut row, &vehron_case::summary_json(&inputs, &run));
-    stages_s[2] = t.elapsed().as_secs_f64();
-    row
+
+    /// The row of a summary-only run's `result`.
+    fn finish(&self, r: Ready, result: Result<RunResult, String>, engine_s: f64) -> Done {
+        let Ready { mut case, mut row, prepare_s } = r;
+        let mut run = match result {
+            Ok(run) => run,
+            Err(e) => {
+                let e = match self.package {
+                    Some(p) => package::write_failed(&case, self.version, p.parent, e),
+                    None => e,
+                };
+                row::fail(self.layout, &mut row, e);
+                return Done { row, stages_s: [prepare_s, engine_s, 0.0] };
+            }
+        };
+        let t = Instant::now();
+        // The summary's list of inputs is no figure of the case (sweep.json
+        // has the inputs), and hashing them for every case costs more than
+        // the rest of the summary.
+        case.vehicle.inputs.clear();
+        case.testcase.inputs.clear();
+        // likewise the models with every parameter and table they were given
+        // (the vehicle's own figures): the same for every case of a vehicle
+        run.modules.clear();
+        let inputs = vehron_case::CaseInputs { vehicle: &case.vehicle, testcase: &case.testcase, program_version: self.version };
+        fill(self.layout, &mut row, &vehron_case::summary_json(&inputs, &run));
+        Done { row, stages_s: [prepare_s, engine_s, t.elapsed().as_secs_f64()] }
+    }
 }
 
 fn fill(layout: &Layout, row: &mut Row, summary: &serde_json::Value) {

@@ -53,6 +53,12 @@ pub fn run_cases(vehicles: &[&VehicleConfig], t: &TestcaseConfig, slots: &dyn Sl
     }
     while !ready.is_empty() {
         let group: Vec<(usize, Simulation)> = ready.drain(..ready.len().min(LANES)).collect();
+        if let [(id, _)] = group[..] {
+            // one case alone: a lock-step of one lane costs more than the scalar loop
+            let (_, sim) = group.into_iter().next().expect("one case");
+            out[id] = Some(Ok(scalar(sim)));
+            continue;
+        }
         let (ids, sims): (Vec<usize>, Vec<Simulation>) = group.into_iter().unzip();
         // SAFETY: only cases of CPUs seen to support AVX2 are `ready`.
         let results = unsafe { step::run_avx2(sims) };

@@ -110,6 +110,26 @@ fn summary_only(v: &VehicleConfig, t: &TestcaseConfig, n: usize) -> (f64, u64) {
     (secs, steps)
 }
 
+/// Median seconds for four variants of `a` (masses 1700–2300 kg) run in
+/// lock-step by the lane engine, building each case included, and the
+/// case-steps they ran, over `n` groups.
+fn lane_group(a: &VehicleConfig, t: &TestcaseConfig, n: usize) -> (f64, u64) {
+    let cases: Vec<VehicleConfig> = [1700.0, 1900.0, 2100.0, 2300.0]
+        .into_iter()
+        .map(|mass_kg| {
+            let mut v = a.clone();
+            v.body.mass_kg = mass_kg;
+            v
+        })
+        .collect();
+    let refs: Vec<&VehicleConfig> = cases.iter().collect();
+    let mut steps = 0;
+    let secs = time(n, || {
+        steps = vehron_engine::sim::lanes::run_cases(&refs, t, &NativeSlots).into_iter().map(|r| r.expect("builds").expect("runs").steps).sum::<u64>();
+    });
+    (secs, steps)
+}
+
 /// The summary-only table: the loop a sweep runs once per case, and the
 /// plan building it runs as often.
 fn summary_table(out: &mut dyn FnMut(String), recorded: &[(String, f64)], cases: &[(&str, VehicleConfig)], t: &TestcaseConfig) {
@@ -123,6 +143,13 @@ fn summary_table(out: &mut dyn FnMut(String), recorded: &[(String, f64)], cases:
     let (a, wltc) = (packaged_vehicle("case_a_compact_fastback_84kwh"), packaged_testcase("wltc_class3b"));
     let (run_s, steps) = summary_only(&a, &wltc, 101);
     out(format!("| packaged case_a_compact_fastback_84kwh × wltc_class3b (Rint, analytical motor, cabin HVAC) | {:.3} | {:.2} | — |", run_s * 1e3, steps as f64 / run_s / 1e6));
+    let (lane_s, lane_steps) = lane_group(&a, &wltc, 51);
+    out(format!(
+        "| lane engine (a sweep's path): four case-A masses in lock-step, builds included, per case | {:.3} | {:.2} case-steps/s | {:.2}× the scalar case A |",
+        lane_s * 1e3 / 4.0,
+        lane_steps as f64 / lane_s / 1e6,
+        lane_s / 4.0 / run_s
+    ));
     out(String::new());
     out("| building a run (`Simulation::new`: plan and native slots) | median µs |".into());
     out("|---|---|".into());

@@ -230,7 +230,9 @@ pub struct BatteryOutput {
     pub heat_w: Option<f64>,
 }
 
-pub trait BatteryModel {
+/// `Any` lets the lane engine recognise the native untabled pack behind
+/// the trait object and step four of them at once on its constants.
+pub trait BatteryModel: std::any::Any {
     fn info(&self) -> &ModelInfo;
     /// State before the first step (SoC, OCV and voltage at rest, and the
     /// limits that bound the first window).

@@ -11,6 +11,6 @@ mod solve;
 pub mod tables;
 
 pub use ecm::{Ecm2Rc, EcmParams};
-pub use rint::Rint;
+pub use rint::{Rint, RintCore, RintOutput};
 pub use solve::{current_for_power, PackLimits};
 pub use tables::{PackTable, PackTables, TableAxes};

@@ -4,6 +4,7 @@
 
 use super::solve::{current_for_power, power_limits, PackLimits};
 use super::tables::{or_table, PackTables};
+use vehron_core::lanes::Real;
 use vehron_core::{BatteryInput, BatteryModel, BatteryOutput, BatterySetup, ModelInfo, SlotError};
 
 #[derive(Debug, Clone)]
@@ -16,9 +17,64 @@ pub struct Rint {
     tables: PackTables,
     /// Pack temperature the last stated limits were read at, K.
     limit_temp_k: f64,
-    /// Without tables: the limits every lookup then returns, read once
-    /// (see [`Rint::refresh`]), so a step skips the lookups.
-    untabled: Option<PackLimits>,
+    /// Without tables: the source and the limits every lookup then
+    /// returns, read once (see [`Rint::refresh`]), so a step skips the
+    /// lookups.
+    untabled: Option<RintCore>,
+}
+
+/// The untabled Rint's constants (one case, or one lane per case): the
+/// source and the limits, which at any point are what the lookups of an
+/// untabled pack return. Its [`RintCore::step`] is the untabled
+/// [`Rint`]'s step, operation for operation, so a lane runner that holds
+/// the SoC in lanes steps four packs as each would step itself.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RintCore<T = f64> {
+    pub ocv_v: T,
+    pub r_ohm: T,
+    /// The limits as `PackTables::limits_at` returns them without tables
+    /// (its capacity and SoC window are the pack's, copied bit for bit).
+    pub lim: PackLimits<T>,
+}
+
+/// What one untabled step gives: a [`BatteryOutput`] without the heat
+/// (an Rint states none), over one case or lanes.
+#[derive(Debug, Clone, Copy)]
+pub struct RintOutput<T = f64> {
+    pub current_a: T,
+    pub terminal_voltage_v: T,
+    pub soc: T,
+    pub ocv_v: T,
+    pub loss_power_w: T,
+    pub max_discharge_power_w: T,
+    pub max_charge_power_w: T,
+}
+
+impl<T: Real> RintCore<T> {
+    /// One window from `soc` at the window-mean demand `p_w` over `dt_s`.
+    #[inline(always)]
+    pub fn step(&self, soc: T, p_w: T, dt_s: T) -> RintOutput<T> {
+        let i = current_for_power(p_w, self.ocv_v, self.r_ohm, soc, dt_s, &self.lim);
+        let soc = (soc - i * dt_s / self.lim.capacity_as).clamp(self.lim.soc_min, self.lim.soc_max);
+        self.output(i, soc)
+    }
+
+    /// The output of a step that carried `i` and left the pack at `soc`,
+    /// with the limits of the next window there.
+    #[inline(always)]
+    pub fn output(&self, i: T, soc: T) -> RintOutput<T> {
+        let (e, r) = (self.ocv_v, self.r_ohm);
+        let no_ceiling_w = T::splat(f64::INFINITY);
+        let (dis, chg) = stated_limits(e, r, soc, &self.lim, (no_ceiling_w, no_ceiling_w));
+        RintOutput { current_a: i, terminal_voltage_v: e - r * i, soc, ocv_v: e, loss_power_w: r * i * i, max_discharge_power_w: dis, max_charge_power_w: chg }
+    }
+}
+
+impl RintOutput {
+    fn battery_output(self) -> BatteryOutput {
+        let RintOutput { current_a, terminal_voltage_v, soc, ocv_v, loss_power_w, max_discharge_power_w, max_charge_power_w } = self;
+        BatteryOutput { current_a, terminal_voltage_v, soc, ocv_v, loss_power_w, max_discharge_power_w, max_charge_power_w, heat_w: None }
+    }
 }
 
 impl Rint {
@@ -52,8 +108,21 @@ impl Rint {
     /// the scalars, the power unbounded, and the limits `limits_at`
     /// computes here (the same operations, once instead of per step).
     fn refresh(mut self) -> Self {
-        self.untabled = self.tables.is_empty().then(|| self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc));
+        self.untabled = self.tables.is_empty().then(|| RintCore { ocv_v: self.ocv_v, r_ohm: self.r_ohm, lim: self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc) });
         self
+    }
+
+    /// The constants an untabled pack steps on, for a runner that holds
+    /// the SoC itself (`None` with tables).
+    pub fn untabled_core(&self) -> Option<RintCore> {
+        self.untabled
+    }
+
+    /// The state after windows stepped outside the pack through
+    /// [`RintCore::step`]: the SoC reached and the pack temperature of
+    /// the last window, as [`BatteryModel::step`] would have left them.
+    pub fn resume_at(&mut self, soc: f64, pack_temp_k: f64) {
+        (self.soc, self.limit_temp_k) = (soc, pack_temp_k);
     }
 
     /// OCV and resistance at the present SoC and `temp_k`.
@@ -64,14 +133,9 @@ impl Rint {
     /// The output of a step that carried `i` from a source `ocv_v`, `r_ohm`,
     /// with the limits of the next window at the new SoC.
     fn output(&self, i: f64, ocv_v: f64, r_ohm: f64) -> BatteryOutput {
-        let (dis, chg) = match &self.untabled {
-            Some(lim) => stated_limits(self.ocv_v, self.r_ohm, self.soc, lim, PackTables::NO_CEILINGS_W),
-            None => {
-                let (e, r) = self.source(self.limit_temp_k);
-                let lim = self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc);
-                stated_limits(e, r, self.soc, &lim, self.tables.power_ceilings_w(self.limit_temp_k, self.soc))
-            }
-        };
+        let (e, r) = self.source(self.limit_temp_k);
+        let lim = self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc);
+        let (dis, chg) = stated_limits(e, r, self.soc, &lim, self.tables.power_ceilings_w(self.limit_temp_k, self.soc));
         BatteryOutput { current_a: i, terminal_voltage_v: ocv_v - r_ohm * i, soc: self.soc, ocv_v, loss_power_w: r_ohm * i * i, max_discharge_power_w: dis, max_charge_power_w: chg, heat_w: None }
     }
 }
@@ -79,7 +143,7 @@ impl Rint {
 /// [`power_limits`] under the power tables' ceilings (discharge, charge),
 /// as [`PackTables::power_ceilings_w`] reads them.
 #[inline]
-pub(crate) fn stated_limits(e: f64, r: f64, soc: f64, lim: &PackLimits, (dis_cap, chg_cap): (f64, f64)) -> (f64, f64) {
+pub(crate) fn stated_limits<T: Real>(e: T, r: T, soc: T, lim: &PackLimits<T>, (dis_cap, chg_cap): (T, T)) -> (T, T) {
     let (dis, chg) = power_limits(e, r, soc, lim);
     (dis.min(dis_cap), chg.min(chg_cap))
 }
@@ -112,18 +176,25 @@ impl BatteryModel for Rint {
     }
 
     fn initial(&self) -> BatteryOutput {
+        if let Some(core) = &self.untabled {
+            return core.output(0.0, self.soc).battery_output();
+        }
         let (ocv, r) = self.source(self.limit_temp_k);
         self.output(0.0, ocv, r)
     }
 
     fn step(&mut self, input: &BatteryInput, _channels: &mut [f64]) -> Result<BatteryOutput, SlotError> {
-        let (p_w, lim, (ocv, r)) = match self.untabled {
-            // Clamping to (−∞, ∞) returns the demand itself, bit for bit.
-            Some(lim) => (input.power_demand_w, lim, (self.ocv_v, self.r_ohm)),
-            None => {
-                (within_power_tables(input.power_demand_w, &self.tables, self.limit_temp_k, self.soc), self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc), self.source(input.pack_temp_k))
-            }
-        };
+        // Untabled: clamping to (−∞, ∞) would return the demand itself,
+        // bit for bit, and every lookup its scalar, so the core steps on
+        // the demand and the constants directly.
+        if let Some(core) = &self.untabled {
+            let out = core.step(self.soc, input.power_demand_w, input.dt_s);
+            (self.soc, self.limit_temp_k) = (out.soc, input.pack_temp_k);
+            return Ok(out.battery_output());
+        }
+        let p_w = within_power_tables(input.power_demand_w, &self.tables, self.limit_temp_k, self.soc);
+        let lim = self.tables.limits_at(&self.lim, self.limit_temp_k, self.soc);
+        let (ocv, r) = self.source(input.pack_temp_k);
         let i = current_for_power(p_w, ocv, r, self.soc, input.dt_s, &lim);
         self.soc = (self.soc - i * input.dt_s / self.lim.capacity_as).clamp(self.lim.soc_min, self.lim.soc_max);
         self.limit_temp_k = input.pack_temp_k;

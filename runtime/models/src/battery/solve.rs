@@ -1,40 +1,50 @@
 //! The current a Thevenin source `E_eff`, `R_eff` must carry to deliver a
-//! power, and the limits that clip it.
+//! power, and the limits that clip it. Written over [`Real`], so one case
+//! (`f64`) runs exactly the operations it always has (each `if` a branch
+//! through [`Real::pick`] or a two-way select of one value) and a lane
+//! runner runs the same code on four packs at once.
 
-/// Window limits and current limits of a pack.
+use vehron_core::lanes::{Mask, Real};
+
+/// Window limits and current limits of a pack (one case, or one lane per
+/// case).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PackLimits {
-    pub capacity_as: f64,
-    pub soc_min: f64,
-    pub soc_max: f64,
-    pub max_charge_current_a: f64,
-    pub max_discharge_current_a: f64,
+pub struct PackLimits<T = f64> {
+    pub capacity_as: T,
+    pub soc_min: T,
+    pub soc_max: T,
+    pub max_charge_current_a: T,
+    pub max_discharge_current_a: T,
     /// The battery window the limits are stated for, s: the SoC headroom
     /// left is spread over it.
-    pub window_s: f64,
+    pub window_s: T,
     /// Terminal voltage window, V (`±∞` when the vehicle states none): the
     /// charge current falls as the terminal voltage reaches the maximum,
     /// the discharge current as it reaches the minimum.
-    pub max_voltage_v: f64,
-    pub min_voltage_v: f64,
+    pub max_voltage_v: T,
+    pub min_voltage_v: T,
 }
 
-impl PackLimits {
+impl<T: Real> PackLimits<T> {
     /// Highest discharge and charge current (both >= 0) a source `e_eff`
     /// behind `r_eff` may carry: the current limits and the terminal
     /// voltage window `e − r·i ∈ [min_voltage_v, max_voltage_v]`. Without
     /// a window the voltage terms are `+∞` and leave the limits as they
     /// were, bit for bit.
-    #[inline]
-    fn current_ceilings_a(&self, e_eff: f64, r_eff: f64) -> (f64, f64) {
+    #[inline(always)]
+    fn current_ceilings_a(&self, e_eff: T, r_eff: T) -> (T, T) {
         // No window (the common case): skip the two divisions per call,
-        // which cost a tenth of a native battery step.
-        if self.min_voltage_v == f64::NEG_INFINITY && self.max_voltage_v == f64::INFINITY {
+        // which cost a tenth of a native battery step. Lanes skip them
+        // when no lane has a window, and otherwise select per lane.
+        let unwindowed = self.min_voltage_v.eq(T::splat(f64::NEG_INFINITY)) & self.max_voltage_v.eq(T::splat(f64::INFINITY));
+        if !(!unwindowed).any() {
             return (self.max_discharge_current_a, self.max_charge_current_a);
         }
-        let dis = self.max_discharge_current_a.min(((e_eff - self.min_voltage_v) / r_eff).max(0.0));
-        let chg = self.max_charge_current_a.min(((self.max_voltage_v - e_eff) / r_eff).max(0.0));
-        (dis, chg)
+        let zero = T::splat(0.0);
+        let dis = self.max_discharge_current_a.min(((e_eff - self.min_voltage_v) / r_eff).max(zero));
+        let chg = self.max_charge_current_a.min(((self.max_voltage_v - e_eff) / r_eff).max(zero));
+        // One case gets here only with a window (a select it folds away).
+        (T::select(unwindowed, self.max_discharge_current_a, dis), T::select(unwindowed, self.max_charge_current_a, chg))
     }
 }
 
@@ -42,24 +52,20 @@ impl PackLimits {
 /// current limits and the terminal voltage window, to no discharge at
 /// soc_min / no charge at soc_max, and to the SoC headroom left in this
 /// step.
-#[inline]
-pub fn current_for_power(p_w: f64, e_eff: f64, r_eff: f64, soc: f64, dt_s: f64, lim: &PackLimits) -> f64 {
-    let disc = e_eff * e_eff - 4.0 * r_eff * p_w;
-    let mut i = if disc < 0.0 { e_eff / (2.0 * r_eff) } else { 2.0 * p_w / (e_eff + disc.sqrt()) };
+///
+/// Lanes: the clamp skips `f64::clamp`'s order check, so a lane runner
+/// takes only packs whose current limits are >= 0 (the bounds are then
+/// `-chg <= 0 <= dis` at any operating point).
+#[inline(always)]
+pub fn current_for_power<T: Real>(p_w: T, e_eff: T, r_eff: T, soc: T, dt_s: T, lim: &PackLimits<T>) -> T {
+    let (zero, two) = (T::splat(0.0), T::splat(2.0));
+    let disc = e_eff * e_eff - T::splat(4.0) * r_eff * p_w;
+    let mut i = T::pick(disc.lt(zero), || e_eff / (two * r_eff), || two * p_w / (e_eff + disc.sqrt()));
     let (dis_a, chg_a) = lim.current_ceilings_a(e_eff, r_eff);
     i = i.clamp(-chg_a, dis_a);
-    if soc <= lim.soc_min && i > 0.0 {
-        i = 0.0;
-    }
-    if soc >= lim.soc_max && i < 0.0 {
-        i = 0.0;
-    }
-    if i > 0.0 {
-        i = i.min((soc - lim.soc_min) * lim.capacity_as / dt_s);
-    } else if i < 0.0 {
-        i = i.max((soc - lim.soc_max) * lim.capacity_as / dt_s);
-    }
-    i
+    i = T::select(soc.le(lim.soc_min) & i.gt(zero), zero, i);
+    i = T::select(soc.ge(lim.soc_max) & i.lt(zero), zero, i);
+    T::pick(i.gt(zero), || i.min((soc - lim.soc_min) * lim.capacity_as / dt_s), || T::pick(i.lt(zero), || i.max((soc - lim.soc_max) * lim.capacity_as / dt_s), || i))
 }
 
 /// Power the pack can deliver and accept over the next window at its
@@ -67,15 +73,16 @@ pub fn current_for_power(p_w: f64, e_eff: f64, r_eff: f64, soc: f64, dt_s: f64, 
 /// applies — the current limit, the voltage window, the peak-power
 /// current and the SoC headroom over `window_s` — so a demand within them
 /// is met in full.
-#[inline]
-pub fn power_limits(e_eff: f64, r_eff: f64, soc: f64, lim: &PackLimits) -> (f64, f64) {
-    let headroom_dis_a = ((soc - lim.soc_min) * lim.capacity_as / lim.window_s).max(0.0);
-    let headroom_chg_a = ((lim.soc_max - soc) * lim.capacity_as / lim.window_s).max(0.0);
+#[inline(always)]
+pub fn power_limits<T: Real>(e_eff: T, r_eff: T, soc: T, lim: &PackLimits<T>) -> (T, T) {
+    let zero = T::splat(0.0);
+    let headroom_dis_a = ((soc - lim.soc_min) * lim.capacity_as / lim.window_s).max(zero);
+    let headroom_chg_a = ((lim.soc_max - soc) * lim.capacity_as / lim.window_s).max(zero);
     let (dis_a, chg_a) = lim.current_ceilings_a(e_eff, r_eff);
-    let id = dis_a.min(e_eff / (2.0 * r_eff)).min(headroom_dis_a);
-    let dis = if soc <= lim.soc_min { 0.0 } else { (e_eff - r_eff * id) * id };
+    let id = dis_a.min(e_eff / (T::splat(2.0) * r_eff)).min(headroom_dis_a);
+    let dis = T::pick(soc.le(lim.soc_min), || zero, || (e_eff - r_eff * id) * id);
     let ic = chg_a.min(headroom_chg_a);
-    let chg = if soc >= lim.soc_max { 0.0 } else { (e_eff + r_eff * ic) * ic };
+    let chg = T::pick(soc.ge(lim.soc_max), || zero, || (e_eff + r_eff * ic) * ic);
     (dis, chg)
 }
 
@@ -145,6 +152,38 @@ mod tests {
                 let i = current_for_power(p, 360.0, 0.08, soc, 0.5, &lim());
                 let delivered = (360.0 - 0.08 * i) * i;
                 assert!((delivered - p).abs() <= 1e-6 * p.abs().max(1.0), "soc {soc}: {delivered} of {p}");
+            }
+        }
+    }
+
+    /// Four packs in lanes, one with a voltage window: each lane is that
+    /// pack's scalar result, bit for bit, at the SoC edges and past the
+    /// peak power (a negative discriminant).
+    #[test]
+    fn lanes_are_the_scalar_packs() {
+        use vehron_core::lanes::F64x4;
+        let packs = [lim(), PackLimits { max_voltage_v: 380.0, min_voltage_v: 340.0, ..lim() }, PackLimits { capacity_as: 60.0 * 3600.0, ..lim() }, PackLimits { max_charge_current_a: 0.0, ..lim() }];
+        let l = |f: fn(&PackLimits) -> f64| F64x4::from_fn(|i| f(&packs[i]));
+        let lanes = PackLimits {
+            capacity_as: l(|p| p.capacity_as),
+            soc_min: l(|p| p.soc_min),
+            soc_max: l(|p| p.soc_max),
+            max_charge_current_a: l(|p| p.max_charge_current_a),
+            max_discharge_current_a: l(|p| p.max_discharge_current_a),
+            window_s: l(|p| p.window_s),
+            max_voltage_v: l(|p| p.max_voltage_v),
+            min_voltage_v: l(|p| p.min_voltage_v),
+        };
+        let (e, r) = (F64x4([360.0, 360.0, 350.0, 370.0]), F64x4([0.08, 0.08, 0.05, 0.1]));
+        for soc in [0.5, 0.05, 0.049, 0.98, 0.9799999] {
+            for p_w in [20e3, -15e3, 0.0, 1e9, -1e9, 1.0] {
+                let i = current_for_power(F64x4::splat(p_w), e, r, F64x4::splat(soc), F64x4::splat(0.5), &lanes);
+                let (dis, chg) = power_limits(e, r, F64x4::splat(soc), &lanes);
+                for (k, pack) in packs.iter().enumerate() {
+                    let scalar_i = current_for_power(p_w, e.0[k], r.0[k], soc, 0.5, pack);
+                    let (scalar_dis, scalar_chg) = power_limits(e.0[k], r.0[k], soc, pack);
+                    assert_eq!([i.0[k], dis.0[k], chg.0[k]].map(f64::to_bits), [scalar_i, scalar_dis, scalar_chg].map(f64::to_bits), "pack {k} soc {soc} p {p_w}");
+                }
             }
         }
     }

@@ -8,7 +8,9 @@
 //! no charger or charging window, no pack conditioning, no model channels.
 //! The battery, HVAC and thermal modules may be any: they act on a slow
 //! window, per lane, through the lane's own [`Simulation`] methods (the
-//! scalar code itself). The master step is the generic model code
+//! scalar code itself) — except a native untabled Rint pack, whose window
+//! steps in lanes ([`pack`]: the model's own code at `F64x4`) when every
+//! case of the group has one (such cases are grouped together). The master step is the generic model code
 //! (`road_load`, `Reducer`, `MotorCore`, `twin_output`, `RegenParams::step`)
 //! at `F64x4`; the engine's stages around it (powertrain, books) are
 //! written again here for lanes ([`step`]), branch by branch as selects.
@@ -21,6 +23,7 @@
 //! other lanes carry on. A case not on the common path runs on the scalar
 //! engine from the start, as does every case on a CPU without AVX2.
 
+mod pack;
 mod state;
 mod step;
 
@@ -42,30 +45,61 @@ pub type CaseOutcome = Result<Result<RunResult, RunError>, SlotLoadError>;
 /// where they can be; each outcome is what
 /// `Simulation::new(v, t, slots)?.run(Recorder::none(), ..)` gives.
 pub fn run_cases(vehicles: &[&VehicleConfig], t: &TestcaseConfig, slots: &dyn SlotFactory) -> Vec<CaseOutcome> {
-    let mut out: Vec<Option<CaseOutcome>> = vehicles.iter().map(|_| None).collect();
-    let mut ready: Vec<(usize, Simulation)> = Vec::new();
+    run_cases_by_path(vehicles, t, slots).into_iter().map(|(o, _)| o).collect()
+}
+
+/// Which engine gave a case's outcome.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CasePath {
+    /// The lock-step, to its stop.
+    Lanes,
+    /// The scalar engine, after its lane left the lock-step.
+    Rerun,
+    /// The scalar engine from the start (or no run: the case failed to build).
+    Scalar,
+}
+
+/// [`run_cases`] with the path each outcome took, for tests that hold
+/// the lock-step to covering what it should.
+#[doc(hidden)]
+pub fn run_cases_by_path(vehicles: &[&VehicleConfig], t: &TestcaseConfig, slots: &dyn SlotFactory) -> Vec<(CaseOutcome, CasePath)> {
+    let mut out: Vec<Option<(CaseOutcome, CasePath)>> = vehicles.iter().map(|_| None).collect();
+    // Cases whose packs step in lanes are grouped apart from the others,
+    // so a group either steps every battery in lanes or none.
+    let (mut packs_ready, mut ready): (Vec<Numbered>, Vec<Numbered>) = (Vec::new(), Vec::new());
     for (i, v) in vehicles.iter().enumerate() {
         match Simulation::new(v, t, slots) {
-            Err(e) => out[i] = Some(Err(e)),
+            Err(e) => out[i] = Some((Err(e), CasePath::Scalar)),
+            Ok(sim) if avx2() && lane_ready(&sim) && pack::native_rint(&sim).is_some() => packs_ready.push((i, sim)),
             Ok(sim) if avx2() && lane_ready(&sim) => ready.push((i, sim)),
-            Ok(sim) => out[i] = Some(Ok(scalar(sim))),
+            Ok(sim) => out[i] = Some((Ok(scalar(sim)), CasePath::Scalar)),
         }
     }
-    while !ready.is_empty() {
-        let group: Vec<(usize, Simulation)> = ready.drain(..ready.len().min(LANES)).collect();
+    let mut groups: Vec<Vec<Numbered>> = Vec::new();
+    for mut cases in [packs_ready, ready] {
+        while !cases.is_empty() {
+            groups.push(cases.drain(..cases.len().min(LANES)).collect());
+        }
+    }
+    for group in groups {
         let (ids, sims): (Vec<usize>, Vec<Simulation>) = group.into_iter().unzip();
+        // Some only where every case of the group has a native pack.
+        let cores: Option<Vec<_>> = sims.iter().map(pack::native_rint).collect();
         // SAFETY: only cases of CPUs seen to support AVX2 are `ready`.
-        let results = unsafe { step::run_avx2(sims) };
+        let results = unsafe { step::run_avx2(sims, cores) };
         for (id, r) in ids.into_iter().zip(results) {
             // A lane that left the lock-step runs again on the scalar engine.
             out[id] = Some(match r {
-                Some(r) => Ok(Ok(r)),
-                None => Simulation::new(vehicles[id], t, slots).map(scalar),
+                Some(r) => (Ok(Ok(r)), CasePath::Lanes),
+                None => (Simulation::new(vehicles[id], t, slots).map(scalar), CasePath::Rerun),
             });
         }
     }
     out.into_iter().map(|o| o.expect("every case has an outcome")).collect()
 }
+
+/// A built case with its place in the caller's list.
+type Numbered = (usize, Simulation);
 
 fn scalar(sim: Simulation) -> Result<RunResult, RunError> {
     sim.run(Recorder::none(), &mut |_, _| {})
@@ -107,6 +141,13 @@ pub fn lane_ready(s: &Simulation) -> bool {
         && p.road.coastdown.is_none()
         && !s.fed.charging
         && !s.fed.conditioning
+}
+
+/// Whether a built case's battery window steps in lanes when its group
+/// has only such cases (a native untabled Rint, [`pack`]); other cases
+/// on the common path step their battery through their own slot.
+pub fn pack_in_lanes(s: &Simulation) -> bool {
+    pack::native_rint(s).is_some()
 }
 
 /// `x` with lane `i` replaced by `v`.

@@ -75,6 +75,18 @@ lane_record!(
     }
 );
 
+lane_record!(
+    /// The bus channels a native pack's window writes besides `soc` (which
+    /// [`HotBus`] holds): lanes of the vectorised battery only.
+    PackBus of Bus { i_batt_a, v_batt_v, v_ocv_v, p_batt_w, p_batt_loss_w }
+);
+
+lane_record!(
+    /// The accounts a battery window books besides `regen_j` (which
+    /// [`HotBooks`] holds): lanes of the vectorised battery only.
+    PackBooks of EnergyLedger { battery_terminal_j, battery_loss_j, unserved_j, regen_refused_j, charge_j, charge_refused_j }
+);
+
 /// The battery window's sums, lane by lane, added in the order
 /// [`vehron_core::Window::push`] adds them (its charge power is +0 on the
 /// common path, and so is its sum).

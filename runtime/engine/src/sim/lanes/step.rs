@@ -4,6 +4,7 @@
 //! `motor_input`, `powertrain`, `limit` where it does not bind, `books`)
 //! on the common path, each branch a select; keep the two in step.
 
+use super::pack::{LimitLanes, PackLanes};
 use super::state::*;
 use super::with_lane;
 use crate::record::{Recorder, RunResult, IDLE_SPEED_MS};
@@ -12,20 +13,21 @@ use crate::sim::run::{Ended, Stops};
 use crate::sim::{stages, HvacSample, Simulation};
 use vehron_core::lanes::{F64x4, M64x4, Real, LANES};
 use vehron_core::{Bus, Window};
+use vehron_models::battery::RintCore;
 use vehron_models::dynamics::road_load;
 use vehron_models::motor_slot::twin_output;
 
 /// [`run`] compiled for AVX2, so each lane operation is one ymm instruction.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-pub(super) fn run_avx2(sims: Vec<Simulation>) -> Vec<Option<RunResult>> {
-    run(sims)
+pub(super) fn run_avx2(sims: Vec<Simulation>, cores: Option<Vec<RintCore>>) -> Vec<Option<RunResult>> {
+    run(sims, cores)
 }
 
 /// Non-x86 builds never take the lane path ([`super::run_cases`] checks).
 #[cfg(not(target_arch = "x86_64"))]
-pub(super) unsafe fn run_avx2(sims: Vec<Simulation>) -> Vec<Option<RunResult>> {
-    run(sims)
+pub(super) unsafe fn run_avx2(sims: Vec<Simulation>, cores: Option<Vec<RintCore>>) -> Vec<Option<RunResult>> {
+    run(sims, cores)
 }
 
 /// Which lanes still hold their case; a lane whose case leaves the common
@@ -47,16 +49,18 @@ impl Live {
 }
 
 /// Up to [`LANES`] cases of one testcase to their stop; `None` for a case
-/// whose lane left the lock-step.
+/// whose lane left the lock-step. With `cores` (each case's native
+/// untabled Rint, [`super::pack::native_rint`]) the battery steps in
+/// lanes; without, per lane through each case's slot.
 #[inline(always)]
-fn run(mut sims: Vec<Simulation>) -> Vec<Option<RunResult>> {
+fn run(mut sims: Vec<Simulation>, cores: Option<Vec<RintCore>>) -> Vec<Option<RunResult>> {
     let n = sims.len();
     let mut live = Live(std::array::from_fn(|i| i < n));
     let p = Params::of(&sims);
     let mut bus = HotBus::load(|i| sims[i.min(n - 1)].bus);
     let mut books = HotBooks::load(|i| sims[i.min(n - 1)].ledger);
-    let mut lim_dis = lanes(&sims, |s| s.limits.discharge_w);
-    let mut lim_chg = lanes(&sims, |s| s.limits.charge_w);
+    let mut lim = LimitLanes { discharge_w: lanes(&sims, |s| s.limits.discharge_w), charge_w: lanes(&sims, |s| s.limits.charge_w) };
+    let mut packs = cores.map(|c| PackLanes::of(&sims, &c));
     let heat_of = |s: &Simulation| HeatSample::of(&s.bus, &s.pack_heat);
     let mut pack =
         PackHeatLanes { abs_current_a: lanes(&sims, |s| heat_of(s).abs_current_a), model_heat_w: lanes(&sims, |s| heat_of(s).model_heat_w), pack_heat_w: lanes(&sims, |s| heat_of(s).pack_heat_w) };
@@ -135,7 +139,7 @@ fn run(mut sims: Vec<Simulation>) -> Vec<Option<RunResult>> {
         // limits: a lane where one binds leaves (its charger and
         // conditioning powers are +0, added as the bus adds them)
         let demand_w = bus.p_drive_w + bus.p_hvac_w + bus.p_aux_w + zero - bus.p_regen_w - zero;
-        live.drop_where((demand_w.gt(lim_dis) & drive_w.gt(zero)) | demand_w.lt(-lim_chg));
+        live.drop_where((demand_w.gt(lim.discharge_w) & drive_w.gt(zero)) | demand_w.lt(-lim.charge_w));
         // books (an account gains +0 where its branch is not taken, which
         // leaves it as it was: it starts at +0 and never holds −0)
         books.aero_j += r.f_aero_n * r.v_avg_ms * dtv;
@@ -167,21 +171,27 @@ fn run(mut sims: Vec<Simulation>) -> Vec<Option<RunResult>> {
         bat.regen_w += bus.p_regen_w;
         bat.count += 1;
         if acts.battery_closes {
-            for i in live.lanes() {
-                let s = &mut sims[i];
-                s.ledger.regen_j = books.regen_j.0[i];
-                s.bat_win = Window::from_sum(BatterySample { demand_w: bat.demand_w.0[i], regen_w: bat.regen_w.0[i], charge_w: 0.0 }, bat.count);
-                if s.battery_step(k).is_err() || !battery_finite(s) {
-                    live.0[i] = false;
+            if let Some(packs) = &mut packs {
+                // Every lane's pack at once: the model's own step at `F64x4`.
+                live.drop_where(packs.step(&bat, dt, &mut bus, &mut books, &mut lim, &mut pack));
+            } else {
+                // Each lane through its own slot (the scalar code).
+                for i in live.lanes() {
+                    let s = &mut sims[i];
+                    s.ledger.regen_j = books.regen_j.0[i];
+                    s.bat_win = Window::from_sum(BatterySample { demand_w: bat.demand_w.0[i], regen_w: bat.regen_w.0[i], charge_w: 0.0 }, bat.count);
+                    if s.battery_step(k).is_err() || !battery_finite(s) {
+                        live.0[i] = false;
+                    }
+                    books.regen_j = with_lane(books.regen_j, i, s.ledger.regen_j);
+                    bus.soc = with_lane(bus.soc, i, s.bus.soc);
+                    lim.discharge_w = with_lane(lim.discharge_w, i, s.limits.discharge_w);
+                    lim.charge_w = with_lane(lim.charge_w, i, s.limits.charge_w);
+                    let h = heat_of(s);
+                    pack.abs_current_a = with_lane(pack.abs_current_a, i, h.abs_current_a);
+                    pack.model_heat_w = with_lane(pack.model_heat_w, i, h.model_heat_w);
+                    pack.pack_heat_w = with_lane(pack.pack_heat_w, i, h.pack_heat_w);
                 }
-                books.regen_j = with_lane(books.regen_j, i, s.ledger.regen_j);
-                bus.soc = with_lane(bus.soc, i, s.bus.soc);
-                lim_dis = with_lane(lim_dis, i, s.limits.discharge_w);
-                lim_chg = with_lane(lim_chg, i, s.limits.charge_w);
-                let h = heat_of(s);
-                pack.abs_current_a = with_lane(pack.abs_current_a, i, h.abs_current_a);
-                pack.model_heat_w = with_lane(pack.model_heat_w, i, h.model_heat_w);
-                pack.pack_heat_w = with_lane(pack.pack_heat_w, i, h.pack_heat_w);
             }
             bat = BatterySums::default();
         }
@@ -244,6 +254,9 @@ fn run(mut sims: Vec<Simulation>) -> Vec<Option<RunResult>> {
         bus.store(i, &mut s.bus);
         (s.bus.v_ms, s.bus.target_v_ms, s.bus.a_ms2, s.bus.distance_m, s.bus.grade_rad) = (shared.v_ms, shared.target_v_ms, shared.a_ms2, shared.distance_m, shared.grade_rad);
         books.store(i, &mut s.ledger);
+        if let Some(packs) = &packs {
+            packs.store(i, &lim, &mut s);
+        }
         s.bat_win = Window::from_sum(BatterySample { demand_w: bat.demand_w.0[i], regen_w: bat.regen_w.0[i], charge_w: 0.0 }, bat.count);
         s.heat_win = Window::from_sum(heat_lane(&heat, i), heat.count);
         s.cool_win = Window::from_sum(CoolSample { t_batt_k: cool.t_batt_k.0[i], t_motor_k: cool.t_motor_k.0[i] }, cool.count);

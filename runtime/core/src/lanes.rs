@@ -300,17 +300,11 @@ impl Real for F64x4 {
     }
     #[inline(always)]
     fn clamp(self, lo: Self, hi: Self) -> Self {
-        // `f64::clamp`'s body after its assert, lane by lane.
-        let mut r = self.0;
-        for ((x, lo), hi) in r.iter_mut().zip(lo.0).zip(hi.0) {
-            if *x < lo {
-                *x = lo;
-            }
-            if *x > hi {
-                *x = hi;
-            }
-        }
-        F64x4(r)
+        // `f64::clamp`'s body after its assert (`if x < lo { x = lo }`,
+        // then `if x > hi { x = hi }`) as two compare-and-blends, so it
+        // vectorises: a NaN fails both tests and stays, as there.
+        let x = Self::select(self.lt(lo), lo, self);
+        Self::select(x.gt(hi), hi, x)
     }
     #[inline(always)]
     fn lt(self, o: Self) -> M64x4 {

@@ -145,7 +145,7 @@ fn summary_table(out: &mut dyn FnMut(String), recorded: &[(String, f64)], cases:
     out(format!("| packaged case_a_compact_fastback_84kwh × wltc_class3b (Rint, analytical motor, cabin HVAC) | {:.3} | {:.2} | — |", run_s * 1e3, steps as f64 / run_s / 1e6));
     let (lane_s, lane_steps) = lane_group(&a, &wltc, 51);
     out(format!(
-        "| lane engine (a sweep's path): four case-A masses in lock-step, builds included, per case | {:.3} | {:.2} case-steps/s | {:.2}× the scalar case A |",
+        "| lane engine (a sweep's path): four case-A masses in lock-step, builds included, per case | {:.3} | {:.2} (case-steps) | {:.2}× the scalar case A |",
         lane_s * 1e3 / 4.0,
         lane_steps as f64 / lane_s / 1e6,
         lane_s / 4.0 / run_s

@@ -159,8 +159,9 @@ pub struct F64x4(pub [f64; LANES]);
 pub struct M64x4(pub [u64; LANES]);
 
 impl M64x4 {
+    /// Lane `i` holds `f(i)`.
     #[inline(always)]
-    fn of(f: impl Fn(usize) -> bool) -> Self {
+    pub fn of(f: impl Fn(usize) -> bool) -> Self {
         let mut m = [0u64; LANES];
         for (i, w) in m.iter_mut().enumerate() {
             *w = if f(i) { u64::MAX } else { 0 };

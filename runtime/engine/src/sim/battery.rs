@@ -2,6 +2,7 @@
 //! delivered what it promised), then the thermal trends.
 
 use super::stages::Limits;
+use vehron_core::lanes::Real;
 use vehron_core::*;
 use vehron_models::thermal::ThermalParams;
 
@@ -113,15 +114,7 @@ pub(super) fn book_window(l: &mut EnergyLedger, mean: &BatterySample, out: &Batt
 /// soc_min, say), and the engine bounds the next window by the new limit.
 /// Over-delivery is never excused.
 pub(super) fn broken_promise(demand_w: f64, delivered_w: f64, bound: Limits, stated: Limits) -> Option<String> {
-    // A power that overflowed is the finiteness check's to name.
-    let within = demand_w <= bound.discharge_w && demand_w >= -bound.charge_w && delivered_w.is_finite();
-    let tol_w = (0.01 * demand_w.abs()).max(10.0);
-    if !within || (delivered_w - demand_w).abs() <= tol_w {
-        return None;
-    }
-    let short = delivered_w.abs() < demand_w.abs();
-    let now_limit_w = if demand_w >= 0.0 { stated.discharge_w } else { stated.charge_w };
-    if short && now_limit_w < demand_w.abs() - tol_w {
+    if !promise_broken(demand_w, delivered_w, bound, stated) {
         return None;
     }
     let side = if demand_w >= 0.0 { "discharge" } else { "charge" };
@@ -131,6 +124,21 @@ pub(super) fn broken_promise(demand_w: f64, delivered_w: f64, bound: Limits, sta
         demand_w,
         if demand_w >= 0.0 { bound.discharge_w } else { bound.charge_w }
     ))
+}
+
+/// The decision of [`broken_promise`], for one case or lanes of cases
+/// (the lane engine's battery window takes it for every lane at once).
+#[inline(always)]
+pub(super) fn promise_broken<T: Real>(demand_w: T, delivered_w: T, bound: Limits<T>, stated: Limits<T>) -> T::Mask {
+    let zero = T::splat(0.0);
+    // A power that overflowed is the finiteness check's to name.
+    let within = demand_w.le(bound.discharge_w) & demand_w.ge(-bound.charge_w) & delivered_w.is_finite();
+    let tol_w = (T::splat(0.01) * demand_w.abs()).max(T::splat(10.0));
+    let kept = (delivered_w - demand_w).abs().le(tol_w);
+    let short = delivered_w.abs().lt(demand_w.abs());
+    let now_limit_w = T::select(demand_w.ge(zero), stated.discharge_w, stated.charge_w);
+    let excused = short & now_limit_w.lt(demand_w.abs() - tol_w);
+    within & !kept & !excused
 }
 
 #[cfg(test)]

@@ -194,11 +194,11 @@ pub(super) fn powertrain(plan: &Plan, r: &RoadLoad, input: &MotorInput, m: &Moto
 }
 
 /// What the battery stated it can deliver (+) and accept over the
-/// window it bounds, W, both >= 0.
+/// window it bounds, W, both >= 0; for one case or lanes of cases.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct Limits {
-    pub discharge_w: f64,
-    pub charge_w: f64,
+pub(super) struct Limits<T = f64> {
+    pub discharge_w: T,
+    pub charge_w: T,
 }
 
 impl Limits {

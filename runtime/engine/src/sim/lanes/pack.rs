@@ -10,8 +10,8 @@
 //! the scalar engine would step, so a factory's choice cannot be guessed
 //! wrong); any other battery keeps the per-lane path through its slot.
 
-use super::state::{lanes, BatterySums, HotBooks, HotBus, PackBooks, PackBus, PackHeatLanes};
-use crate::sim::battery::PackHeat;
+use super::state::{lanes, nth, BatterySums, HotBooks, HotBus, PackBooks, PackBus, PackHeatLanes};
+use crate::sim::battery::{promise_broken, PackHeat};
 use crate::sim::stages::Limits;
 use crate::sim::Simulation;
 use vehron_core::lanes::{F64x4, M64x4, Real};
@@ -26,13 +26,6 @@ pub(super) fn native_rint(s: &Simulation) -> Option<RintCore> {
     let core = any.downcast_ref::<Rint>()?.untabled_core()?;
     let l = &core.lim;
     (l.max_charge_current_a >= 0.0 && l.max_discharge_current_a >= 0.0 && l.soc_min <= l.soc_max).then_some(core)
-}
-
-/// The lanes' battery limits, as `Simulation::limits` holds them.
-#[derive(Clone, Copy)]
-pub(super) struct LimitLanes {
-    pub discharge_w: F64x4,
-    pub charge_w: F64x4,
 }
 
 /// Four packs' constants and what their windows write that the master
@@ -50,7 +43,7 @@ pub(super) struct PackLanes {
 impl PackLanes {
     /// `cores[i]` is [`native_rint`] of `sims[i]`.
     pub fn of(sims: &[Simulation], cores: &[RintCore]) -> Self {
-        let c = |f: fn(&RintCore) -> f64| F64x4::from_fn(|i| f(&cores[i.min(cores.len() - 1)]));
+        let c = |f: fn(&RintCore) -> f64| lanes(cores, f);
         let lim = PackLimits {
             capacity_as: c(|x| x.lim.capacity_as),
             soc_min: c(|x| x.lim.soc_min),
@@ -61,11 +54,10 @@ impl PackLanes {
             max_voltage_v: c(|x| x.lim.max_voltage_v),
             min_voltage_v: c(|x| x.lim.min_voltage_v),
         };
-        let n = sims.len();
         Self {
             core: RintCore { ocv_v: c(|x| x.ocv_v), r_ohm: c(|x| x.r_ohm), lim },
-            bus: PackBus::load(|i| sims[i.min(n - 1)].bus),
-            books: PackBooks::load(|i| sims[i.min(n - 1)].ledger),
+            bus: PackBus::load(|i| nth(sims, i).bus),
+            books: PackBooks::load(|i| nth(sims, i).ledger),
             pack_temp_k: lanes(sims, |s| s.bus.t_batt_k),
             steps: 0,
         }
@@ -75,7 +67,7 @@ impl PackLanes {
     /// master steps of `dt_s`; returns the lanes whose scalar step would
     /// have failed (their other results are then meaningless).
     #[inline(always)]
-    pub fn step(&mut self, sums: &BatterySums, dt_s: f64, hot: &mut HotBus, books: &mut HotBooks, lim: &mut LimitLanes, heat: &mut PackHeatLanes) -> M64x4 {
+    pub fn step(&mut self, sums: &BatterySums, dt_s: f64, hot: &mut HotBus, books: &mut HotBooks, lim: &mut Limits<F64x4>, heat: &mut PackHeatLanes) -> M64x4 {
         let zero = F64x4::splat(0.0);
         // `Window::take`'s mean and the window's length.
         let k = F64x4::splat(1.0 / f64::from(sums.count));
@@ -89,8 +81,8 @@ impl PackLanes {
         let sum = o.current_a + o.terminal_voltage_v + o.soc + o.ocv_v + o.loss_power_w + o.max_discharge_power_w + o.max_charge_power_w;
         let ok = sum.is_finite() & o.soc.ge(zero) & o.soc.le(F64x4::splat(1.0)) & o.terminal_voltage_v.ge(zero) & o.ocv_v.gt(zero) & o.max_discharge_power_w.ge(zero) & o.max_charge_power_w.ge(zero);
         let delivered_w = o.terminal_voltage_v * o.current_a;
-        let stated = LimitLanes { discharge_w: o.max_discharge_power_w, charge_w: o.max_charge_power_w };
-        let broken = broken_promise(demand_w, delivered_w, *lim, stated);
+        let stated = Limits { discharge_w: o.max_discharge_power_w, charge_w: o.max_charge_power_w };
+        let broken = promise_broken(demand_w, delivered_w, *lim, stated);
         *lim = stated;
         book_window(&mut self.books, &mut books.regen_j, demand_w, regen_w, delivered_w, o.loss_power_w, dtw);
         hot.soc = o.soc;
@@ -107,7 +99,7 @@ impl PackLanes {
     /// Lane `i`'s pack state into its simulation (after the master
     /// step's lanes are stored there), so its flush and result continue
     /// as if its own pack had stepped every window.
-    pub fn store(&self, i: usize, lim: &LimitLanes, s: &mut Simulation) {
+    pub fn store(&self, i: usize, lim: &Limits<F64x4>, s: &mut Simulation) {
         self.bus.store(i, &mut s.bus);
         self.books.store(i, &mut s.ledger);
         s.limits = Limits { discharge_w: lim.discharge_w.0[i], charge_w: lim.charge_w.0[i] };
@@ -142,20 +134,6 @@ fn book_window(l: &mut PackBooks, regen_j: &mut F64x4, demand_w: F64x4, regen_w:
     l.regen_refused_j += from_regen_j;
     l.charge_j -= rest_j;
     l.charge_refused_j += rest_j;
-}
-
-/// `battery::broken_promise`'s decision per lane (its message is the
-/// scalar run's to give, when the lane runs again there).
-#[inline(always)]
-fn broken_promise(demand_w: F64x4, delivered_w: F64x4, bound: LimitLanes, stated: LimitLanes) -> M64x4 {
-    let zero = F64x4::splat(0.0);
-    let within = demand_w.le(bound.discharge_w) & demand_w.ge(-bound.charge_w) & delivered_w.is_finite();
-    let tol_w = (F64x4::splat(0.01) * demand_w.abs()).max(F64x4::splat(10.0));
-    let kept = (delivered_w - demand_w).abs().le(tol_w);
-    let short = delivered_w.abs().lt(demand_w.abs());
-    let now_limit_w = F64x4::select(demand_w.ge(zero), stated.discharge_w, stated.charge_w);
-    let excused = short & now_limit_w.lt(demand_w.abs() - tol_w);
-    within & !kept & !excused
 }
 
 #[cfg(test)]
@@ -212,8 +190,8 @@ mod tests {
             for bound in limits {
                 for stated in limits {
                     for d in delivered.chunks(LANES) {
-                        let lanes_of = |(dis, chg): (f64, f64)| LimitLanes { discharge_w: F64x4::splat(dis), charge_w: F64x4::splat(chg) };
-                        let m = broken_promise(F64x4::splat(demand_w), F64x4::from_fn(|i| d[i]), lanes_of(bound), lanes_of(stated));
+                        let lanes_of = |(dis, chg): (f64, f64)| Limits { discharge_w: F64x4::splat(dis), charge_w: F64x4::splat(chg) };
+                        let m = promise_broken(F64x4::splat(demand_w), F64x4::from_fn(|i| d[i]), lanes_of(bound), lanes_of(stated));
                         for (i, &delivered_w) in d.iter().enumerate() {
                             let limits_of = |(discharge_w, charge_w): (f64, f64)| Limits { discharge_w, charge_w };
                             let scalar = battery::broken_promise(demand_w, delivered_w, limits_of(bound), limits_of(stated)).is_some();

@@ -13,10 +13,15 @@ use vehron_models::motor::MotorCore;
 use vehron_models::reducer::Reducer;
 use vehron_models::regen::RegenParams;
 
-/// Lane `i`'s value of `f` over the cases; lanes past the last case
-/// repeat it (they are computed and thrown away).
-pub(super) fn lanes(sims: &[Simulation], f: impl Fn(&Simulation) -> f64) -> F64x4 {
-    F64x4::from_fn(|i| f(&sims[i.min(sims.len() - 1)]))
+/// Lane `i`'s item of a group: lanes past the last case repeat it (they
+/// are computed and thrown away).
+pub(super) fn nth<S>(items: &[S], i: usize) -> &S {
+    &items[i.min(items.len() - 1)]
+}
+
+/// `f` of each lane's item ([`nth`]) as lanes.
+pub(super) fn lanes<S>(items: &[S], f: impl Fn(&S) -> f64) -> F64x4 {
+    F64x4::from_fn(|i| f(nth(items, i)))
 }
 
 /// Declares a record of `F64x4` fields mirroring fields of `$target`,
@@ -142,11 +147,14 @@ pub(super) struct Params {
 impl Params {
     pub fn of(sims: &[Simulation]) -> Self {
         let l = |f: fn(&Simulation) -> f64| lanes(sims, f);
-        let motor = |s: &Simulation| match &s.motor {
-            MotorSlot::Native(m) => m.params().core(),
-            MotorSlot::Model(_) => unreachable!("lane runs take the native motor only"),
-        };
-        let set: [bool; LANES] = std::array::from_fn(|i| motor(&sims[i.min(sims.len() - 1)]).regen_efficiency_set);
+        let cores: Vec<MotorCore> = sims
+            .iter()
+            .map(|s| match &s.motor {
+                MotorSlot::Native(m) => m.params().core(),
+                MotorSlot::Model(_) => unreachable!("lane runs take the native motor only"),
+            })
+            .collect();
+        let m = |f: fn(&MotorCore) -> f64| lanes(&cores, f);
         Params {
             road: RoadLoadTerms {
                 weight_n: l(|s| s.road_terms.weight_n),
@@ -160,18 +168,18 @@ impl Params {
             rolling_speed_coeff_s_per_m: l(|s| s.plan.road.rolling_speed_coeff_s_per_m),
             reducer: Reducer { ratio: l(|s| s.plan.reducer.ratio), efficiency: l(|s| s.plan.reducer.efficiency), wheel_radius_m: l(|s| s.plan.reducer.wheel_radius_m) },
             motor: MotorCore {
-                peak_power_w: lanes(sims, |s| motor(s).peak_power_w),
-                peak_torque_nm: lanes(sims, |s| motor(s).peak_torque_nm),
-                max_speed_rads: lanes(sims, |s| motor(s).max_speed_rads),
-                base_speed_rads: lanes(sims, |s| motor(s).base_speed_rads),
-                regen_power_w: lanes(sims, |s| motor(s).regen_power_w),
-                regen_torque_nm: lanes(sims, |s| motor(s).regen_torque_nm),
-                base_efficiency: lanes(sims, |s| motor(s).base_efficiency),
-                min_efficiency: lanes(sims, |s| motor(s).min_efficiency),
-                max_efficiency: lanes(sims, |s| motor(s).max_efficiency),
-                regen_efficiency: lanes(sims, |s| motor(s).regen_efficiency),
-                regen_efficiency_set: M64x4(set.map(|b| if b { u64::MAX } else { 0 })),
-                inverter_efficiency: lanes(sims, |s| motor(s).inverter_efficiency),
+                peak_power_w: m(|c| c.peak_power_w),
+                peak_torque_nm: m(|c| c.peak_torque_nm),
+                max_speed_rads: m(|c| c.max_speed_rads),
+                base_speed_rads: m(|c| c.base_speed_rads),
+                regen_power_w: m(|c| c.regen_power_w),
+                regen_torque_nm: m(|c| c.regen_torque_nm),
+                base_efficiency: m(|c| c.base_efficiency),
+                min_efficiency: m(|c| c.min_efficiency),
+                max_efficiency: m(|c| c.max_efficiency),
+                regen_efficiency: m(|c| c.regen_efficiency),
+                regen_efficiency_set: M64x4::of(|i| nth(&cores, i).regen_efficiency_set),
+                inverter_efficiency: m(|c| c.inverter_efficiency),
             },
             max_speed_rads: l(|s| s.plan.motor_setup.max_speed_rads),
             regen: RegenParams {

@@ -4,7 +4,7 @@
 //! `motor_input`, `powertrain`, `limit` where it does not bind, `books`)
 //! on the common path, each branch a select; keep the two in step.
 
-use super::pack::{LimitLanes, PackLanes};
+use super::pack::PackLanes;
 use super::state::*;
 use super::with_lane;
 use crate::record::{Recorder, RunResult, IDLE_SPEED_MS};
@@ -57,9 +57,9 @@ fn run(mut sims: Vec<Simulation>, cores: Option<Vec<RintCore>>) -> Vec<Option<Ru
     let n = sims.len();
     let mut live = Live(std::array::from_fn(|i| i < n));
     let p = Params::of(&sims);
-    let mut bus = HotBus::load(|i| sims[i.min(n - 1)].bus);
-    let mut books = HotBooks::load(|i| sims[i.min(n - 1)].ledger);
-    let mut lim = LimitLanes { discharge_w: lanes(&sims, |s| s.limits.discharge_w), charge_w: lanes(&sims, |s| s.limits.charge_w) };
+    let mut bus = HotBus::load(|i| nth(&sims, i).bus);
+    let mut books = HotBooks::load(|i| nth(&sims, i).ledger);
+    let mut lim = stages::Limits { discharge_w: lanes(&sims, |s| s.limits.discharge_w), charge_w: lanes(&sims, |s| s.limits.charge_w) };
     let mut packs = cores.map(|c| PackLanes::of(&sims, &c));
     let heat_of = |s: &Simulation| HeatSample::of(&s.bus, &s.pack_heat);
     let mut pack =

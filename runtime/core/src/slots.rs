@@ -7,6 +7,7 @@
 
 use std::fmt;
 
+use crate::lanes::Real;
 use crate::params::{ParamShape, ParamValue};
 
 /// A parameter a model accepts, as it describes itself.
@@ -344,15 +345,26 @@ pub trait MotorModel: std::any::Any {
 #[inline]
 pub fn check_battery_output(o: &BatteryOutput) -> Result<(), SlotError> {
     // The engine checks every output it takes: the usual good one passes
-    // on a few compares (a NaN or infinity survives the sum, and fails
-    // each compare); anything else gets the detailed check and its words.
-    let sum = o.current_a + o.terminal_voltage_v + o.soc + o.ocv_v + o.loss_power_w + o.max_discharge_power_w + o.max_charge_power_w + o.heat_w.unwrap_or(0.0);
-    let ok = sum.is_finite() && (0.0..=1.0).contains(&o.soc) && o.terminal_voltage_v >= 0.0 && o.ocv_v > 0.0 && o.max_discharge_power_w >= 0.0 && o.max_charge_power_w >= 0.0;
-    if ok {
+    // on a few compares; anything else gets the detailed check and its words.
+    let heat_w = o.heat_w.unwrap_or(0.0);
+    if battery_output_passes(o.current_a, o.terminal_voltage_v, o.soc, o.ocv_v, o.loss_power_w, o.max_discharge_power_w, o.max_charge_power_w, heat_w) {
         Ok(())
     } else {
         battery_output_error(o)
     }
+}
+
+/// The test [`check_battery_output`] passes an output on, for one case or
+/// lanes of cases (the lane engine's battery window checks four packs at
+/// once): every number finite (a NaN or infinity survives the sum and
+/// fails it), the SoC in [0, 1], terminal voltage and both limits >= 0,
+/// the OCV > 0. `heat_w` is +0 where the model states none.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn battery_output_passes<T: Real>(current_a: T, terminal_voltage_v: T, soc: T, ocv_v: T, loss_power_w: T, max_discharge_power_w: T, max_charge_power_w: T, heat_w: T) -> T::Mask {
+    let zero = T::splat(0.0);
+    let sum = current_a + terminal_voltage_v + soc + ocv_v + loss_power_w + max_discharge_power_w + max_charge_power_w + heat_w;
+    sum.is_finite() & soc.ge(zero) & soc.le(T::splat(1.0)) & terminal_voltage_v.ge(zero) & ocv_v.gt(zero) & max_discharge_power_w.ge(zero) & max_charge_power_w.ge(zero)
 }
 
 #[cold]

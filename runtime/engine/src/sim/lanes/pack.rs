@@ -15,6 +15,7 @@ use crate::sim::battery::{promise_broken, PackHeat};
 use crate::sim::stages::Limits;
 use crate::sim::Simulation;
 use vehron_core::lanes::{F64x4, M64x4, Real};
+use vehron_core::slots::battery_output_passes;
 use vehron_models::battery::{PackLimits, Rint, RintCore};
 
 /// The constants of the case's battery when it is a native untabled Rint
@@ -76,10 +77,8 @@ impl PackLanes {
         self.pack_temp_k = hot.t_batt_k;
         self.steps += 1;
         let o = self.core.step(hot.soc, demand_w, dtw);
-        // `check_battery_output`'s test (the heat it adds is +0, which
-        // changes no sum's finiteness).
-        let sum = o.current_a + o.terminal_voltage_v + o.soc + o.ocv_v + o.loss_power_w + o.max_discharge_power_w + o.max_charge_power_w;
-        let ok = sum.is_finite() & o.soc.ge(zero) & o.soc.le(F64x4::splat(1.0)) & o.terminal_voltage_v.ge(zero) & o.ocv_v.gt(zero) & o.max_discharge_power_w.ge(zero) & o.max_charge_power_w.ge(zero);
+        // `check_battery_output`'s test (an Rint states no heat).
+        let ok = battery_output_passes(o.current_a, o.terminal_voltage_v, o.soc, o.ocv_v, o.loss_power_w, o.max_discharge_power_w, o.max_charge_power_w, zero);
         let delivered_w = o.terminal_voltage_v * o.current_a;
         let stated = Limits { discharge_w: o.max_discharge_power_w, charge_w: o.max_charge_power_w };
         let broken = promise_broken(demand_w, delivered_w, *lim, stated);
